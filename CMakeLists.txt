@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(photomodel VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PHOTOMODEL_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PHOTOMODEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Warnings on and clean, for our targets only.
+add_library(photomodel_warnings INTERFACE)
+target_compile_options(photomodel_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where run-time data (spectra, cloth catalog, reference tables) is found: the source tree,
+# so a build directory works without installing. Overridable by the PHOTOMODEL_DATA_DIR env var.
+set(PHOTOMODEL_SOURCE_DATA_DIR "${CMAKE_SOURCE_DIR}")
+
+# Version and build facts for provenance.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE PHOTOMODEL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+configure_file(engine/build_info.h.in ${CMAKE_BINARY_DIR}/generated/engine/build_info.h @ONLY)
+
+add_subdirectory(engine)
+add_subdirectory(datasets)
+add_subdirectory(apps/photomodel)
+
+if(PHOTOMODEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PHOTOMODEL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,108 @@
+// photomodel estimate: the paper's recognition of one stereo pair.
+#include <cstdio>
+#include <iostream>
+
+#include "apps/photomodel/cli_common.h"
+#include "engine/error.h"
+#include "apps/photomodel/commands.h"
+#include "engine/estimator.h"
+#include "engine/optim/summary_json.h"
+#include "engine/pose_json.h"
+#include "engine/synthetic_scene.h"
+
+namespace photomodel::cli {
+namespace {
+
+void PrintHuman(const EstimateResult& r, const std::optional<Pose>& truth) {
+  const OptimizerSummary& s = r.summary;
+  std::printf("best pose     %s\n", ToString(s.best_pose).c_str());
+  std::printf("              in-plane angle %.2f deg, tilt %.2f deg\n", InPlaneAngleDeg(s.best_pose),
+              TiltDeg(s.best_pose));
+  std::printf("fitness       F %.4f (F_L %.4f, F_R %.4f)\n", r.best.f, r.best.f_left, r.best.f_right);
+  std::printf("search        %d generations, %lld evaluations, %.3f s, stopped: %s\n", s.generations,
+              static_cast<long long>(s.evaluations), s.wall_seconds, ToString(s.termination).c_str());
+  if (truth) {
+    std::printf("ground truth  %s, F at truth shown by `photomodel fitness`\n", ToString(*truth).c_str());
+    std::printf("error         translation %.2f mm (depth %.2f mm), rotation %.2f deg (in-plane %.2f "
+                "deg, tilt %.2f deg)\n",
+                TranslationErrorMm(s.best_pose, *truth), s.best_pose.z_mm - truth->z_mm,
+                RotationErrorDeg(s.best_pose, *truth), InPlaneErrorDeg(s.best_pose, *truth),
+                TiltDeg(s.best_pose) - TiltDeg(*truth));
+  }
+}
+
+}  // namespace
+
+int RunEstimate(int argc, char** argv) {
+  auto specs = StereoInputSpecs();
+  specs.push_back(FitnessOptionsSpec());
+  specs.push_back(OptimizerSpec());
+  specs.push_back(SearchSpec());
+  specs.push_back({"seed", "N", "random seed of the search (default 1)"});
+  specs.push_back({"truth", "X,Y,Z,E1,E2,E3", "ground-truth pose, to report the pose error"});
+  specs.push_back({"demo", "", "use the built-in synthetic example instead of files"});
+  specs.push_back({"json", "", "print JSON instead of text"});
+  specs.push_back({"progress", "", "print best fitness per generation to stderr"});
+  Args args("estimate",
+            "Recognise the cloth's pose in a stereo pair with the photo-model and an optimizer "
+            "(the paper's GA by default).\nWith --demo, renders the built-in synthetic shirt at a "
+            "known pose, builds its model and recognises it.",
+            specs, argc, argv, 2);
+  if (args.HelpRequested()) {
+    std::cout << args.HelpText();
+    return 0;
+  }
+  const FitnessOptions fitness_options = LoadFitnessOptions(args);
+  auto optimizer = LoadOptimizer(args);
+  const SearchSpace space = LoadSearchSpace(args);
+  const uint64_t seed = static_cast<uint64_t>(args.GetInt("seed", 1));
+  std::optional<Pose> truth;
+  if (args.Has("truth")) truth = ParsePose(args.Get("truth"), "--truth");
+
+  StereoInputs in;
+  if (args.Has("demo")) {
+    const PlanarCloth shirt = DemoShirt();
+    const Pose demo_truth = PoseFromEulerDeg(20, -15, kObservationDistanceMm, 30);
+    const ModelImagePair model_images =
+        RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
+    in.model = BuildPhotoModel(model_images.background_rgb, model_images.cloth_rgb,
+                               DefaultModelCamera(), ModelOptions{});
+    in.rig = DefaultRig();
+    const StereoFrame frame = RenderIdealStereoFrame(in.rig, shirt, demo_truth, DefaultBackgroundRgb());
+    in.left_rgb = frame.left_rgb;
+    in.right_rgb = frame.right_rgb;
+    truth = demo_truth;
+    if (!args.Has("json"))
+      std::printf("demo: synthetic shirt rendered at %s; model with %d S_in + %d S_out points\n",
+                  ToString(demo_truth).c_str(), in.model.inner_count(), in.model.outer_count());
+  } else {
+    in = LoadStereoInputs(args);
+  }
+  GenerationCallback progress;
+  if (args.Has("progress")) {
+    progress = [](const GenerationInfo& g) {
+      std::fprintf(stderr, "generation %4d  evaluations %7lld  best %.4f  mean %.4f\n",
+                   g.record.generation, static_cast<long long>(g.record.evaluations),
+                   g.record.best_fitness, g.record.mean_fitness);
+      return CallbackResult::kContinue;
+    };
+  }
+  const EstimateResult result = EstimatePose(in.model, in.rig, in.left_rgb, in.right_rgb,
+                                             fitness_options, *optimizer, space, seed, progress);
+  if (args.Has("json")) {
+    Json j = OptimizerSummaryToJson(result.summary, true);
+    j["fitness"] = FitnessResultToJson(result.best);
+    j["optimizer"] = optimizer->SettingsJson();
+    if (truth) {
+      j["ground_truth"] = PoseToJson(*truth);
+      j["translation_error_mm"] = TranslationErrorMm(result.summary.best_pose, *truth);
+      j["rotation_error_deg"] = RotationErrorDeg(result.summary.best_pose, *truth);
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    PrintHuman(result, truth);
+  }
+  return 0;
+}
+
+}  // namespace photomodel::cli

@@ -1,0 +1,14 @@
+// The subcommands of `photomodel`. Each returns the process exit code: 0 success, 2 bad input
+// (InputError, reported by main), 1 failure.
+#pragma once
+
+namespace photomodel::cli {
+
+int RunModel(int argc, char** argv);
+int RunFitness(int argc, char** argv);
+int RunEstimate(int argc, char** argv);
+int RunScan(int argc, char** argv);
+int RunRender(int argc, char** argv);
+int RunRigImport(int argc, char** argv);
+
+}  // namespace photomodel::cli

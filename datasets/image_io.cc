@@ -1,0 +1,67 @@
+#include "datasets/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+
+#include "engine/error.h"
+
+namespace photomodel {
+
+cv::Mat ReadImageRaw(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "image file not found");
+  if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "image file is empty");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    throw InputError(path, "cannot decode image (" + OIIO::geterror() + ")");
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  const int channels = spec.nchannels;
+  if (spec.width <= 0 || spec.height <= 0 || channels < 1 || channels > 4 || channels == 2)
+    throw InputError(path, "unsupported image layout: " + std::to_string(channels) + " channels");
+  const bool sixteen = spec.format.size() > 1;
+  const int depth = sixteen ? CV_16U : CV_8U;
+  cv::Mat image(spec.height, spec.width, CV_MAKETYPE(depth, channels));
+  const bool ok = in->read_image(0, 0, 0, channels, sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8,
+                                 image.data);
+  const std::string error = in->geterror();
+  in->close();
+  if (!ok) throw InputError(path, "cannot read image data (truncated or corrupt): " + error);
+  return image;
+}
+
+cv::Mat ReadImageRgb8(const std::string& path) {
+  cv::Mat raw = ReadImageRaw(path);
+  if (raw.depth() == CV_16U) raw.convertTo(raw, CV_8U, 1.0 / 257.0);
+  cv::Mat rgb;
+  switch (raw.channels()) {
+    case 1: cv::merge(std::vector<cv::Mat>{raw, raw, raw}, rgb); break;
+    case 3: rgb = raw; break;
+    case 4: {
+      std::vector<cv::Mat> planes;
+      cv::split(raw, planes);
+      planes.pop_back();
+      cv::merge(planes, rgb);
+      break;
+    }
+    default: throw InputError(path, "unsupported channel count");
+  }
+  return rgb;
+}
+
+void WriteImage(const std::string& path, const cv::Mat& image) {
+  if (image.empty()) throw InputError(path, "refusing to write an empty image");
+  if (image.depth() != CV_8U && image.depth() != CV_16U)
+    throw InputError(path, "only 8- or 16-bit images can be written");
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw InputError(path, "no writer for this file type (" + OIIO::geterror() + ")");
+  const OIIO::TypeDesc type = image.depth() == CV_16U ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(image.cols, image.rows, image.channels(), type);
+  cv::Mat contiguous = image.isContinuous() ? image : image.clone();
+  if (!out->open(path, spec)) throw InputError(path, "cannot open for writing: " + out->geterror());
+  if (!out->write_image(type, contiguous.data)) throw InputError(path, "write failed: " + out->geterror());
+  if (!out->close()) throw InputError(path, "close failed (disk full?): " + out->geterror());
+}
+
+}  // namespace photomodel

@@ -1,0 +1,83 @@
+// The fitness function of Eq. (2)-(4): the photo-model at a pose, projected into both hue images,
+// votes point by point. A fast path (Evaluate) and a plain reference (EvaluateReference) that
+// must agree exactly; see docs/fitness.md for every option and why its default was chosen.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/fitness_options.h"
+#include "engine/photo_model.h"
+#include "engine/pose.h"
+#include "engine/prepared_frame.h"
+
+namespace photomodel {
+
+// How the points of one camera voted.
+struct VoteCounts {
+  int in_match = 0;        // S_in, hue matches the model's
+  int in_background = 0;   // S_in, hue like the background
+  int in_other = 0;        // S_in, neither
+  int in_outside = 0;      // S_in, outside the image
+  int out_background = 0;  // S_out, hue like the background
+  int out_other = 0;       // S_out, otherwise
+  int out_outside = 0;     // S_out, outside the image
+  bool operator==(const VoteCounts&) const = default;
+};
+
+struct FitnessResult {
+  double f = 0;        // (F_L + F_R) / 2
+  double f_left = 0;
+  double f_right = 0;
+  std::array<VoteCounts, 2> counts;  // [0] left, [1] right
+};
+
+class FitnessEvaluator {
+ public:
+  // Keeps references to nothing: copies what the hot loop needs. Throws InputError on an empty or
+  // invalid model or options.
+  FitnessEvaluator(const PhotoModel& model, const PreparedFrame& frame,
+                   const FitnessOptions& options);
+
+  // Fast path.
+  FitnessResult Evaluate(const Pose& hand_from_model) const;
+  double F(const Pose& hand_from_model) const { return Evaluate(hand_from_model).f; }
+  // Plain reference implementation: per point, per branch, as the equations read.
+  FitnessResult EvaluateReference(const Pose& hand_from_model) const;
+
+  // Point-evaluations per call (model points x 2 cameras): the unit of the speed benchmarks.
+  int64_t PointEvaluationsPerCall() const { return 2 * static_cast<int64_t>(model_.points.size()); }
+  const FitnessOptions& options() const { return options_; }
+
+ private:
+  double Score(const VoteCounts& c) const;
+  VoteCounts CountFast(int side, const Eigen::Matrix3d& homography) const;
+  Eigen::Matrix3d Homography(int side, const Pose& hand_from_model) const;
+
+  PhotoModel model_;
+  PreparedFrame frame_;
+  FitnessOptions options_;
+  int background_tenths_ = 0;
+  int t_match_ = 0, t_in_background_ = 0, t_out_background_ = 0;
+  // Fast path data: structure-of-arrays model points and packed per-pixel codes.
+  std::vector<double> in_x_, in_y_, out_x_, out_y_;
+  std::vector<int32_t> in_hue_;       // tenths; -1: achromatic model point, never matches
+  std::array<std::vector<uint32_t>, 2> pixel_code_;
+};
+
+// Projects a point of the model plane (x, y, 0) with a plane-to-image homography and rounds to the
+// nearest pixel. Shared by both paths so their pixels agree bit for bit; returns false outside.
+inline bool ProjectToPixel(const Eigen::Matrix3d& h, double x, double y, int width, int height,
+                           int* column, int* row) {
+  const double w = h(2, 0) * x + h(2, 1) * y + h(2, 2);
+  if (!(w > 0)) return false;
+  const double u = (h(0, 0) * x + h(0, 1) * y + h(0, 2)) / w;
+  const double v = (h(1, 0) * x + h(1, 1) * y + h(1, 2)) / w;
+  if (!(u >= -0.5 && u < width - 0.5 && v >= -0.5 && v < height - 0.5)) return false;
+  *column = static_cast<int>(u + 0.5);
+  *row = static_cast<int>(v + 0.5);
+  return true;
+}
+
+}  // namespace photomodel

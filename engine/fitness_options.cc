@@ -1,0 +1,101 @@
+#include "engine/fitness_options.h"
+
+#include <cmath>
+
+#include "engine/error.h"
+
+namespace photomodel {
+
+std::string ToString(Normalization n) {
+  switch (n) {
+    case Normalization::kModelPoints: return "model_points";
+    case Normalization::kInnerPoints: return "inner_points";
+    case Normalization::kNone: return "none";
+  }
+  return "?";
+}
+
+Normalization NormalizationFromString(const std::string& name, const std::string& where) {
+  if (name == "model_points") return Normalization::kModelPoints;
+  if (name == "inner_points") return Normalization::kInnerPoints;
+  if (name == "none") return Normalization::kNone;
+  throw InputError(where, "unknown normalization \"" + name +
+                              "\", expected model_points, inner_points or none");
+}
+
+std::string ToString(OutOfImageRule r) {
+  return r == OutOfImageRule::kIgnore ? "ignore" : "otherwise";
+}
+
+OutOfImageRule OutOfImageRuleFromString(const std::string& name, const std::string& where) {
+  if (name == "ignore") return OutOfImageRule::kIgnore;
+  if (name == "otherwise") return OutOfImageRule::kOtherwise;
+  throw InputError(where, "unknown out-of-image rule \"" + name + "\", expected ignore or otherwise");
+}
+
+int FitnessOptions::ThresholdTenths(double threshold) const {
+  return static_cast<int>(std::lround(threshold * DegreesPerUnit(hue_scale) * 10.0));
+}
+
+void FitnessOptions::Validate(const std::string& where) const {
+  const double votes[] = {vote_in_match, vote_in_background, vote_in_other, vote_out_background,
+                          vote_out_other};
+  for (double v : votes)
+    if (!std::isfinite(v)) throw InputError(where, "votes must be finite numbers");
+  const std::pair<const char*, double> thresholds[] = {
+      {"threshold_in_match", threshold_in_match},
+      {"threshold_in_background", threshold_in_background},
+      {"threshold_out_background", threshold_out_background}};
+  for (const auto& [name, t] : thresholds) {
+    if (!(t >= 0) || t * DegreesPerUnit(hue_scale) > 180.0)
+      throw InputError(where + "." + name,
+                       "expected 0 <= threshold <= half a turn on hue scale " + ToString(hue_scale));
+  }
+  hue.Validate(where + ".hue");
+}
+
+Json FitnessOptionsToJson(const FitnessOptions& o) {
+  return Json{{"vote_in_match", o.vote_in_match},
+              {"vote_in_background", o.vote_in_background},
+              {"vote_in_other", o.vote_in_other},
+              {"threshold_in_match", o.threshold_in_match},
+              {"threshold_in_background", o.threshold_in_background},
+              {"vote_out_background", o.vote_out_background},
+              {"vote_out_other", o.vote_out_other},
+              {"threshold_out_background", o.threshold_out_background},
+              {"hue_scale", ToString(o.hue_scale)},
+              {"achromatic", ToString(o.hue.achromatic)},
+              {"min_saturation", o.hue.min_saturation},
+              {"min_value", o.hue.min_value},
+              {"normalization", ToString(o.normalization)},
+              {"out_of_image", ToString(o.out_of_image)}};
+}
+
+FitnessOptions FitnessOptionsFromJson(const JsonReader& r) {
+  r.RejectUnknownKeys({"vote_in_match", "vote_in_background", "vote_in_other",
+                       "threshold_in_match", "threshold_in_background", "vote_out_background",
+                       "vote_out_other", "threshold_out_background", "hue_scale", "achromatic",
+                       "min_saturation", "min_value", "normalization", "out_of_image"});
+  FitnessOptions o;
+  o.vote_in_match = r.Number("vote_in_match", o.vote_in_match);
+  o.vote_in_background = r.Number("vote_in_background", o.vote_in_background);
+  o.vote_in_other = r.Number("vote_in_other", o.vote_in_other);
+  o.threshold_in_match = r.NumberIn("threshold_in_match", 0, 256, o.threshold_in_match);
+  o.threshold_in_background = r.NumberIn("threshold_in_background", 0, 256, o.threshold_in_background);
+  o.vote_out_background = r.Number("vote_out_background", o.vote_out_background);
+  o.vote_out_other = r.Number("vote_out_other", o.vote_out_other);
+  o.threshold_out_background = r.NumberIn("threshold_out_background", 0, 256, o.threshold_out_background);
+  if (r.Has("hue_scale")) o.hue_scale = HueScaleFromString(r.String("hue_scale"), r.Where("hue_scale"));
+  if (r.Has("achromatic"))
+    o.hue.achromatic = AchromaticPolicyFromString(r.String("achromatic"), r.Where("achromatic"));
+  o.hue.min_saturation = r.NumberIn("min_saturation", 0, 1, o.hue.min_saturation);
+  o.hue.min_value = r.NumberIn("min_value", 0, 1, o.hue.min_value);
+  if (r.Has("normalization"))
+    o.normalization = NormalizationFromString(r.String("normalization"), r.Where("normalization"));
+  if (r.Has("out_of_image"))
+    o.out_of_image = OutOfImageRuleFromString(r.String("out_of_image"), r.Where("out_of_image"));
+  o.Validate(r.Where());
+  return o;
+}
+
+}  // namespace photomodel

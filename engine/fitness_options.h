@@ -1,0 +1,53 @@
+// Options of the fitness function, Eq. (2)-(4). Defaults are the paper's votes and thresholds;
+// the choices the paper leaves open are named here and explained in docs/fitness.md.
+#pragma once
+
+#include <string>
+
+#include "engine/hue.h"
+#include "engine/json_reader.h"
+
+namespace photomodel {
+
+// How each camera's vote sum is scaled before F = (F_L + F_R) / 2.
+enum class Normalization {
+  kModelPoints,  // divide by the number of model points (S_in + S_out): default, see docs
+  kInnerPoints,  // divide by the number of S_in points
+  kNone,         // the raw vote sum, as Eq. (2) literally reads
+};
+std::string ToString(Normalization n);
+Normalization NormalizationFromString(const std::string& name, const std::string& where);
+
+// What a model point that projects outside the image (or behind the camera) contributes.
+enum class OutOfImageRule {
+  kIgnore,     // vote 0 (default): no evidence either way
+  kOtherwise,  // the "otherwise" vote of its equation: 0 for S_in, -0.5 for S_out
+};
+std::string ToString(OutOfImageRule r);
+OutOfImageRule OutOfImageRuleFromString(const std::string& name, const std::string& where);
+
+struct FitnessOptions {
+  // Eq. (3), S_in points.
+  double vote_in_match = 2.0;           // image hue within `threshold_in_match` of the model hue
+  double vote_in_background = -0.005;   // else image hue within `threshold_in_background` of H_B
+  double vote_in_other = 0.0;           // otherwise
+  double threshold_in_match = 30.0;
+  double threshold_in_background = 30.0;
+  // Eq. (4), S_out points.
+  double vote_out_background = 0.1;     // image hue within `threshold_out_background` of H_B
+  double vote_out_other = -0.5;         // otherwise
+  double threshold_out_background = 20.0;
+  HueScale hue_scale = HueScale::kDegrees360;  // the scale the three thresholds are read on
+  HueOptions hue;                              // how frames' hue images are made
+  Normalization normalization = Normalization::kModelPoints;
+  OutOfImageRule out_of_image = OutOfImageRule::kIgnore;
+
+  // Thresholds in the hue images' storage unit (tenths of a degree).
+  int ThresholdTenths(double threshold) const;
+  void Validate(const std::string& where) const;
+};
+
+Json FitnessOptionsToJson(const FitnessOptions& options);
+FitnessOptions FitnessOptionsFromJson(const JsonReader& reader);
+
+}  // namespace photomodel

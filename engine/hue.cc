@@ -1,0 +1,143 @@
+#include "engine/hue.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/error.h"
+
+namespace photomodel {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+std::string ToString(HueScale scale) {
+  switch (scale) {
+    case HueScale::kDegrees360: return "degrees_360";
+    case HueScale::kOpenCv180: return "opencv_180";
+    case HueScale::kByte256: return "byte_256";
+  }
+  return "?";
+}
+
+HueScale HueScaleFromString(const std::string& name, const std::string& where) {
+  if (name == "degrees_360") return HueScale::kDegrees360;
+  if (name == "opencv_180") return HueScale::kOpenCv180;
+  if (name == "byte_256") return HueScale::kByte256;
+  throw InputError(where, "unknown hue scale \"" + name +
+                              "\", expected one of degrees_360, opencv_180, byte_256");
+}
+
+double DegreesPerUnit(HueScale scale) {
+  switch (scale) {
+    case HueScale::kDegrees360: return 1.0;
+    case HueScale::kOpenCv180: return 2.0;
+    case HueScale::kByte256: return 360.0 / 256.0;
+  }
+  return 1.0;
+}
+
+std::string ToString(AchromaticPolicy policy) {
+  return policy == AchromaticPolicy::kKeep ? "keep" : "mark";
+}
+
+AchromaticPolicy AchromaticPolicyFromString(const std::string& name, const std::string& where) {
+  if (name == "keep") return AchromaticPolicy::kKeep;
+  if (name == "mark") return AchromaticPolicy::kMark;
+  throw InputError(where, "unknown achromatic policy \"" + name + "\", expected keep or mark");
+}
+
+void HueOptions::Validate(const std::string& where) const {
+  if (!(min_saturation >= 0 && min_saturation <= 1))
+    throw InputError(where + ".min_saturation", "expected 0 <= value <= 1");
+  if (!(min_value >= 0 && min_value <= 1))
+    throw InputError(where + ".min_value", "expected 0 <= value <= 1");
+}
+
+double HueDegrees(double r, double g, double b) {
+  const double max = std::max({r, g, b});
+  const double min = std::min({r, g, b});
+  const double delta = max - min;
+  if (delta <= 0) return 0.0;
+  double h;
+  if (max == r) {
+    h = 60.0 * (g - b) / delta;
+  } else if (max == g) {
+    h = 60.0 * (b - r) / delta + 120.0;
+  } else {
+    h = 60.0 * (r - g) / delta + 240.0;
+  }
+  if (h < 0) h += 360.0;
+  return h >= 360.0 ? h - 360.0 : h;
+}
+
+cv::Mat ComputeHueImage(const cv::Mat& rgb, const HueOptions& options) {
+  CV_Assert(rgb.type() == CV_8UC3);
+  // All 8-bit colours map through a per-(max, min) structure; a direct formula per pixel is simple
+  // and fast enough (this runs once per frame, not per fitness call).
+  cv::Mat hue(rgb.size(), CV_16S);
+  const int min_chroma_value = static_cast<int>(std::ceil(options.min_value * 255.0));
+  const bool mark = options.achromatic == AchromaticPolicy::kMark;
+  for (int y = 0; y < rgb.rows; ++y) {
+    const uint8_t* in = rgb.ptr<uint8_t>(y);
+    int16_t* out = hue.ptr<int16_t>(y);
+    for (int x = 0; x < rgb.cols; ++x) {
+      const int r = in[3 * x], g = in[3 * x + 1], b = in[3 * x + 2];
+      const int max = std::max({r, g, b}), min = std::min({r, g, b});
+      if (mark && (max < min_chroma_value || max == 0 ||
+                   (max - min) < options.min_saturation * max)) {
+        out[x] = kNoHue;
+        continue;
+      }
+      const double h = HueDegrees(r, g, b);
+      int tenths = static_cast<int>(std::lround(h * 10.0));
+      if (tenths >= kHueTenthsPerTurn) tenths -= kHueTenthsPerTurn;
+      out[x] = static_cast<int16_t>(tenths);
+    }
+  }
+  return hue;
+}
+
+double CircularDifferenceDeg(double a, double b) {
+  double d = std::fmod(std::abs(a - b), 360.0);
+  return d > 180.0 ? 360.0 - d : d;
+}
+
+double CircularMeanDeg(const std::vector<double>& angles_deg) {
+  double s = 0, c = 0;
+  for (double a : angles_deg) {
+    s += std::sin(a * kPi / 180.0);
+    c += std::cos(a * kPi / 180.0);
+  }
+  if (angles_deg.empty() || std::hypot(s, c) < 1e-9 * static_cast<double>(angles_deg.size()))
+    return NAN;
+  double mean = std::atan2(s, c) * 180.0 / kPi;
+  if (mean < 0) mean += 360.0;
+  return mean >= 360.0 ? mean - 360.0 : mean;
+}
+
+double CircularMeanHueDeg(const cv::Mat& hue_tenths, const cv::Mat& mask) {
+  CV_Assert(hue_tenths.type() == CV_16S);
+  // Accumulate a histogram first: exact, and cheap for whole images.
+  std::vector<double> count(kHueTenthsPerTurn, 0.0);
+  for (int y = 0; y < hue_tenths.rows; ++y) {
+    const int16_t* h = hue_tenths.ptr<int16_t>(y);
+    const uint8_t* m = mask.empty() ? nullptr : mask.ptr<uint8_t>(y);
+    for (int x = 0; x < hue_tenths.cols; ++x) {
+      if (h[x] == kNoHue || (m && !m[x])) continue;
+      count[h[x]] += 1.0;
+    }
+  }
+  double s = 0, c = 0, n = 0;
+  for (int t = 0; t < kHueTenthsPerTurn; ++t) {
+    if (count[t] == 0) continue;
+    s += count[t] * std::sin(t * kPi / 1800.0);
+    c += count[t] * std::cos(t * kPi / 1800.0);
+    n += count[t];
+  }
+  if (n == 0 || std::hypot(s, c) < 1e-9 * n) return NAN;
+  double mean = std::atan2(s, c) * 180.0 / kPi;
+  if (mean < 0) mean += 360.0;
+  return mean >= 360.0 ? mean - 360.0 : mean;
+}
+
+}  // namespace photomodel

@@ -1,0 +1,252 @@
+#include "engine/json_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/error.h"
+
+namespace photomodel {
+namespace {
+
+std::string TypeName(const Json& j) {
+  if (j.is_null()) return "null";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_array()) return "an array";
+  return "an object";
+}
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+Json ParseJsonText(const std::string& text, const std::string& source) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    // nlohmann reports a byte offset; turn it into a line number people can find.
+    const size_t offset = std::min<size_t>(e.byte, text.size());
+    const size_t line = 1 + std::count(text.begin(), text.begin() + offset, '\n');
+    throw InputError(source + ":" + std::to_string(line),
+                     std::string("malformed JSON (") + e.what() + ")");
+  }
+}
+
+Json ReadJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open file (missing or unreadable)");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (buffer.str().empty()) throw InputError(path, "file is empty, expected JSON");
+  return ParseJsonText(buffer.str(), path);
+}
+
+void WriteJsonFile(const std::string& path, const Json& json) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(path, "cannot write file (directory missing or read-only)");
+    out << json.dump(2) << "\n";
+    out.flush();
+    if (!out) throw InputError(path, "write failed (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw InputError(path, "cannot replace file: " + ec.message());
+}
+
+std::optional<std::string> NearestName(const std::string& word,
+                                       const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  size_t best_distance = std::max<size_t>(2, word.size() / 2) + 1;
+  for (const auto& c : candidates) {
+    const size_t d = EditDistance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+JsonReader::JsonReader(const Json& json, std::string source, std::string path)
+    : json_(&json), source_(std::move(source)), path_(std::move(path)) {}
+
+// Built with append(): GCC 12 warns falsely (-Wrestrict, bug 105329) on chained operator+ here.
+std::string JsonReader::PathOf(const std::string& key) const {
+  if (key.empty()) return path_;
+  if (path_.empty()) return key;
+  std::string out = path_;
+  if (key[0] != '[') out.append(".");
+  out.append(key);
+  return out;
+}
+
+std::string JsonReader::Where(const std::string& key) const {
+  const std::string p = PathOf(key);
+  if (p.empty()) return source_;
+  std::string out = source_;
+  out.append(": ").append(p);
+  return out;
+}
+
+void JsonReader::Fail(const std::string& key, const std::string& what) const {
+  throw InputError(Where(key), what);
+}
+
+void JsonReader::RequireObject() const {
+  if (!json_->is_object()) Fail("", "expected an object, got " + TypeName(*json_));
+}
+
+bool JsonReader::Has(const std::string& key) const {
+  return json_->is_object() && json_->contains(key) && !(*json_)[key].is_null();
+}
+
+const Json& JsonReader::Get(const std::string& key) const {
+  RequireObject();
+  auto it = json_->find(key);
+  if (it == json_->end()) Fail(key, "missing required field");
+  return *it;
+}
+
+JsonReader JsonReader::Child(const std::string& key) const {
+  const Json& j = Get(key);
+  JsonReader child(j, source_, PathOf(key));
+  child.RequireObject();
+  return child;
+}
+
+JsonReader JsonReader::Element(size_t index) const {
+  std::string suffix = "[";
+  suffix.append(std::to_string(index)).append("]");
+  return JsonReader((*json_)[index], source_, PathOf(suffix));
+}
+
+size_t JsonReader::ArraySize() const {
+  if (!json_->is_array()) Fail("", "expected an array, got " + TypeName(*json_));
+  return json_->size();
+}
+
+void JsonReader::RejectUnknownKeys(std::initializer_list<const char*> allowed) const {
+  RequireObject();
+  std::vector<std::string> names(allowed.begin(), allowed.end());
+  std::string problems;
+  for (const auto& item : json_->items()) {
+    if (std::find(names.begin(), names.end(), item.key()) != names.end()) continue;
+    std::string message = "unknown key \"" + item.key() + "\"";
+    if (auto near = NearestName(item.key(), names)) message += " (did you mean \"" + *near + "\"?)";
+    problems += (problems.empty() ? "" : "; ") + message;
+  }
+  if (!problems.empty()) Fail("", problems);
+}
+
+double JsonReader::Number(const std::string& key) const {
+  const Json& j = Get(key);
+  if (!j.is_number()) Fail(key, "expected a number, got " + TypeName(j));
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) Fail(key, "expected a finite number");
+  return v;
+}
+
+double JsonReader::Number(const std::string& key, double fallback) const {
+  return Has(key) ? Number(key) : fallback;
+}
+
+double JsonReader::NumberIn(const std::string& key, double min, double max) const {
+  const double v = Number(key);
+  if ((!std::isnan(min) && v < min) || (!std::isnan(max) && v > max)) {
+    std::ostringstream msg;
+    msg << "value " << v << " out of range, expected ";
+    if (!std::isnan(min) && !std::isnan(max)) {
+      msg << min << " <= value <= " << max;
+    } else if (!std::isnan(min)) {
+      msg << "value >= " << min;
+    } else {
+      msg << "value <= " << max;
+    }
+    Fail(key, msg.str());
+  }
+  return v;
+}
+
+double JsonReader::NumberIn(const std::string& key, double min, double max,
+                            double fallback) const {
+  return Has(key) ? NumberIn(key, min, max) : fallback;
+}
+
+int JsonReader::Integer(const std::string& key) const {
+  const Json& j = Get(key);
+  if (!j.is_number_integer() && !(j.is_number() && std::floor(j.get<double>()) == j.get<double>()))
+    Fail(key, "expected an integer, got " + (j.is_number() ? j.dump() : TypeName(j)));
+  const double v = j.get<double>();
+  if (v < -2147483648.0 || v > 2147483647.0) Fail(key, "integer out of range");
+  return static_cast<int>(v);
+}
+
+int JsonReader::IntegerIn(const std::string& key, int min, int max) const {
+  const int v = Integer(key);
+  if (v < min || v > max)
+    Fail(key, "value " + std::to_string(v) + " out of range, expected " + std::to_string(min) +
+                  " <= value <= " + std::to_string(max));
+  return v;
+}
+
+int JsonReader::IntegerIn(const std::string& key, int min, int max, int fallback) const {
+  return Has(key) ? IntegerIn(key, min, max) : fallback;
+}
+
+bool JsonReader::Bool(const std::string& key) const {
+  const Json& j = Get(key);
+  if (!j.is_boolean()) Fail(key, "expected true or false, got " + TypeName(j));
+  return j.get<bool>();
+}
+
+bool JsonReader::Bool(const std::string& key, bool fallback) const {
+  return Has(key) ? Bool(key) : fallback;
+}
+
+std::string JsonReader::String(const std::string& key) const {
+  const Json& j = Get(key);
+  if (!j.is_string()) Fail(key, "expected a string, got " + TypeName(j));
+  return j.get<std::string>();
+}
+
+std::string JsonReader::String(const std::string& key, const std::string& fallback) const {
+  return Has(key) ? String(key) : fallback;
+}
+
+std::vector<double> JsonReader::NumberArray(const std::string& key, size_t expected_size) const {
+  const Json& j = Get(key);
+  if (!j.is_array()) Fail(key, "expected an array of numbers, got " + TypeName(j));
+  if (expected_size != 0 && j.size() != expected_size)
+    Fail(key, "expected " + std::to_string(expected_size) + " numbers, got " +
+                  std::to_string(j.size()));
+  std::vector<double> values;
+  for (size_t i = 0; i < j.size(); ++i) {
+    if (!j[i].is_number())
+      Fail(key + "[" + std::to_string(i) + "]", "expected a number, got " + TypeName(j[i]));
+    const double v = j[i].get<double>();
+    if (!std::isfinite(v)) Fail(key + "[" + std::to_string(i) + "]", "expected a finite number");
+    values.push_back(v);
+  }
+  return values;
+}
+
+}  // namespace photomodel

@@ -1,0 +1,63 @@
+#include "engine/optim/optimizer.h"
+
+#include "engine/error.h"
+
+namespace photomodel {
+
+SearchSpace SearchSpace::PaperDefault() {
+  SearchSpace s;
+  s.lower = Pose{-150, -150, 585, -0.2, -0.2, -1.0};
+  s.upper = Pose{150, 150, 785, 0.2, 0.2, 1.0};
+  return s;
+}
+
+bool SearchSpace::Contains(const Pose& pose) const {
+  for (int i = 0; i < Pose::kDimensions; ++i)
+    if (pose[i] < lower[i] || pose[i] > upper[i]) return false;
+  return true;
+}
+
+void SearchSpace::Validate(const std::string& where) const {
+  static const char* kNames[] = {"x_mm", "y_mm", "z_mm", "e1", "e2", "e3"};
+  for (int i = 0; i < Pose::kDimensions; ++i) {
+    if (!(lower[i] < upper[i]))
+      throw InputError(where + "." + kNames[i], "expected lower < upper");
+    if (i >= 3 && (lower[i] < -1 || upper[i] > 1))
+      throw InputError(where + "." + kNames[i], "quaternion components must lie in [-1, 1]");
+  }
+  if (upper.z_mm <= 0) throw InputError(where + ".z_mm", "the cloth must be in front of the hand (z > 0)");
+}
+
+Json SearchSpaceToJson(const SearchSpace& s) {
+  static const char* kNames[] = {"x_mm", "y_mm", "z_mm", "e1", "e2", "e3"};
+  Json j;
+  for (int i = 0; i < Pose::kDimensions; ++i) j[kNames[i]] = {s.lower[i], s.upper[i]};
+  return j;
+}
+
+SearchSpace SearchSpaceFromJson(const JsonReader& r) {
+  r.RejectUnknownKeys({"x_mm", "y_mm", "z_mm", "e1", "e2", "e3"});
+  static const char* kNames[] = {"x_mm", "y_mm", "z_mm", "e1", "e2", "e3"};
+  SearchSpace s = SearchSpace::PaperDefault();
+  for (int i = 0; i < Pose::kDimensions; ++i) {
+    if (!r.Has(kNames[i])) continue;
+    const auto range = r.NumberArray(kNames[i], 2);
+    s.lower[i] = range[0];
+    s.upper[i] = range[1];
+  }
+  s.Validate(r.Where());
+  return s;
+}
+
+std::string ToString(TerminationReason reason) {
+  switch (reason) {
+    case TerminationReason::kMaxGenerations: return "max_generations";
+    case TerminationReason::kStalled: return "stalled";
+    case TerminationReason::kTargetReached: return "target_reached";
+    case TerminationReason::kMaxEvaluations: return "max_evaluations";
+    case TerminationReason::kCallbackStop: return "callback_stop";
+  }
+  return "?";
+}
+
+}  // namespace photomodel

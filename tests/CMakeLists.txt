@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per library, so a change rebuilds and reruns only what it touches.
+add_executable(engine_tests
+  engine/camera_test.cc
+  engine/fitness_test.cc
+  engine/genetic_algorithm_test.cc
+  engine/hue_test.cc
+  engine/json_formats_test.cc
+  engine/photo_model_test.cc
+  engine/pose_test.cc
+  engine/scan_test.cc
+)
+target_link_libraries(engine_tests PRIVATE photomodel_engine photomodel_warnings GTest::gtest_main)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(datasets_tests
+  datasets/image_io_test.cc
+)
+target_link_libraries(datasets_tests PRIVATE photomodel_datasets photomodel_warnings GTest::gtest_main)
+gtest_discover_tests(datasets_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI end to end: exit codes and messages on good and bad input.
+add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:photomodel>
+         ${CMAKE_SOURCE_DIR})
