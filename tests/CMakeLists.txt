@@ -13,6 +13,7 @@ add_executable(engine_tests
   engine/scan_test.cc
 )
 target_link_libraries(engine_tests PRIVATE photomodel_engine photomodel_warnings GTest::gtest_main)
+target_compile_definitions(engine_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(datasets_tests

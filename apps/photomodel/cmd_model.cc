@@ -26,6 +26,7 @@ int RunModel(int argc, char** argv) {
     std::cout << args.HelpText();
     return 0;
   }
+  const std::string out_path = args.Get("out");
   ModelOptions options;
   if (args.Has("options")) {
     const Json json = ReadJsonFile(args.Get("options"));
@@ -33,7 +34,6 @@ int RunModel(int argc, char** argv) {
   }
   options.sampling_step_px = static_cast<int>(args.GetInt("sampling-step", options.sampling_step_px));
   const ModelCamera model_camera = LoadModelCamera(args.Get("model-camera"));
-  const std::string out_path = args.Get("out");
   const cv::Mat background = ReadImageRgb8(args.Get("background"));
   const cv::Mat cloth = ReadImageRgb8(args.Get("cloth"));
   ModelImages images;

@@ -21,13 +21,13 @@ Crossover CrossoverFromString(const std::string& name, const std::string& where)
 struct GaOptions {
   int population = 60;             // paper: 60 individuals
   int bits_per_gene = 12;          // paper: 12 bits per variable, 6 variables
-  bool gray_code = false;          // decode genes as Gray code (binary in the paper)
+  bool gray_code = true;           // Gray-coded genes (the paper says only "12 bits"; see docs/ga.md)
   Selection selection = Selection::kTournament;
   int tournament_size = 3;
   double truncation_fraction = 0.3;   // kTruncation: parents drawn from the best fraction
   Crossover crossover = Crossover::kUniform;
   double crossover_rate = 0.8;     // probability a pair is recombined
-  double mutation_rate = 0.02;     // per-bit flip probability
+  double mutation_rate = 0.014;    // per-bit flip probability (about 1 bit per 72-bit child)
   int elite_count = 2;             // best individuals copied unchanged
   double immigrant_fraction = 0.1; // fraction of each generation replaced by random individuals
   int max_generations = 200;

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# End-to-end checks of the photomodel CLI: render -> model -> fitness -> estimate -> scan, --help on
+# every command, and exit code 2 with a clear message on bad input.
+set -u
+bin="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+pass() { echo "ok: $1"; }
+fail() { echo "FAILED: $1"; failures=$((failures + 1)); }
+
+expect_exit() {  # expected-code message-fragment description command...
+  local code=$1 fragment=$2 what=$3
+  shift 3
+  local out
+  out=$("$@" 2>&1)
+  local got=$?
+  if [ "$got" != "$code" ]; then fail "$what: exit $got, expected $code: $out"; return; fi
+  if [ -n "$fragment" ] && ! grep -qF -- "$fragment" <<<"$out"; then
+    fail "$what: output lacks \"$fragment\": $out"; return
+  fi
+  pass "$what"
+}
+
+for cmd in model fitness estimate scan render rig-import; do
+  expect_exit 0 "usage: photomodel $cmd" "$cmd --help" "$bin" "$cmd" --help
+done
+expect_exit 0 "commands:" "top-level --help" "$bin" --help
+expect_exit 2 "unknown command" "unknown command" "$bin" frobnicate
+
+expect_exit 0 "wrote" "render" "$bin" render --pose 10,-5,690,0,0,0.2 --out-dir "$work/scene"
+expect_exit 0 "S_in points" "model" "$bin" model --background "$work/scene/model_background.png" \
+  --cloth "$work/scene/model_cloth.png" --model-camera "$work/scene/model_camera.json" \
+  --out "$work/model.json" --overlay "$work/overlay.png"
+[ -s "$work/overlay.png" ] && pass "overlay written" || fail "overlay written"
+common=(--model "$work/model.json" --rig "$work/scene/rig.json" --left "$work/scene/left.png" --right "$work/scene/right.png")
+expect_exit 0 '"f_left"' "fitness" "$bin" fitness "${common[@]}" --pose 10,-5,690,0,0,0.2 --pose 0,0,685,0,0,0
+expect_exit 0 '"best_pose"' "estimate --json" "$bin" estimate "${common[@]}" --json --seed 2 --truth 10,-5,690,0,0,0.2
+expect_exit 0 "x_mm,y_mm,fitness" "scan xy" "$bin" scan "${common[@]}" --base 10,-5,690,0,0,0.2 --x 0:20:10 --y -10:0:10
+expect_exit 0 "" "scan angle json" "$bin" scan "${common[@]}" --base 10,-5,690,0,0,0.2 --angle -10:10:5 --out "$work/angle.json"
+grep -q '"angle_deg"' "$work/angle.json" && pass "angle scan json" || fail "angle scan json"
+expect_exit 0 "error" "estimate --demo" "$bin" estimate --demo --seed 1
+
+# Bad input.
+expect_exit 2 "image file not found" "missing image" "$bin" fitness --model "$work/model.json" \
+  --rig "$work/scene/rig.json" --left "$work/nope.png" --right "$work/scene/right.png" --pose 0,0,685,0,0,0
+printf 'garbage' > "$work/bad.png"
+expect_exit 2 "bad.png" "unreadable image" "$bin" fitness --model "$work/model.json" \
+  --rig "$work/scene/rig.json" --left "$work/bad.png" --right "$work/scene/right.png" --pose 0,0,685,0,0,0
+oiiotool "$work/scene/left.png" --resize 320x240 -o "$work/half.png"
+expect_exit 2 "expected the same size" "left/right size mismatch" "$bin" fitness --model "$work/model.json" \
+  --rig "$work/scene/rig.json" --left "$work/scene/left.png" --right "$work/half.png" --pose 0,0,685,0,0,0
+python3 - "$work" <<'PY'
+import json, sys
+w = sys.argv[1]
+m = json.load(open(f"{w}/model.json")); m["points"] = []
+json.dump(m, open(f"{w}/empty_model.json", "w"))
+r = json.load(open(f"{w}/scene/rig.json")); r["left"]["camera"]["fx"] = -1
+json.dump(r, open(f"{w}/bad_rig.json", "w"))
+r = json.load(open(f"{w}/scene/rig.json")); r["left"]["camera_from_hand"]["rotation"][0] = [1, 1, 0]
+json.dump(r, open(f"{w}/skew_rig.json", "w"))
+PY
+expect_exit 2 "photo-model is empty" "empty model" "$bin" fitness --model "$work/empty_model.json" \
+  --rig "$work/scene/rig.json" --left "$work/scene/left.png" --right "$work/scene/right.png" --pose 0,0,685,0,0,0
+expect_exit 2 "left.camera.fx" "invalid rig (focal length)" "$bin" fitness --model "$work/model.json" \
+  --rig "$work/bad_rig.json" --left "$work/scene/left.png" --right "$work/scene/right.png" --pose 0,0,685,0,0,0
+expect_exit 2 "not orthonormal" "invalid rig (rotation)" "$bin" fitness --model "$work/model.json" \
+  --rig "$work/skew_rig.json" --left "$work/scene/left.png" --right "$work/scene/right.png" --pose 0,0,685,0,0,0
+expect_exit 2 "exceeds 1" "|e| > 1 pose" "$bin" fitness "${common[@]}" --pose 0,0,685,0.8,0.8,0.2
+expect_exit 2 "expected 6 comma-separated" "short pose" "$bin" fitness "${common[@]}" --pose 0,0,685
+expect_exit 2 "did you mean --model" "unknown option" "$bin" fitness --modle x
+expect_exit 2 "missing required option --out" "missing option" "$bin" model --background a --cloth b --model-camera c
+
+if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
+echo "all CLI checks passed"

@@ -1,0 +1,135 @@
+#include "engine/fitness.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/error.h"
+#include "engine/rng.h"
+#include "tests/engine/test_scene.h"
+
+namespace photomodel {
+namespace {
+
+using testing::SharedScene;
+
+Pose RandomPoseNear(Rng& rng, const Pose& center) {
+  Pose p = center;
+  p.x_mm += rng.Uniform(-250, 250);
+  p.y_mm += rng.Uniform(-250, 250);
+  p.z_mm += rng.Uniform(-200, 300);
+  p.e1 = rng.Uniform(-0.4, 0.4);
+  p.e2 = rng.Uniform(-0.4, 0.4);
+  p.e3 = rng.Uniform(-1, 1);  // may exceed |e| = 1: exercises the overflow rule too
+  return p;
+}
+
+TEST(FitnessTest, FastPathEqualsReferenceOnRenderedPairs) {
+  const auto& s = SharedScene();
+  for (const auto normalization : {Normalization::kModelPoints, Normalization::kNone}) {
+    for (const auto rule : {OutOfImageRule::kIgnore, OutOfImageRule::kOtherwise}) {
+      FitnessOptions options;
+      options.normalization = normalization;
+      options.out_of_image = rule;
+      const FitnessEvaluator fitness(s.model, s.prepared, options);
+      Rng rng(11);
+      for (int i = 0; i < 300; ++i) {
+        const Pose p = RandomPoseNear(rng, s.truth);
+        const FitnessResult fast = fitness.Evaluate(p), reference = fitness.EvaluateReference(p);
+        ASSERT_EQ(fast.counts[0], reference.counts[0]) << ToString(p);
+        ASSERT_EQ(fast.counts[1], reference.counts[1]) << ToString(p);
+        ASSERT_EQ(fast.f, reference.f);
+      }
+    }
+  }
+}
+
+TEST(FitnessTest, FastPathEqualsReferenceOnRandomImagesWithAchromaticPixels) {
+  const auto& s = SharedScene();
+  Rng rng(5);
+  for (int image = 0; image < 3; ++image) {
+    cv::Mat left(480, 640, CV_8UC3), right(480, 640, CV_8UC3);
+    for (cv::Mat* m : {&left, &right})
+      for (int y = 0; y < m->rows; ++y)
+        for (int x = 0; x < m->cols; ++x) {
+          // A third of the pixels grey, to exercise the "no hue" code paths.
+          const int g = static_cast<int>(rng.Below(256));
+          m->at<cv::Vec3b>(y, x) = rng.Below(3) == 0
+                                       ? cv::Vec3b(g, g, g)
+                                       : cv::Vec3b(rng.Below(256), rng.Below(256), rng.Below(256));
+        }
+    FitnessOptions options;
+    options.hue.achromatic = image == 0 ? AchromaticPolicy::kKeep : AchromaticPolicy::kMark;
+    options.hue_scale = image == 2 ? HueScale::kOpenCv180 : HueScale::kDegrees360;
+    const FitnessEvaluator fitness(s.model, PrepareFrame(s.rig, left, right, options.hue), options);
+    for (int i = 0; i < 200; ++i) {
+      const Pose p = RandomPoseNear(rng, s.truth);
+      const FitnessResult fast = fitness.Evaluate(p), reference = fitness.EvaluateReference(p);
+      ASSERT_EQ(fast.counts[0], reference.counts[0]);
+      ASSERT_EQ(fast.counts[1], reference.counts[1]);
+    }
+  }
+}
+
+TEST(FitnessTest, TruePoseBeatsPosesTenMillimetresOrFiveDegreesAway) {
+  const auto& s = SharedScene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  const double at_truth = fitness.F(s.truth);
+  // On an ideal pair the paper's votes give about 2 * (S_in share) + 0.1 * (S_out share).
+  EXPECT_GT(at_truth, 1.3);
+  EXPECT_LT(at_truth, 2.0);
+  for (int axis = 0; axis < 2; ++axis)
+    for (double d : {-10.0, 10.0}) {
+      Pose p = s.truth;
+      p[axis] += d;
+      EXPECT_LT(fitness.F(p), at_truth) << "axis " << axis << " offset " << d;
+    }
+  for (double deg : {-5.0, 5.0}) {
+    const Pose p = PoseFromEulerDeg(s.truth.x_mm, s.truth.y_mm, s.truth.z_mm, InPlaneAngleDeg(s.truth) + deg);
+    EXPECT_LT(fitness.F(p), at_truth) << deg;
+  }
+}
+
+TEST(FitnessTest, VotesFollowEquationsThreeAndFour) {
+  const auto& s = SharedScene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  const FitnessResult r = fitness.Evaluate(s.truth);
+  for (int side = 0; side < 2; ++side) {
+    const VoteCounts& c = r.counts[side];
+    const int total = c.in_match + c.in_background + c.in_other + c.in_outside + c.out_background +
+                      c.out_other + c.out_outside;
+    EXPECT_EQ(total, static_cast<int>(s.model.points.size()));
+    const double expected = (2.0 * c.in_match - 0.005 * c.in_background + 0.1 * c.out_background -
+                             0.5 * c.out_other) / total;
+    EXPECT_NEAR(side == 0 ? r.f_left : r.f_right, expected, 1e-12);
+    EXPECT_GT(c.in_match, 0.95 * s.model.inner_count());  // nearly all of S_in matches at the truth
+  }
+  EXPECT_DOUBLE_EQ(r.f, 0.5 * (r.f_left + r.f_right));
+}
+
+TEST(FitnessTest, PointsOutsideTheImageFollowTheRule) {
+  const auto& s = SharedScene();
+  Pose far = s.truth;
+  far.x_mm += 5000;  // the whole model leaves the image
+  FitnessOptions ignore;
+  EXPECT_EQ(FitnessEvaluator(s.model, s.prepared, ignore).F(far), 0.0);
+  FitnessOptions otherwise;
+  otherwise.out_of_image = OutOfImageRule::kOtherwise;
+  const double expected = -0.5 * s.model.outer_count() / static_cast<double>(s.model.points.size());
+  EXPECT_NEAR(FitnessEvaluator(s.model, s.prepared, otherwise).F(far), expected, 1e-12);
+}
+
+TEST(FitnessTest, EmptyModelIsRejected) {
+  const auto& s = SharedScene();
+  PhotoModel empty = s.model;
+  empty.points.clear();
+  EXPECT_THROW(FitnessEvaluator(empty, s.prepared, FitnessOptions{}), InputError);
+}
+
+TEST(FitnessTest, MismatchedImagesAreRejected) {
+  const auto& s = SharedScene();
+  const cv::Mat small(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
+  EXPECT_THROW(PrepareFrame(s.rig, s.frame.left_rgb, small, HueOptions{}), InputError);
+  EXPECT_THROW(PrepareFrame(s.rig, small, small, HueOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace photomodel

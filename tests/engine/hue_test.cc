@@ -1,0 +1,65 @@
+#include "engine/hue.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/error.h"
+
+namespace photomodel {
+namespace {
+
+TEST(HueTest, HueDegreesOfPrimaries) {
+  EXPECT_DOUBLE_EQ(HueDegrees(1, 0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(HueDegrees(0, 1, 0), 120.0);
+  EXPECT_DOUBLE_EQ(HueDegrees(0, 0, 1), 240.0);
+  EXPECT_DOUBLE_EQ(HueDegrees(1, 1, 0), 60.0);
+  EXPECT_NEAR(HueDegrees(1, 0, 0.1), 354.0, 1e-9);
+  EXPECT_DOUBLE_EQ(HueDegrees(0.5, 0.5, 0.5), 0.0);
+}
+
+TEST(HueTest, CircularDifferenceAcrossTheSeam) {
+  EXPECT_DOUBLE_EQ(CircularDifferenceDeg(350, 10), 20.0);
+  EXPECT_DOUBLE_EQ(CircularDifferenceDeg(10, 350), 20.0);
+  EXPECT_DOUBLE_EQ(CircularDifferenceDeg(0, 180), 180.0);
+  EXPECT_EQ(CircularDifferenceTenths(3550, 50), 100);
+  EXPECT_EQ(CircularDifferenceTenths(100, 1900), 1800);
+}
+
+TEST(HueTest, CircularMeanAcrossTheSeam) {
+  EXPECT_NEAR(CircularMeanDeg({350, 10}), 0.0, 1e-9);
+  EXPECT_NEAR(CircularMeanDeg({340, 350, 20}), 356.6, 0.1);
+  EXPECT_NEAR(CircularMeanDeg({90, 100, 110}), 100.0, 1e-9);
+  EXPECT_TRUE(std::isnan(CircularMeanDeg({0, 180})));
+  EXPECT_TRUE(std::isnan(CircularMeanDeg({})));
+  // The arithmetic mean of 350 and 10 would be 180: the image version must not do that either.
+  cv::Mat hue(1, 2, CV_16S);
+  hue.at<int16_t>(0, 0) = 3500;
+  hue.at<int16_t>(0, 1) = 100;
+  EXPECT_NEAR(CircularMeanHueDeg(hue), 0.0, 1e-6);
+}
+
+TEST(HueTest, AchromaticPixelsAreMarkedOnlyWhenAsked) {
+  cv::Mat rgb(1, 3, CV_8UC3);
+  rgb.at<cv::Vec3b>(0, 0) = cv::Vec3b(128, 128, 128);  // grey
+  rgb.at<cv::Vec3b>(0, 1) = cv::Vec3b(5, 2, 2);        // nearly black
+  rgb.at<cv::Vec3b>(0, 2) = cv::Vec3b(200, 20, 20);    // red
+  const cv::Mat kept = ComputeHueImage(rgb, HueOptions{});
+  EXPECT_EQ(kept.at<int16_t>(0, 0), 0);
+  EXPECT_EQ(kept.at<int16_t>(0, 1), 0);
+  HueOptions mark;
+  mark.achromatic = AchromaticPolicy::kMark;
+  const cv::Mat marked = ComputeHueImage(rgb, mark);
+  EXPECT_EQ(marked.at<int16_t>(0, 0), kNoHue);
+  EXPECT_EQ(marked.at<int16_t>(0, 1), kNoHue);
+  EXPECT_EQ(marked.at<int16_t>(0, 2), 0);
+}
+
+TEST(HueTest, ScalesConvertThresholdsToDegrees) {
+  EXPECT_DOUBLE_EQ(DegreesPerUnit(HueScale::kDegrees360), 1.0);
+  EXPECT_DOUBLE_EQ(DegreesPerUnit(HueScale::kOpenCv180), 2.0);
+  EXPECT_DOUBLE_EQ(DegreesPerUnit(HueScale::kByte256), 360.0 / 256.0);
+  EXPECT_EQ(HueScaleFromString("opencv_180", "x"), HueScale::kOpenCv180);
+  EXPECT_THROW(HueScaleFromString("percent", "x"), InputError);
+}
+
+}  // namespace
+}  // namespace photomodel
