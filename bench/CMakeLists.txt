@@ -1,1 +1,3 @@
-
+find_package(benchmark REQUIRED)
+add_executable(fitness_benchmark fitness_benchmark.cc)
+target_link_libraries(fitness_benchmark PRIVATE photomodel_engine photomodel_warnings benchmark::benchmark)

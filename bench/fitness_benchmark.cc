@@ -1,0 +1,137 @@
+// Fitness speed: the fast path, the plain reference, and a naive version built on cv::projectPoints
+// and cv::Mat::at, in one binary so every figure is a ratio measured in one run.
+// Counter "point_evals/s": one model point projected into one camera, looked up and voted.
+#include <benchmark/benchmark.h>
+#include <opencv2/calib3d.hpp>
+
+#include "engine/fitness.h"
+#include "engine/optim/genetic_algorithm.h"
+#include "engine/rng.h"
+#include "engine/synthetic_scene.h"
+
+namespace photomodel {
+namespace {
+
+struct BenchScene {
+  StereoRig rig = DefaultRig();
+  PhotoModel model;
+  StereoFrame frame;
+  PreparedFrame prepared;
+  std::vector<Pose> poses;  // a GA-like spread of poses around the truth
+  BenchScene() {
+    const PlanarCloth shirt = DemoShirt();
+    const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
+    model = BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), ModelOptions{});
+    const Pose truth = PoseFromEulerDeg(15, -10, kObservationDistanceMm, 25);
+    frame = RenderIdealStereoFrame(rig, shirt, truth, DefaultBackgroundRgb());
+    prepared = PrepareFrame(rig, frame.left_rgb, frame.right_rgb, HueOptions{});
+    Rng rng(1);
+    const SearchSpace space = SearchSpace::PaperDefault();
+    for (int i = 0; i < 256; ++i) {
+      Pose p;
+      for (int g = 0; g < 6; ++g) p[g] = rng.Uniform(space.lower[g], space.upper[g]);
+      poses.push_back(p);
+    }
+  }
+};
+
+const BenchScene& Scene() {
+  static const BenchScene scene;
+  return scene;
+}
+
+void SetCounters(benchmark::State& state, int64_t point_evals_per_call) {
+  state.counters["point_evals/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * point_evals_per_call), benchmark::Counter::kIsRate);
+  state.counters["points"] = static_cast<double>(point_evals_per_call / 2);
+}
+
+void BM_FitnessFast(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(fitness.F(s.poses[i++ % s.poses.size()]));
+  SetCounters(state, fitness.PointEvaluationsPerCall());
+}
+BENCHMARK(BM_FitnessFast);
+
+void BM_FitnessReference(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(fitness.EvaluateReference(s.poses[i++ % s.poses.size()]).f);
+  SetCounters(state, fitness.PointEvaluationsPerCall());
+}
+BENCHMARK(BM_FitnessReference);
+
+// The straightforward version: cv::projectPoints per camera, then cv::Mat::at per point.
+void BM_FitnessNaiveOpenCv(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessOptions o;
+  std::vector<cv::Point3f> object;
+  for (const auto& p : s.model.points) object.emplace_back(p.x_mm, p.y_mm, 0.f);
+  const int bg = static_cast<int>(std::lround(s.model.background_hue_deg * 10)) % 3600;
+  size_t i = 0;
+  std::vector<cv::Point2f> pixels;
+  for (auto _ : state) {
+    const Pose& pose = s.poses[i++ % s.poses.size()];
+    double f = 0;
+    for (int side = 0; side < 2; ++side) {
+      const RigidTransform t = s.rig[side].camera_from_hand * PoseToTransform(pose);
+      cv::Mat r(3, 3, CV_64F), rvec, tvec = (cv::Mat_<double>(3, 1) << t.translation().x(),
+                                            t.translation().y(), t.translation().z());
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) r.at<double>(a, b) = t.linear()(a, b);
+      cv::Rodrigues(r, rvec);
+      cv::projectPoints(object, rvec, tvec, s.prepared.camera[side].CameraMatrix(), cv::noArray(), pixels);
+      const cv::Mat& hue = s.prepared.hue[side];
+      double sum = 0;
+      for (size_t k = 0; k < pixels.size(); ++k) {
+        const int u = cvRound(pixels[k].x), v = cvRound(pixels[k].y);
+        if (u < 0 || v < 0 || u >= hue.cols || v >= hue.rows) continue;
+        const int h = hue.at<int16_t>(v, u);
+        const auto& mp = s.model.points[k];
+        if (mp.inner) {
+          if (CircularDifferenceTenths(h, static_cast<int>(mp.hue_deg * 10)) <= 300) sum += o.vote_in_match;
+          else if (CircularDifferenceTenths(h, bg) <= 300) sum += o.vote_in_background;
+        } else {
+          sum += CircularDifferenceTenths(h, bg) <= 200 ? o.vote_out_background : o.vote_out_other;
+        }
+      }
+      f += sum / static_cast<double>(pixels.size());
+    }
+    benchmark::DoNotOptimize(f);
+  }
+  SetCounters(state, 2 * static_cast<int64_t>(s.model.points.size()));
+}
+BENCHMARK(BM_FitnessNaiveOpenCv);
+
+void BM_HueConversion(benchmark::State& state) {
+  const auto& s = Scene();
+  for (auto _ : state) benchmark::DoNotOptimize(ComputeHueImage(s.frame.left_rgb).data);
+  state.counters["pixels/s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * s.frame.left_rgb.total()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_HueConversion);
+
+// A whole recognition at the paper's settings (60 individuals, 12 bits, default stop rule).
+void BM_RecognitionPaperSettings(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  GeneticAlgorithm ga;
+  uint64_t seed = 1;
+  int64_t evaluations = 0;
+  for (auto _ : state) {
+    const OptimizerSummary r = ga.Maximize([&](const Pose& p) { return fitness.F(p); },
+                                           SearchSpace::PaperDefault(), seed++);
+    evaluations += r.evaluations;
+  }
+  state.counters["evaluations/recognition"] =
+      static_cast<double>(evaluations) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_RecognitionPaperSettings)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace photomodel
+
+BENCHMARK_MAIN();
