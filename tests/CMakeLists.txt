@@ -25,3 +25,10 @@ gtest_discover_tests(datasets_tests DISCOVERY_TIMEOUT 60)
 # The CLI end to end: exit codes and messages on good and bad input.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:photomodel>
          ${CMAKE_SOURCE_DIR})
+
+add_executable(hw_tests
+  hw/stereo_calibration_test.cc
+)
+target_link_libraries(hw_tests PRIVATE photomodel_hw photomodel_warnings GTest::gtest_main)
+target_compile_definitions(hw_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(hw_tests DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,10 @@ add_executable(photomodel
   cmd_model.cc
   cmd_render.cc
   cmd_rig_import.cc
+  cmd_report.cc
   cmd_scan.cc
+  cmd_calibrate.cc
+  cmd_capture_test.cc
+  cmd_arm.cc
 )
-target_link_libraries(photomodel PRIVATE photomodel_engine photomodel_datasets photomodel_warnings)
+target_link_libraries(photomodel PRIVATE photomodel_engine photomodel_datasets photomodel_reports photomodel_hw photomodel_warnings)

@@ -10,5 +10,9 @@ int RunEstimate(int argc, char** argv);
 int RunScan(int argc, char** argv);
 int RunRender(int argc, char** argv);
 int RunRigImport(int argc, char** argv);
+int RunReport(int argc, char** argv);
+int RunCalibrate(int argc, char** argv);
+int RunCaptureTest(int argc, char** argv);
+int RunArm(int argc, char** argv);
 
 }  // namespace photomodel::cli

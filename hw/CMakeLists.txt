@@ -1,0 +1,10 @@
+# photomodel_hw: live stereo cameras (OpenCV videoio), stereo calibration and the PA10 arm.
+find_package(OpenCV 4 REQUIRED COMPONENTS videoio calib3d)
+add_library(photomodel_hw
+  calibration/chessboard.cc
+  calibration/image_list.cc
+  calibration/stereo_calibration.cc
+)
+target_link_libraries(photomodel_hw
+  PUBLIC photomodel_engine photomodel_datasets opencv_videoio opencv_calib3d
+  PRIVATE photomodel_warnings)
