@@ -1,0 +1,21 @@
+# photomodel_reports: run directory (docs/run_directory.md) -> tables, figures, Markdown/HTML
+# report, run comparison, BOP export. Reads only the run directory format.
+add_library(photomodel_reports
+  distribution_file.cc
+  fitness_cells.cc
+  fitness_tables.cc
+  gnuplot.cc
+  html_writer.cc
+  markdown_writer.cc
+  paper_tables.cc
+  report.cc
+  report_context.cc
+  run_comparison.cc
+  run_reader.cc
+  settings_section.cc
+  statistics.cc
+  table.cc
+  trial_groups.cc
+  trial_record.cc
+)
+target_link_libraries(photomodel_reports PUBLIC photomodel_engine PRIVATE photomodel_warnings)

@@ -1,0 +1,101 @@
+#include "reports/report.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "engine/error.h"
+#include "reports/fitness_tables.h"
+#include "reports/gnuplot.h"
+#include "reports/html_writer.h"
+#include "reports/markdown_writer.h"
+#include "reports/report_context.h"
+#include "reports/settings_section.h"
+#include "reports/trial_groups.h"
+
+namespace photomodel {
+namespace fs = std::filesystem;
+namespace {
+
+void WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.flush();
+  if (!out) throw InputError(path.string(), "cannot write file (directory missing or read-only)");
+}
+
+Section OverviewSection(const RunData& run, const ReportContext& c, bool gnuplot) {
+  Section s;
+  s.id = "overview";
+  s.title = "Run";
+  BulletList facts;
+  facts.items.push_back("Run directory: `" + run.dir + "`");
+  facts.items.push_back("State: " + run.status.state + " (" + std::to_string(run.status.done) +
+                        " of " + std::to_string(run.status.total) + " trials done" +
+                        (run.status.updated.empty() ? "" : ", updated " + run.status.updated) + ")");
+  facts.items.push_back("Trial records read: " + std::to_string(run.trials.size()) +
+                        "; settings: " + std::to_string(Settings(run.trials).size()) +
+                        "; light sources: " + std::to_string(LightSources(run.trials).size()) +
+                        "; cloths: " + std::to_string(Cloths(run.trials).size()) +
+                        "; lux levels: " + std::to_string(LuxLevels(run.trials).size()));
+  facts.items.push_back("Distribution files: " + std::to_string(run.distributions.size()));
+  facts.items.push_back("Recognition threshold: " + FormatNumber(c.recognition_threshold));
+  facts.items.push_back(std::string("Paper's reference values: ") +
+                        (c.paper ? "`reports/data/paper_tables.json`" : "not found"));
+  facts.items.push_back(gnuplot ? "Figures: drawn with gnuplot (PNG and SVG)"
+                                : "Figures: **skipped because gnuplot is not installed** "
+                                  "(apt-get install gnuplot-nox); their data and scripts are "
+                                  "written to figures/");
+  s.Add(facts);
+  if (!run.warnings.empty()) {
+    s.Add(Paragraph{"**Warnings**"});
+    s.Add(BulletList{run.warnings});
+  }
+  return s;
+}
+
+}  // namespace
+
+ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gnuplot) {
+  ReportContext c = MakeReportContext(run, paper);
+  c.gnuplot = gnuplot;
+  ReportDocument d;
+  d.title = "photomodel report: " + fs::path(run.dir).lexically_normal().filename().string();
+  if (d.title.back() == ' ') d.title += run.dir;
+  d.summary.push_back(std::to_string(run.trials.size()) + " trials, state " + run.status.state);
+  if (!gnuplot) d.summary.push_back("Figures skipped: gnuplot is not installed");
+  for (const auto& w : run.warnings) d.summary.push_back("Warning: " + w);
+  d.sections.push_back(OverviewSection(run, c, gnuplot));
+  d.sections.push_back(BuildFitnessSection(c));
+  d.sections.push_back(BuildSettingsSection(c));
+  return d;
+}
+
+void WriteReport(const std::string& run_dir, const std::string& out_dir_arg) {
+  const RunData run = ReadRun(run_dir);
+  std::optional<PaperTables> paper;
+  const std::string paper_path = PaperTablesPath();
+  if (fs::exists(paper_path)) paper = ReadPaperTables(paper_path);
+  const bool gnuplot = GnuplotAvailable();
+  ReportDocument d = BuildReport(run, paper ? &*paper : nullptr, gnuplot);
+  if (!paper)
+    d.summary.push_back("Paper's values not found at " + paper_path +
+                        " (set PHOTOMODEL_DATA_DIR to the source tree)");
+
+  const fs::path out = out_dir_arg.empty() ? fs::path(run_dir) / "report" : fs::path(out_dir_arg);
+  std::error_code ec;
+  fs::create_directories(out / "tables", ec);
+  fs::create_directories(out / "figures", ec);
+  if (ec || !fs::is_directory(out / "tables"))
+    throw InputError(out.string(), "cannot create the report directory: " + ec.message());
+  for (auto& section : d.sections)
+    for (auto& block : section.blocks) {
+      if (auto* table = std::get_if<Table>(&block))
+        WriteText(out / "tables" / (table->id + ".csv"), table->ToCsv());
+      if (auto* figure = std::get_if<Figure>(&block))
+        WriteFigure((out / "figures").string(), *figure, gnuplot);
+    }
+  WriteText(out / "report.md", RenderMarkdown(d));
+  WriteText(out / "index.html", RenderHtml(d));
+}
+
+}  // namespace photomodel

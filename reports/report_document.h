@@ -1,0 +1,48 @@
+// The report as data: sections of paragraphs, tables and figures, rendered to Markdown and HTML
+// by reports/markdown_writer.h and reports/html_writer.h.
+#pragma once
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "reports/table.h"
+
+namespace photomodel {
+
+// A figure drawn by gnuplot from its data file and script, all kept in figures/ under `id`.
+struct Figure {
+  std::string id;       // file stem: figures/<id>.{png,svg,dat,gp}
+  std::string title;
+  std::string caption;
+  std::string data;     // contents of <id>.dat
+  std::string script;   // gnuplot commands after terminal and output are set; reads '<id>.dat'
+  int width = 900, height = 540;
+  bool drawn = false;   // set by DrawFigure once PNG and SVG exist
+};
+
+struct Paragraph {
+  std::string text;  // plain text; **bold** and `code` are kept in Markdown and mapped in HTML
+};
+
+struct BulletList {
+  std::vector<std::string> items;
+};
+
+using Block = std::variant<Paragraph, BulletList, Table, Figure>;
+
+struct Section {
+  std::string id;
+  std::string title;
+  std::vector<Block> blocks;
+
+  void Add(Block block) { blocks.push_back(std::move(block)); }
+};
+
+struct ReportDocument {
+  std::string title;
+  std::vector<std::string> summary;  // the lines a CI job summary shows first
+  std::vector<Section> sections;
+};
+
+}  // namespace photomodel

@@ -1,0 +1,31 @@
+// Helpers to slice trial records: ordered distinct values and selections.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "reports/trial_record.h"
+
+namespace photomodel {
+
+// "No.2" < "No.10": digit runs compare by value.
+bool NaturalLess(const std::string& a, const std::string& b);
+
+std::vector<std::string> Settings(const std::vector<TrialRecord>& trials);      // file order
+std::vector<std::string> LightSources(const std::vector<TrialRecord>& trials);  // sorted
+std::vector<std::string> Cloths(const std::vector<TrialRecord>& trials);        // natural order
+std::vector<double> LuxLevels(const std::vector<TrialRecord>& trials);          // ascending
+
+std::vector<const TrialRecord*> Select(const std::vector<TrialRecord>& trials,
+                                       const std::function<bool(const TrialRecord&)>& keep);
+std::vector<double> Values(const std::vector<const TrialRecord*>& trials,
+                           const std::function<double(const TrialRecord&)>& value);
+
+// "100" for 100, "12.5" for 12.5.
+std::string LuxText(double lux);
+bool SameLux(double a, double b);
+// "led" == "LED".
+bool SameLight(const std::string& a, const std::string& b);
+
+}  // namespace photomodel
