@@ -33,6 +33,7 @@ configure_file(engine/build_info.h.in ${CMAKE_BINARY_DIR}/generated/engine/build
 add_subdirectory(engine)
 add_subdirectory(datasets)
 add_subdirectory(hw)
+add_subdirectory(reports)
 add_subdirectory(apps/photomodel)
 
 if(PHOTOMODEL_BUILD_TESTS)
