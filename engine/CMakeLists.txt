@@ -1,7 +1,18 @@
 add_library(photomodel_engine
+  batch/batch_runner.cc
+  batch/distributions.cc
+  batch/experiment_spec.cc
+  batch/manifest.cc
+  batch/progress.cc
+  batch/results_store.cc
+  batch/run_merge.cc
+  batch/thread_pool.cc
+  batch/trial_expansion.cc
+  batch/trial_record.cc
   camera.cc
   estimator.cc
   fitness.cc
+  fitness_kernel.cc
   fitness_options.cc
   frame_source.cc
   hue.cc
@@ -23,6 +34,11 @@ add_library(photomodel_engine
   synthetic_scene.cc
 )
 target_include_directories(photomodel_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+find_package(hwy REQUIRED)
+# Bit-identical fast and reference fitness need the same float operations in the same order:
+# no fused multiply-add contraction anywhere in the engine.
+target_compile_options(photomodel_engine PRIVATE -ffp-contract=off)
 target_link_libraries(photomodel_engine
   PUBLIC opencv_core opencv_imgproc opencv_calib3d Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE hwy::hwy
   PRIVATE photomodel_warnings)

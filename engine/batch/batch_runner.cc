@@ -1,0 +1,293 @@
+#include "engine/batch/batch_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+
+#include "engine/batch/distributions.h"
+#include "engine/batch/manifest.h"
+#include "engine/batch/progress.h"
+#include "engine/batch/results_store.h"
+#include "engine/batch/thread_pool.h"
+#include "engine/batch/trial_record.h"
+#include "engine/error.h"
+#include "engine/estimator.h"
+#include "engine/optim/optimizer_factory.h"
+#include "engine/rng.h"
+
+namespace photomodel {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string DefaultDatasetHash(const ExperimentSpec& spec, const FrameSource& source,
+                               const std::vector<FrameKey>& keys) {
+  std::vector<std::string> names;
+  for (const auto& k : keys) names.push_back(k.ToString());
+  std::sort(names.begin(), names.end());
+  std::string text = source.Describe() + "\n" + spec.dataset.dump() + "\n";
+  for (const auto& n : names) text += n + "\n";
+  return HexHash(HashString(text));
+}
+
+// Frames prepared once, shared read-only by every trial on them, released after their last use.
+class FrameCache {
+ public:
+  FrameCache(FrameSource& source, std::mutex& source_mutex, const FitnessOptions& fitness,
+             const std::map<std::string, PhotoModel>& models)
+      : source_(source), source_mutex_(source_mutex), fitness_(fitness), models_(models) {}
+
+  void AddUse(const FrameKey& key) {
+    auto& e = entries_[key.ToString()];
+    if (!e) e = std::make_unique<Entry>();
+    ++e->pending;
+  }
+
+  struct Use {
+    std::shared_ptr<const FitnessEvaluator> fitness;
+    std::optional<Pose> ground_truth;
+  };
+
+  Use Acquire(const FrameKey& key) {
+    Entry& e = *entries_.at(key.ToString());
+    std::lock_guard<std::mutex> lock(e.mutex);
+    if (!e.fitness) {
+      StereoFrame frame;
+      {
+        std::lock_guard<std::mutex> source_lock(source_mutex_);
+        frame = source_.LoadFrame(key);
+      }
+      const PreparedFrame prepared =
+          PrepareFrame(source_.Rig(), frame.left_rgb, frame.right_rgb, fitness_.hue, key.ToString());
+      e.fitness = std::make_shared<const FitnessEvaluator>(models_.at(key.cloth_id), prepared, fitness_);
+      e.ground_truth = frame.meta.ground_truth;
+    }
+    return Use{e.fitness, e.ground_truth};
+  }
+
+  void Release(const FrameKey& key) {
+    Entry& e = *entries_.at(key.ToString());
+    std::lock_guard<std::mutex> lock(e.mutex);
+    if (--e.pending == 0) e.fitness.reset();
+  }
+
+ private:
+  struct Entry {
+    std::mutex mutex;
+    int pending = 0;
+    std::shared_ptr<const FitnessEvaluator> fitness;
+    std::optional<Pose> ground_truth;
+  };
+  FrameSource& source_;
+  std::mutex& source_mutex_;
+  const FitnessOptions& fitness_;
+  const std::map<std::string, PhotoModel>& models_;
+  std::map<std::string, std::unique_ptr<Entry>> entries_;  // filled before the run, then fixed
+};
+
+std::string ShardName(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+
+bool DirectoryHasEntries(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return false;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir, "exists and is not a directory");
+  return fs::directory_iterator(dir) != fs::directory_iterator();
+}
+
+}  // namespace
+
+RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.out_dir.empty()) throw InputError("--out", "no run directory given");
+  if (options.shard.count < 1 || options.shard.index < 0 || options.shard.index >= options.shard.count)
+    throw InputError("--shard", "expected 0 <= K < N");
+  const std::vector<FrameKey> keys = source.Keys();
+  ResolveConditions(spec, keys);
+  const std::vector<TrialSpec> all_trials = ExpandTrials(spec, keys);
+  const std::vector<SweepPoint> points = ExpandSweep(spec);
+  const std::vector<DistributionTask> all_distributions = ExpandDistributions(spec, keys);
+  const Json resolved = ExperimentSpecToJson(spec);
+  const std::string spec_hash = SpecHash(spec);
+  const std::string dataset_hash =
+      options.dataset_hash.empty() ? DefaultDatasetHash(spec, source, keys) : options.dataset_hash;
+
+  const std::string dir = options.out_dir;
+  const std::string trials_path = dir + "/trials.jsonl";
+  const std::string manifest_path = dir + "/manifest.json";
+  const std::string status_path = dir + "/status.json";
+  const std::string dist_dir = dir + "/distributions";
+
+  // The run directory: fresh, or an earlier session of the same spec and shard.
+  Json manifest;
+  if (DirectoryHasEntries(dir)) {
+    if (!options.resume)
+      throw InputError(dir, "run directory exists and is not empty (use --resume to continue it, "
+                            "or choose another --out)");
+    if (!fs::exists(manifest_path) || !fs::exists(dir + "/spec.resolved.json"))
+      throw InputError(dir, "not a run directory (no manifest.json / spec.resolved.json)");
+    manifest = ReadJsonFile(manifest_path);
+    if (manifest.value("spec_hash", "") != spec_hash)
+      throw InputError(dir, "the spec differs from the one this run was started with (spec hash " +
+                                manifest.value("spec_hash", std::string("?")) + " there, " + spec_hash +
+                                " now); start a new run directory");
+    if (manifest.value("shard", "") != ShardName(options.shard))
+      throw InputError(dir, "this run directory is shard " + manifest.value("shard", std::string("?")) +
+                                ", not " + ShardName(options.shard));
+    if (manifest.value("dataset_hash", "") != dataset_hash)
+      throw InputError(dir, "the dataset differs from the one this run was started with");
+  } else {
+    fs::create_directories(dir);
+    WriteJsonFile(dir + "/spec.resolved.json", resolved);
+    manifest = ProvenanceJson();
+    manifest["format_version"] = 1;
+    manifest["experiment"] = spec.name;
+    manifest["spec_source"] = spec.source;
+    manifest["spec_hash"] = spec_hash;
+    manifest["dataset"] = source.Describe();
+    manifest["dataset_hash"] = dataset_hash;
+    manifest["shard"] = ShardName(options.shard);
+    manifest["total_trials"] = all_trials.size();
+    manifest["start_time"] = IsoTimeUtc();
+    manifest["end_time"] = nullptr;
+    manifest["sessions"] = Json::array();
+  }
+  fs::create_directories(dist_dir);
+
+  std::vector<const TrialSpec*> trials;
+  for (const auto& t : all_trials)
+    if (options.shard.Contains(t.index)) trials.push_back(&t);
+  std::vector<const DistributionTask*> distributions;
+  for (const auto& d : all_distributions)
+    if (options.shard.Contains(d.index)) distributions.push_back(&d);
+  manifest["shard_trials"] = trials.size();
+
+  // What an earlier session finished.
+  TrialLog log = ReadTrialLog(trials_path);
+  std::set<std::string> finished;
+  for (const auto& r : log.records) finished.insert(r["trial_id"].get<std::string>());
+  if (options.log && log.dropped_lines)
+    std::fprintf(options.log, "run: dropped %zu torn record(s) at the end of %s\n", log.dropped_lines,
+                 trials_path.c_str());
+  std::vector<const TrialSpec*> pending;
+  for (const auto* t : trials)
+    if (!finished.count(t->trial_id)) pending.push_back(t);
+  std::vector<const DistributionTask*> pending_distributions;
+  for (const auto* d : distributions) {
+    const auto names = d->FileNames(spec.distributions);
+    if (!std::all_of(names.begin(), names.end(), [&](const std::string& n) { return fs::exists(dist_dir + "/" + n); }))
+      pending_distributions.push_back(d);
+  }
+
+  Json session{{"start_time", IsoTimeUtc()}, {"jobs", options.jobs > 0 ? options.jobs : ThreadPool::DefaultThreads()},
+               {"host", HostName()}, {"skipped", trials.size() - pending.size()}};
+  manifest["state"] = "running";
+  manifest["sessions"].push_back(session);
+  WriteJsonFile(manifest_path, manifest);
+  WriteStatus(status_path, "running", trials.size(), trials.size() - pending.size());
+
+  // Photo-models: once per cloth that has work, under the reference condition.
+  std::map<std::string, PhotoModel> models;
+  std::mutex source_mutex;
+  {
+    std::set<std::string> cloths;
+    for (const auto* t : pending) cloths.insert(t->frame.cloth_id);
+    for (const auto* d : pending_distributions) cloths.insert(d->frame.cloth_id);
+    for (const auto& cloth : cloths) {
+      const ModelImagePair images = source.LoadModelImages(cloth, spec.model_reference);
+      models[cloth] = BuildPhotoModel(images.background_rgb, images.cloth_rgb, source.GetModelCamera(), spec.model);
+      models[cloth].Validate("photo-model of " + cloth + " (" + spec.model_reference.light_source + ", " +
+                             LuxName(spec.model_reference.lux) + " lx)");
+    }
+  }
+
+  FrameCache cache(source, source_mutex, spec.fitness, models);
+  for (const auto* t : pending) cache.AddUse(t->frame);
+  for (const auto* d : pending_distributions) cache.AddUse(d->frame);
+
+  TrialAppender appender(trials_path, static_cast<long long>(log.good_bytes));
+  ProgressReporter progress("run " + spec.name + (options.shard.count > 1 ? " shard " + ShardName(options.shard) : ""),
+                            trials.size() + distributions.size(),
+                            trials.size() - pending.size() + distributions.size() - pending_distributions.size(),
+                            options.terminal, options.log, options.log_interval_seconds);
+  std::mutex status_mutex;
+  size_t done = trials.size() - pending.size();
+  auto last_status = std::chrono::steady_clock::now();
+
+  RunSummary summary;
+  summary.total = trials.size();
+  summary.skipped = trials.size() - pending.size();
+  {
+    ThreadPool pool(options.jobs);
+    for (const auto* t : pending) {
+      pool.Submit([&, t] {
+        const FrameCache::Use use = cache.Acquire(t->frame);
+        const SweepPoint& point = points[static_cast<size_t>(t->sweep_point)];
+        auto optimizer = MakeOptimizer(JsonReader(point.optimizer, "resolved spec", "optimizer"));
+        const auto wall_start = std::chrono::steady_clock::now();
+        const double cpu_start = ThreadCpuSeconds();
+        EstimateResult result;
+        result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); }, spec.search, t->seed);
+        TrialTiming timing;
+        timing.cpu_seconds = ThreadCpuSeconds() - cpu_start;
+        timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        result.best = use.fitness->Evaluate(result.summary.best_pose);
+        cache.Release(t->frame);
+        const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth,
+                                                   models.at(t->frame.cloth_id), timing);
+        appender.Append(record.dump());
+        progress.Step();
+        std::lock_guard<std::mutex> lock(status_mutex);
+        ++done;
+        const auto now = std::chrono::steady_clock::now();
+        if (std::chrono::duration<double>(now - last_status).count() >= 1.0) {
+          last_status = now;
+          WriteStatus(status_path, "running", trials.size(), done);
+        }
+      });
+    }
+    for (const auto* d : pending_distributions) {
+      pool.Submit([&, d] {
+        const FrameCache::Use use = cache.Acquire(d->frame);
+        ComputeDistribution(spec, *d, *use.fitness, use.ground_truth, dist_dir);
+        cache.Release(d->frame);
+        progress.Step();
+      });
+    }
+    pool.Wait();
+  }
+  progress.Finish();
+  summary.ran = pending.size();
+  summary.distributions = pending_distributions.size();
+
+  // Done: rewrite trials.jsonl in expansion order (atomically), so finished runs compare as files.
+  TrialLog final_log = ReadTrialLog(trials_path);
+  std::vector<std::pair<int, std::string>> ordered;
+  std::set<std::string> seen;
+  for (size_t i = 0; i < final_log.records.size(); ++i) {
+    const std::string id = final_log.records[i]["trial_id"].get<std::string>();
+    if (!seen.insert(id).second) continue;
+    ordered.emplace_back(final_log.records[i].value("index", 0), final_log.lines[i]);
+  }
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> lines;
+  for (auto& o : ordered) lines.push_back(std::move(o.second));
+  WriteTrialLog(trials_path, lines);
+  WriteStatus(status_path, "done", trials.size(), lines.size());
+
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest["state"] = "done";
+  manifest["end_time"] = IsoTimeUtc();
+  Json& last = manifest["sessions"].back();
+  last["end_time"] = manifest["end_time"];
+  last["ran"] = summary.ran;
+  last["wall_seconds"] = summary.wall_seconds;
+  WriteJsonFile(manifest_path, manifest);
+  return summary;
+}
+
+}  // namespace photomodel

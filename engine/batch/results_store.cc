@@ -1,0 +1,118 @@
+#include "engine/batch/results_store.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/error.h"
+
+namespace photomodel {
+namespace {
+
+std::string SystemError(const std::string& what) { return what + ": " + std::strerror(errno); }
+
+void WriteAll(int fd, const std::string& data, const std::string& path) {
+  size_t written = 0;
+  while (written < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(SystemError(path + ": write failed"));
+    }
+    written += static_cast<size_t>(n);
+  }
+}
+
+}  // namespace
+
+TrialLog ReadTrialLog(const std::string& path) {
+  TrialLog log;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return log;
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  size_t start = 0;
+  bool intact = true;  // no torn line seen yet
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    if (end == std::string::npos) {  // the last line lacks its newline: torn
+      ++log.dropped_lines;
+      break;
+    }
+    const std::string line = text.substr(start, end - start);
+    bool good = false;
+    try {
+      Json j = Json::parse(line);
+      if (j.is_object() && j.contains("trial_id") && j["trial_id"].is_string()) {
+        log.records.push_back(std::move(j));
+        log.lines.push_back(line);
+        good = true;
+      }
+    } catch (const Json::exception&) {
+    }
+    if (!good) {
+      ++log.dropped_lines;
+      intact = false;
+    } else if (intact) {
+      log.good_bytes = end + 1;
+    }
+    start = end + 1;
+  }
+  return log;
+}
+
+TrialAppender::TrialAppender(const std::string& path, long long truncate_to) : path_(path) {
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(path, SystemError("cannot open for appending"));
+  if (truncate_to >= 0 && ::ftruncate(fd_, truncate_to) != 0)
+    throw std::runtime_error(SystemError(path + ": cannot truncate"));
+  if (truncate_to >= 0) ::fsync(fd_);
+}
+
+TrialAppender::~TrialAppender() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void TrialAppender::Append(const std::string& record) {
+  std::string line = record;
+  line.push_back('\n');
+  std::lock_guard<std::mutex> lock(mutex_);
+  WriteAll(fd_, line, path_);
+  if (::fsync(fd_) != 0) throw std::runtime_error(SystemError(path_ + ": fsync failed"));
+}
+
+void WriteTrialLog(const std::string& path, const std::vector<std::string>& lines) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(tmp, SystemError("cannot write"));
+  std::string data;
+  for (const auto& l : lines) data.append(l).push_back('\n');
+  WriteAll(fd, data, tmp);
+  ::fsync(fd);
+  ::close(fd);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error(path + ": cannot replace: " + ec.message());
+}
+
+std::string IsoTimeUtc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+void WriteStatus(const std::string& path, const std::string& state, size_t total, size_t done) {
+  WriteJsonFile(path, Json{{"state", state}, {"total", total}, {"done", done}, {"updated", IsoTimeUtc()}});
+}
+
+}  // namespace photomodel

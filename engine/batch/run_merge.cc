@@ -1,0 +1,124 @@
+#include "engine/batch/run_merge.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "engine/batch/manifest.h"
+#include "engine/batch/results_store.h"
+#include "engine/batch/trial_record.h"
+#include "engine/error.h"
+#include "engine/json_reader.h"
+
+namespace photomodel {
+
+namespace fs = std::filesystem;
+
+MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
+  if (shard_dirs.empty()) throw InputError("merge", "no shard directories given");
+  std::error_code ec;
+  if (fs::exists(out_dir, ec) && fs::directory_iterator(out_dir) != fs::directory_iterator())
+    throw InputError(out_dir, "output directory exists and is not empty");
+  std::vector<Json> manifests;
+  for (const auto& d : shard_dirs) {
+    manifests.push_back(ReadJsonFile(d + "/manifest.json"));
+    const Json status = ReadJsonFile(d + "/status.json");
+    if (status.value("state", "") != "done")
+      throw InputError(d, "shard is not finished (status.json state \"" + status.value("state", std::string("?")) +
+                              "\"); resume it with photomodel run --resume");
+  }
+  const Json& first = manifests[0];
+  std::set<int> shard_indices;
+  int shard_count = -1;
+  for (size_t i = 0; i < manifests.size(); ++i) {
+    const Json& m = manifests[i];
+    for (const char* key : {"spec_hash", "dataset_hash"})
+      if (m.value(key, "") != first.value(key, ""))
+        throw InputError(shard_dirs[i], std::string(key) + " differs from " + shard_dirs[0] +
+                                            ": shards of different runs cannot be merged");
+    const std::string shard = m.value("shard", "0/1");
+    const int k = std::stoi(shard.substr(0, shard.find('/')));
+    const int n = std::stoi(shard.substr(shard.find('/') + 1));
+    if (shard_count >= 0 && n != shard_count)
+      throw InputError(shard_dirs[i], "shard " + shard + " does not match the shard count " + std::to_string(shard_count));
+    shard_count = n;
+    if (!shard_indices.insert(k).second) throw InputError(shard_dirs[i], "shard " + shard + " given twice");
+  }
+  if (static_cast<int>(shard_indices.size()) != shard_count) {
+    std::string missing;
+    for (int k = 0; k < shard_count; ++k)
+      if (!shard_indices.count(k))
+        missing.append(" ").append(std::to_string(k)).append("/").append(std::to_string(shard_count));
+    throw InputError("merge", "missing shard(s):" + missing);
+  }
+
+  // Records: union, ordered by expansion index; a trial recorded twice must agree.
+  std::map<std::string, std::pair<Json, std::string>> by_id;
+  std::vector<std::pair<int, std::string>> ordered;
+  for (const auto& d : shard_dirs) {
+    const TrialLog log = ReadTrialLog(d + "/trials.jsonl");
+    if (log.dropped_lines) throw InputError(d + "/trials.jsonl", "has torn records; resume the shard first");
+    for (size_t i = 0; i < log.records.size(); ++i) {
+      const std::string id = log.records[i]["trial_id"].get<std::string>();
+      auto it = by_id.find(id);
+      if (it != by_id.end()) {
+        if (WithoutTimings(it->second.first) != WithoutTimings(log.records[i]))
+          throw InputError(d, "trial " + id + " is recorded with a different result in another shard");
+        continue;
+      }
+      by_id.emplace(id, std::make_pair(log.records[i], log.lines[i]));
+      ordered.emplace_back(log.records[i].value("index", 0), log.lines[i]);
+    }
+  }
+  const size_t total = first.value("total_trials", size_t{0});
+  if (ordered.size() != total)
+    throw InputError("merge", "the shards hold " + std::to_string(ordered.size()) + " trials, the run has " +
+                                  std::to_string(total));
+  std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+
+  fs::create_directories(out_dir + "/distributions");
+  fs::copy_file(shard_dirs[0] + "/spec.resolved.json", out_dir + "/spec.resolved.json");
+  std::vector<std::string> lines;
+  for (auto& o : ordered) lines.push_back(std::move(o.second));
+  WriteTrialLog(out_dir + "/trials.jsonl", lines);
+
+  MergeSummary summary;
+  summary.shards = shard_dirs.size();
+  summary.trials = lines.size();
+  for (const auto& d : shard_dirs) {
+    const fs::path dist = fs::path(d) / "distributions";
+    if (!fs::exists(dist)) continue;
+    for (const auto& entry : fs::directory_iterator(dist)) {
+      if (entry.path().extension() != ".json") continue;
+      const fs::path target = fs::path(out_dir) / "distributions" / entry.path().filename();
+      if (fs::exists(target)) continue;
+      fs::copy_file(entry.path(), target);
+      ++summary.distributions;
+    }
+  }
+
+  Json manifest = ProvenanceJson();
+  for (const char* key : {"format_version", "experiment", "spec_source", "spec_hash", "dataset", "dataset_hash",
+                          "total_trials"})
+    if (first.contains(key)) manifest[key] = first[key];
+  manifest["shard"] = "0/1";
+  manifest["shard_trials"] = lines.size();
+  std::string start = first.value("start_time", std::string()), end = first.value("end_time", std::string());
+  for (const auto& m : manifests) {
+    if (m.contains("start_time") && m["start_time"].is_string()) start = std::min(start, m["start_time"].get<std::string>());
+    if (m.contains("end_time") && m["end_time"].is_string()) end = std::max(end, m["end_time"].get<std::string>());
+  }
+  manifest["start_time"] = start;
+  manifest["end_time"] = end;
+  manifest["merged_at"] = IsoTimeUtc();
+  manifest["state"] = "done";
+  manifest["merged_from"] = Json::array();
+  for (size_t i = 0; i < manifests.size(); ++i)
+    manifest["merged_from"].push_back(Json{{"directory", shard_dirs[i]}, {"manifest", manifests[i]}});
+  WriteJsonFile(out_dir + "/manifest.json", manifest);
+  WriteStatus(out_dir + "/status.json", "done", lines.size(), lines.size());
+  return summary;
+}
+
+}  // namespace photomodel
