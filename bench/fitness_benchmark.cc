@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/calib3d.hpp>
 
+#include "engine/build_info.h"
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
 #include "engine/rng.h"
@@ -46,6 +47,11 @@ void SetCounters(benchmark::State& state, int64_t point_evals_per_call) {
   state.counters["points"] = static_cast<double>(point_evals_per_call / 2);
 }
 
+}  // namespace
+void BM_FitnessFast(benchmark::State& state);
+namespace {
+}  // namespace
+
 void BM_FitnessFast(benchmark::State& state) {
   const auto& s = Scene();
   const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
@@ -54,6 +60,8 @@ void BM_FitnessFast(benchmark::State& state) {
   SetCounters(state, fitness.PointEvaluationsPerCall());
 }
 BENCHMARK(BM_FitnessFast);
+
+namespace {
 
 void BM_FitnessReference(benchmark::State& state) {
   const auto& s = Scene();
@@ -134,4 +142,23 @@ BENCHMARK(BM_RecognitionPaperSettings)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace photomodel
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  benchmark::AddCustomContext("git_commit", photomodel::build_info::kGitCommit);
+  benchmark::AddCustomContext("build_type", photomodel::build_info::kBuildType);
+  benchmark::AddCustomContext("compiler", photomodel::build_info::kCompiler);
+  benchmark::AddCustomContext("fitness_kernel_target", photomodel::FitnessKernelTarget());
+  // The fast path once per instruction set this machine runs, to show what dispatch buys.
+  for (int64_t target : photomodel::AvailableKernelTargets()) {
+    benchmark::RegisterBenchmark(
+        (std::string("BM_FitnessFastTarget/") + photomodel::KernelTargetName(target)).c_str(),
+        [target](benchmark::State& state) {
+          photomodel::ForceKernelTarget(target);
+          photomodel::BM_FitnessFast(state);
+          photomodel::ForceKernelTarget(0);
+        });
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

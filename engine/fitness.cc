@@ -5,16 +5,6 @@
 #include "engine/error.h"
 
 namespace photomodel {
-namespace {
-
-// Packed per-pixel code for the fast path: bits 0-11 hue in tenths (0..3599), bit 12 valid hue,
-// bit 13 "like the background" for S_in (Eq. 3), bit 14 "like the background" for S_out (Eq. 4).
-constexpr uint32_t kHueMask = 0xFFF;
-constexpr uint32_t kValidBit = 1u << 12;
-constexpr uint32_t kInBackgroundBit = 1u << 13;
-constexpr uint32_t kOutBackgroundBit = 1u << 14;
-
-}  // namespace
 
 FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame& frame,
                                    const FitnessOptions& options)
@@ -38,6 +28,15 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
       out_y_.push_back(p.y_mm);
     }
   }
+  in_count_ = in_x_.size();
+  out_count_ = out_x_.size();
+  // Pad to whole SIMD vectors with points that are never inside (NaN fails every comparison).
+  auto padded = [](size_t n) { return (n + kKernelPadding - 1) / kKernelPadding * kKernelPadding; };
+  in_x_.resize(padded(in_count_), NAN);
+  in_y_.resize(padded(in_count_), NAN);
+  in_hue_.resize(padded(in_count_), -1);
+  out_x_.resize(padded(out_count_), NAN);
+  out_y_.resize(padded(out_count_), NAN);
   for (int side = 0; side < 2; ++side) {
     const cv::Mat& hue = frame_.hue[side];
     auto& codes = pixel_code_[side];
@@ -48,9 +47,9 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
         uint32_t code = 0;
         if (h[c] != kNoHue) {
           const int d = CircularDifferenceTenths(h[c], background_tenths_);
-          code = static_cast<uint32_t>(h[c]) | kValidBit;
-          if (d <= t_in_background_) code |= kInBackgroundBit;
-          if (d <= t_out_background_) code |= kOutBackgroundBit;
+          code = static_cast<uint32_t>(h[c]) | kCodeValidBit;
+          if (d <= t_in_background_) code |= kCodeInBackgroundBit;
+          if (d <= t_out_background_) code |= kCodeOutBackgroundBit;
         }
         codes[static_cast<size_t>(r) * hue.cols + c] = code;
       }
@@ -58,7 +57,7 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
   }
 }
 
-Eigen::Matrix3d FitnessEvaluator::Homography(int side, const Pose& hand_from_model) const {
+PlaneHomography FitnessEvaluator::Homography(int side, const Pose& hand_from_model) const {
   const RigidTransform camera_from_model =
       frame_.camera_from_hand[side] * PoseToTransform(hand_from_model);
   Eigen::Matrix3d plane;  // columns: model x axis, y axis, origin (points have z = 0)
@@ -68,7 +67,11 @@ Eigen::Matrix3d FitnessEvaluator::Homography(int side, const Pose& hand_from_mod
   const PinholeCamera& c = frame_.camera[side];
   Eigen::Matrix3d k;
   k << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1;
-  return k * plane;
+  const Eigen::Matrix3d h = k * plane;
+  PlaneHomography out;
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col) out.h[3 * r + col] = static_cast<float>(h(r, col));
+  return out;
 }
 
 double FitnessEvaluator::Score(const VoteCounts& n) const {
@@ -80,62 +83,36 @@ double FitnessEvaluator::Score(const VoteCounts& n) const {
                (n.out_other + (otherwise ? n.out_outside : 0)) * o.vote_out_other;
   switch (o.normalization) {
     case Normalization::kModelPoints: return sum / static_cast<double>(model_.points.size());
-    case Normalization::kInnerPoints: return sum / static_cast<double>(in_x_.size());
+    case Normalization::kInnerPoints: return sum / static_cast<double>(in_count_);
     case Normalization::kNone: return sum;
   }
   return sum;
 }
 
-VoteCounts FitnessEvaluator::CountFast(int side, const Eigen::Matrix3d& h) const {
-  const int width = frame_.hue[side].cols, height = frame_.hue[side].rows;
-  const uint32_t* codes = pixel_code_[side].data();
-  const double h00 = h(0, 0), h01 = h(0, 1), h02 = h(0, 2), h10 = h(1, 0), h11 = h(1, 1),
-               h12 = h(1, 2), h20 = h(2, 0), h21 = h(2, 1), h22 = h(2, 2);
-  const double max_u = width - 0.5, max_v = height - 0.5;
-  // Branch-free loops: every point computes an index (0 when outside) and adds 0/1 to counters.
-  int inside_in = 0, match = 0, background_in = 0;
-  const size_t n_in = in_x_.size();
-  for (size_t i = 0; i < n_in; ++i) {
-    const double x = in_x_[i], y = in_y_[i];
-    const double w = h20 * x + h21 * y + h22;
-    const double u = (h00 * x + h01 * y + h02) / w;
-    const double v = (h10 * x + h11 * y + h12) / w;
-    const bool inside = (w > 0) & (u >= -0.5) & (u < max_u) & (v >= -0.5) & (v < max_v);
-    const int column = inside ? static_cast<int>(u + 0.5) : 0;
-    const int row = inside ? static_cast<int>(v + 0.5) : 0;
-    const uint32_t code = codes[row * width + column];
-    const int hue = static_cast<int>(code & kHueMask);
-    int d = hue - in_hue_[i];
-    d = d < 0 ? -d : d;
-    d = d > kHueTenthsPerTurn / 2 ? kHueTenthsPerTurn - d : d;
-    const bool is_match = inside & ((code & kValidBit) != 0) & (in_hue_[i] >= 0) & (d <= t_match_);
-    const bool is_background = inside & !is_match & ((code & kInBackgroundBit) != 0);
-    inside_in += inside;
-    match += is_match;
-    background_in += is_background;
-  }
-  int inside_out = 0, background_out = 0;
-  const size_t n_out = out_x_.size();
-  for (size_t i = 0; i < n_out; ++i) {
-    const double x = out_x_[i], y = out_y_[i];
-    const double w = h20 * x + h21 * y + h22;
-    const double u = (h00 * x + h01 * y + h02) / w;
-    const double v = (h10 * x + h11 * y + h12) / w;
-    const bool inside = (w > 0) & (u >= -0.5) & (u < max_u) & (v >= -0.5) & (v < max_v);
-    const int column = inside ? static_cast<int>(u + 0.5) : 0;
-    const int row = inside ? static_cast<int>(v + 0.5) : 0;
-    const uint32_t code = codes[row * width + column];
-    inside_out += inside;
-    background_out += inside & ((code & kOutBackgroundBit) != 0);
-  }
+VoteCounts FitnessEvaluator::CountFast(int side, const PlaneHomography& h) const {
+  KernelInput in;
+  in.in_x = in_x_.data();
+  in.in_y = in_y_.data();
+  in.in_hue = in_hue_.data();
+  in.in_padded = in_x_.size();
+  in.out_x = out_x_.data();
+  in.out_y = out_y_.data();
+  in.out_padded = out_x_.size();
+  in.homography = h;
+  in.width = frame_.hue[side].cols;
+  in.height = frame_.hue[side].rows;
+  in.codes = pixel_code_[side].data();
+  in.threshold_match = t_match_;
+  KernelCounts k;
+  CountVotes(in, &k);
   VoteCounts n;
-  n.in_match = match;
-  n.in_background = background_in;
-  n.in_other = inside_in - match - background_in;
-  n.in_outside = static_cast<int>(n_in) - inside_in;
-  n.out_background = background_out;
-  n.out_other = inside_out - background_out;
-  n.out_outside = static_cast<int>(n_out) - inside_out;
+  n.in_match = static_cast<int>(k.match);
+  n.in_background = static_cast<int>(k.background_in);
+  n.in_other = static_cast<int>(k.inside_in - k.match - k.background_in);
+  n.in_outside = static_cast<int>(in_count_ - k.inside_in);
+  n.out_background = static_cast<int>(k.background_out);
+  n.out_other = static_cast<int>(k.inside_out - k.background_out);
+  n.out_outside = static_cast<int>(out_count_ - k.inside_out);
   return n;
 }
 
@@ -151,7 +128,7 @@ FitnessResult FitnessEvaluator::Evaluate(const Pose& hand_from_model) const {
 FitnessResult FitnessEvaluator::EvaluateReference(const Pose& hand_from_model) const {
   FitnessResult r;
   for (int side = 0; side < 2; ++side) {
-    const Eigen::Matrix3d h = Homography(side, hand_from_model);
+    const PlaneHomography h = Homography(side, hand_from_model);
     const cv::Mat& hue = frame_.hue[side];
     VoteCounts& n = r.counts[side];
     for (const ModelPoint& p : model_.points) {

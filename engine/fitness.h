@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/fitness_kernel.h"
 #include "engine/fitness_options.h"
 #include "engine/photo_model.h"
 #include "engine/pose.h"
@@ -52,32 +53,20 @@ class FitnessEvaluator {
 
  private:
   double Score(const VoteCounts& c) const;
-  VoteCounts CountFast(int side, const Eigen::Matrix3d& homography) const;
-  Eigen::Matrix3d Homography(int side, const Pose& hand_from_model) const;
+  VoteCounts CountFast(int side, const PlaneHomography& homography) const;
+  PlaneHomography Homography(int side, const Pose& hand_from_model) const;
 
   PhotoModel model_;
   PreparedFrame frame_;
   FitnessOptions options_;
   int background_tenths_ = 0;
   int t_match_ = 0, t_in_background_ = 0, t_out_background_ = 0;
-  // Fast path data: structure-of-arrays model points and packed per-pixel codes.
-  std::vector<double> in_x_, in_y_, out_x_, out_y_;
-  std::vector<int32_t> in_hue_;       // tenths; -1: achromatic model point, never matches
+  // Fast path data: structure-of-arrays model points (padded, see fitness_kernel.h) and packed
+  // per-pixel codes.
+  std::vector<float> in_x_, in_y_, out_x_, out_y_;
+  std::vector<int32_t> in_hue_;  // tenths; -1: achromatic model point, never matches
+  size_t in_count_ = 0, out_count_ = 0;
   std::array<std::vector<uint32_t>, 2> pixel_code_;
 };
-
-// Projects a point of the model plane (x, y, 0) with a plane-to-image homography and rounds to the
-// nearest pixel. Shared by both paths so their pixels agree bit for bit; returns false outside.
-inline bool ProjectToPixel(const Eigen::Matrix3d& h, double x, double y, int width, int height,
-                           int* column, int* row) {
-  const double w = h(2, 0) * x + h(2, 1) * y + h(2, 2);
-  if (!(w > 0)) return false;
-  const double u = (h(0, 0) * x + h(0, 1) * y + h(0, 2)) / w;
-  const double v = (h(1, 0) * x + h(1, 1) * y + h(1, 2)) / w;
-  if (!(u >= -0.5 && u < width - 0.5 && v >= -0.5 && v < height - 0.5)) return false;
-  *column = static_cast<int>(u + 0.5);
-  *row = static_cast<int>(v + 0.5);
-  return true;
-}
 
 }  // namespace photomodel

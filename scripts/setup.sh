@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git python3
   libopencv-dev libeigen3-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools   # the tools are needed: OIIO's CMake config references them
+  libhwy-dev                             # run-time SIMD dispatch of the fitness hot loop
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                            # report figures
 )

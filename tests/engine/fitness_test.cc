@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "engine/error.h"
 #include "engine/rng.h"
 #include "tests/engine/test_scene.h"
@@ -40,6 +42,26 @@ TEST(FitnessTest, FastPathEqualsReferenceOnRenderedPairs) {
       }
     }
   }
+}
+
+// Every instruction set the run-time dispatch may pick on some machine must give the same counts.
+TEST(FitnessTest, EverySimdTargetEqualsTheReference) {
+  const auto& s = SharedScene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  const std::vector<int64_t> targets = AvailableKernelTargets();
+  ASSERT_FALSE(targets.empty());
+  for (int64_t target : targets) {
+    ForceKernelTarget(target);
+    Rng rng(17);
+    for (int i = 0; i < 200; ++i) {
+      const Pose p = RandomPoseNear(rng, s.truth);
+      const FitnessResult fast = fitness.Evaluate(p), reference = fitness.EvaluateReference(p);
+      ASSERT_EQ(fast.counts[0], reference.counts[0]) << KernelTargetName(target);
+      ASSERT_EQ(fast.counts[1], reference.counts[1]) << KernelTargetName(target);
+    }
+    std::printf("kernel target %s: 200 poses identical to the reference\n", KernelTargetName(target));
+  }
+  ForceKernelTarget(0);
 }
 
 TEST(FitnessTest, FastPathEqualsReferenceOnRandomImagesWithAchromaticPixels) {

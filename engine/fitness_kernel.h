@@ -1,0 +1,68 @@
+// The fitness hot loop: project model points with a plane-to-image homography, look up packed
+// per-pixel codes, count votes. SIMD with run-time dispatch (Google Highway picks the best
+// instruction set of the machine it runs on), bit-identical to the scalar reference: float
+// arithmetic in the same order, no fused multiply-add (-ffp-contract=off), IEEE division.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace photomodel {
+
+// Packed per-pixel code: bits 0-11 hue in tenths (0..3599), bit 12 valid hue, bit 13 "like the
+// background" for S_in (Eq. 3), bit 14 "like the background" for S_out (Eq. 4).
+inline constexpr uint32_t kCodeHueMask = 0xFFF;
+inline constexpr uint32_t kCodeValidBit = 1u << 12;
+inline constexpr uint32_t kCodeInBackgroundBit = 1u << 13;
+inline constexpr uint32_t kCodeOutBackgroundBit = 1u << 14;
+
+// Point arrays are padded to a multiple of this with NaN coordinates (never inside).
+inline constexpr size_t kKernelPadding = 64;
+
+struct PlaneHomography {
+  float h[9];  // row-major; image (u w, v w, w) = H (x, y, 1)
+};
+
+struct KernelInput {
+  const float* in_x = nullptr;
+  const float* in_y = nullptr;
+  const int32_t* in_hue = nullptr;  // tenths; -1: the model point has no hue, never matches
+  size_t in_padded = 0;
+  const float* out_x = nullptr;
+  const float* out_y = nullptr;
+  size_t out_padded = 0;
+  PlaneHomography homography;
+  int width = 0, height = 0;
+  const uint32_t* codes = nullptr;  // width * height
+  int32_t threshold_match = 0;      // tenths
+};
+
+struct KernelCounts {
+  int64_t inside_in = 0, match = 0, background_in = 0, inside_out = 0, background_out = 0;
+};
+
+void CountVotes(const KernelInput& input, KernelCounts* counts);
+// Name of the instruction set CountVotes dispatches to on this machine (e.g. "AVX3", "AVX2").
+const char* FitnessKernelTarget();
+
+// For tests and benchmarks: the instruction sets this build has kernels for and this machine
+// runs, and forcing one of them (0 restores the automatic choice).
+std::vector<int64_t> AvailableKernelTargets();
+void ForceKernelTarget(int64_t target);
+const char* KernelTargetName(int64_t target);
+
+// The same arithmetic for one point: shared by the reference so pixels agree bit for bit.
+inline bool ProjectToPixel(const PlaneHomography& hom, float x, float y, int width, int height,
+                           int* column, int* row) {
+  const float* h = hom.h;
+  const float w = h[6] * x + h[7] * y + h[8];
+  const float u = (h[0] * x + h[1] * y + h[2]) / w;
+  const float v = (h[3] * x + h[4] * y + h[5]) / w;
+  if (!(w > 0.0f && u >= -0.5f && u < width - 0.5f && v >= -0.5f && v < height - 0.5f)) return false;
+  *column = static_cast<int>(u + 0.5f);
+  *row = static_cast<int>(v + 0.5f);
+  return true;
+}
+
+}  // namespace photomodel
