@@ -4,6 +4,10 @@ add_library(photomodel_hw
   calibration/chessboard.cc
   calibration/image_list.cc
   calibration/stereo_calibration.cc
+  camera/camera_settings.cc
+  camera/live_frame_source.cc
+  camera/stereo_capture.cc
+  camera/video_source_spec.cc
 )
 target_link_libraries(photomodel_hw
   PUBLIC photomodel_engine photomodel_datasets opencv_videoio opencv_calib3d

@@ -9,8 +9,10 @@ packages=(
   libopencv-dev libeigen3-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools   # the tools are needed: OIIO's CMake config references them
   libhwy-dev                             # run-time SIMD dispatch of the fitness hot loop
+  libpagmo-dev                           # CMA-ES, DE, PSO, SGA peers of the paper's GA
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                            # report figures
+  gstreamer1.0-plugins-base              # videotestsrc/appsink for the live-capture tests (hw/)
 )
 
 missing=()

@@ -28,6 +28,7 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TA
 
 add_executable(hw_tests
   hw/stereo_calibration_test.cc
+  hw/stereo_capture_test.cc
 )
 target_link_libraries(hw_tests PRIVATE photomodel_hw photomodel_warnings GTest::gtest_main)
 target_compile_definitions(hw_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
