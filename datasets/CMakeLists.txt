@@ -1,6 +1,22 @@
 find_package(OpenImageIO REQUIRED)
 add_library(photomodel_datasets
+  camera_model.cc
+  camera_sensitivity.cc
+  cloth_spec.cc
+  cloth_texture.cc
+  colorimetry.cc
+  data_path.cc
+  dataset_frame_source.cc
+  dataset_manifest.cc
+  dataset_writer.cc
+  frame_source_factory.cc
+  illuminant.cc
   image_io.cc
+  reflectance_basis.cc
+  simulated_frame_source.cc
+  simulation_settings.cc
+  spectrum.cc
+  stereo_simulator.cc
 )
 target_link_libraries(photomodel_datasets
   PUBLIC photomodel_engine OpenImageIO::OpenImageIO

@@ -65,3 +65,29 @@ void WriteImage(const std::string& path, const cv::Mat& image) {
 }
 
 }  // namespace photomodel
+
+namespace photomodel {
+
+bool ProbeImage(const std::string& path, int* width, int* height, int* channels, std::string* error) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    *error = "image file not found";
+    return false;
+  }
+  if (std::filesystem::file_size(path, ec) == 0) {
+    *error = "image file is empty";
+    return false;
+  }
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    *error = "cannot decode image (" + OIIO::geterror() + ")";
+    return false;
+  }
+  *width = in->spec().width;
+  *height = in->spec().height;
+  *channels = in->spec().nchannels;
+  in->close();
+  return true;
+}
+
+}  // namespace photomodel

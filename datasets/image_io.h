@@ -17,3 +17,11 @@ cv::Mat ReadImageRaw(const std::string& path);
 void WriteImage(const std::string& path, const cv::Mat& image);
 
 }  // namespace photomodel
+
+namespace photomodel {
+
+// Reads only the header: width, height and channel count. Returns false and sets `error` if the
+// file is missing or not a decodable image.
+bool ProbeImage(const std::string& path, int* width, int* height, int* channels, std::string* error);
+
+}  // namespace photomodel

@@ -1,0 +1,103 @@
+// The simulated camera: spectral sensitivities, optics, exposure (fixed or auto), analog gain,
+// shot noise, read noise, full-well clipping, white balance (fixed, calibrated under a reference
+// light, or auto gray-world), a colour-correction matrix, a transfer curve ("gamma") and 8-bit
+// output. Defaults model a 1/4-inch CCD block camera at 640x480 like the paper's Sony FCB-IX11A
+// (F1.6-2.8 lens, ~5.6 um pixels, NTSC field time 1/60 s as the longest exposure, up to 18 dB gain).
+// The JSON format ("camera" in a simulation spec) is documented in datasets/README.md.
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <string>
+
+#include "datasets/camera_sensitivity.h"
+#include "engine/json_reader.h"
+#include "engine/rng.h"
+
+namespace photomodel {
+
+enum class ExposureMode { kAuto, kFixed };
+enum class WhiteBalanceMode { kCalibrated, kFixed, kAuto };
+enum class TransferCurve { kBt709, kSrgb, kLinear };
+
+struct SimCameraSettings {
+  std::string sensitivity = "nikon_d5100";  // built-in name or CSV (columns R, G, B)
+  double f_number = 2.0;               // lens aperture
+  double pixel_pitch_um = 5.6;         // 3.6 mm x 2.7 mm (1/4 inch) over 640 x 480
+  double quantum_efficiency = 0.45;    // at the peak of the sensitivity curves
+  double optics_transmission = 0.9;
+  ExposureMode exposure_mode = ExposureMode::kAuto;
+  double exposure_ms = 16.7;           // kFixed: the exposure time
+  double gain_db = 0.0;                // kFixed: the analog gain
+  double min_exposure_ms = 0.1;        // kAuto: shutter range...
+  double max_exposure_ms = 16.7;       // ...(NTSC field: 1/60 s)
+  double max_gain_db = 18.0;           // kAuto: gain added when the longest exposure is not enough
+  double target_level = 0.18;          // kAuto: mean white-balanced linear level (0-1 of full scale)
+  double full_well_e = 20000.0;        // electrons at clipping (= full scale at 0 dB)
+  double read_noise_e = 12.0;          // electrons rms
+  bool noise = true;                   // false: expected values only (for tests and references)
+  WhiteBalanceMode white_balance = WhiteBalanceMode::kCalibrated;
+  std::string white_balance_reference = "FL11";  // kCalibrated: SPD of the one-push WB light
+  Eigen::Vector3d white_balance_gains{1.0, 1.0, 1.0};  // kFixed
+  bool color_matrix = true;            // apply the 3x3 matrix fitted to sRGB on ColorChecker/CES under D65
+  TransferCurve transfer = TransferCurve::kBt709;
+  double blur_px = 0.5;                // Gaussian optical blur sigma in pixels (0: none)
+  void Validate(const std::string& where) const;
+};
+Json SimCameraSettingsToJson(const SimCameraSettings& settings);
+// Unknown keys are rejected with the nearest valid name; every error names its field.
+SimCameraSettings SimCameraSettingsFromJson(const JsonReader& reader);
+
+// What the camera did for one image (recorded in capture metadata).
+struct ExposureInfo {
+  double exposure_ms = 0;
+  double gain_db = 0;
+  Eigen::Vector3d white_balance_gains{1, 1, 1};
+  bool clipped_exposure = false;  // kAuto: the target could not be reached
+};
+Json ExposureInfoToJson(const ExposureInfo& info);
+
+class CameraModel {
+ public:
+  // Loads sensitivities (CSV paths relative to `base_dir`), fits the colour matrix, calibrates WB.
+  CameraModel(const SimCameraSettings& settings, const std::string& base_dir = "");
+  const SimCameraSettings& settings() const { return settings_; }
+
+  // Per-wavelength weights turning a spectral irradiance on the scene (W/m^2/nm) times a Lambertian
+  // reflectance into electrons per millisecond in one pixel: e = sum(E * R * W_c) * step.
+  const std::array<Spectrum, 3>& ElectronWeights() const { return electron_weights_; }
+  Eigen::Vector3d ElectronsPerMs(const Spectrum& irradiance, const Spectrum& reflectance) const;
+
+  // Chooses exposure, gain and white balance for an image of expected electrons per ms
+  // (CV_32FC3, camera RGB). `spectrum_hint` is unused by kCalibrated/kFixed.
+  ExposureInfo Meter(const cv::Mat& electrons_per_ms) const;
+  // Exposes: Poisson shot noise (normal approximation), read noise, full-well clipping, gain.
+  // Returns the linear raw signal (CV_32FC3, 1 = full scale). `light_factor` scales the light
+  // (flicker averaged over the exposure).
+  cv::Mat Expose(const cv::Mat& electrons_per_ms, const ExposureInfo& info, double light_factor,
+                 Rng& rng) const;
+  // White balance, colour matrix, clipping, transfer curve, 8-bit: RGB CV_8UC3.
+  cv::Mat Develop(const cv::Mat& raw_linear, const ExposureInfo& info) const;
+  // Meter + Expose + Develop.
+  cv::Mat Capture(const cv::Mat& electrons_per_ms, double light_factor, Rng& rng,
+                  ExposureInfo* info = nullptr) const;
+
+  const Eigen::Matrix3d& ColorMatrix() const { return color_matrix_; }
+  // Raw camera RGB of a perfect white under `spd` (any scale): for white-balance calibration.
+  Eigen::Vector3d WhiteResponse(const Spectrum& spd) const;
+
+ private:
+  SimCameraSettings settings_;
+  CameraSensitivity sensitivity_;
+  std::array<Spectrum, 3> electron_weights_;
+  Eigen::Matrix3d color_matrix_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d calibrated_gains_{1, 1, 1};
+  std::vector<uint8_t> transfer_lut_;  // linear [0, 1] in kLutSize steps -> 8-bit
+};
+
+std::string ToString(ExposureMode mode);
+std::string ToString(WhiteBalanceMode mode);
+std::string ToString(TransferCurve curve);
+
+}  // namespace photomodel

@@ -1,0 +1,199 @@
+#include "datasets/simulation_settings.h"
+
+#include <cmath>
+
+#include "datasets/cloth_spec.h"
+#include "datasets/json_array.h"
+#include "engine/error.h"
+#include "engine/pose_json.h"
+#include "engine/synthetic_scene.h"
+
+namespace photomodel {
+namespace {
+
+std::map<std::string, LightSpec> PredefinedLights() {
+  LightSpec fluorescent;
+  fluorescent.spd = "FL11";
+  fluorescent.flicker.enabled = true;
+  LightSpec led;
+  led.spd = "LED-B3";
+  return {{"fluorescent", fluorescent}, {"led", led}};
+}
+
+std::vector<std::string> StringArray(const JsonReader& r, const std::string& key) {
+  const JsonReader a = internal::ArrayMember(r, key);
+  std::vector<std::string> out;
+  for (size_t i = 0; i < a.ArraySize(); ++i) {
+    const JsonReader e = a.Element(i);
+    if (!e.json().is_string()) e.Fail("", "expected a string");
+    out.push_back(e.json().get<std::string>());
+  }
+  return out;
+}
+
+Condition ConditionFromJson(const JsonReader& r) {
+  r.RejectUnknownKeys({"light_source", "lux"});
+  Condition c{r.String("light_source"), r.Number("lux")};
+  ValidateLux(c.lux, r.Where("lux"));
+  return c;
+}
+
+}  // namespace
+
+void ValidateLux(double lux, const std::string& where) {
+  if (!(lux > 0 && lux <= 200000))
+    throw InputError(where, "expected an illuminance in lux, > 0 and <= 200000, got " + std::to_string(lux));
+}
+
+
+
+
+std::map<std::string, LightSpec> SimulationSettings::ResolvedLights() const {
+  std::map<std::string, LightSpec> out = PredefinedLights();
+  for (const auto& [name, spec] : lights) out[name] = spec;
+  return out;
+}
+
+std::vector<Condition> SimulationSettings::ResolvedModelConditions() const {
+  if (!model_conditions.empty()) return model_conditions;
+  std::vector<Condition> out;
+  for (const auto& l : light_sources)
+    for (double x : lux) out.push_back(Condition{l, x});
+  return out;
+}
+
+std::vector<FrameKey> SimulationSettings::Keys() const {
+  std::vector<FrameKey> keys;
+  const std::vector<std::string> ids = cloths.empty() ? CatalogClothIds() : cloths;
+  for (const auto& cloth : ids)
+    for (const auto& l : light_sources)
+      for (double x : lux)
+        for (int r = 0; r < repeats; ++r) keys.push_back(FrameKey{cloth, Condition{l, x}, r});
+  return keys;
+}
+
+SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::string& base_dir) {
+  r.RejectUnknownKeys({"seed", "cloths", "light_sources", "lux", "repeats", "model_conditions", "lights",
+                       "camera", "model_camera_settings", "rig", "model_camera", "background_rgb",
+                       "observation_pose", "pose_jitter", "wrinkles", "light_tilt_deg", "ground_truth"});
+  SimulationSettings s;
+  s.base_dir = base_dir;
+  s.observation_pose = ObservationPose();
+  if (r.Has("seed")) {
+    const Json& j = r.json()["seed"];
+    if (!j.is_number_integer() || j.get<int64_t>() < 0) r.Fail("seed", "expected a non-negative integer");
+    s.seed = j.get<uint64_t>();
+  }
+  if (r.Has("cloths")) {
+    s.cloths = StringArray(r, "cloths");
+    if (s.cloths.empty()) r.Fail("cloths", "expected at least one cloth");
+  }
+  if (r.Has("light_sources")) {
+    s.light_sources = StringArray(r, "light_sources");
+    if (s.light_sources.empty()) r.Fail("light_sources", "expected at least one light source");
+  }
+  if (r.Has("lux")) {
+    s.lux = r.NumberArray("lux");
+    if (s.lux.empty()) r.Fail("lux", "expected at least one illuminance");
+    for (size_t i = 0; i < s.lux.size(); ++i) ValidateLux(s.lux[i], r.Where("lux") + "[" + std::to_string(i) + "]");
+  }
+  s.repeats = r.IntegerIn("repeats", 1, 10000, s.repeats);
+  if (r.Has("model_conditions")) {
+    const JsonReader a = internal::ArrayMember(r, "model_conditions");
+    for (size_t i = 0; i < a.ArraySize(); ++i) s.model_conditions.push_back(ConditionFromJson(a.Element(i)));
+  }
+  if (r.Has("lights")) {
+    const JsonReader lights = r.Child("lights");
+    lights.RequireObject();
+    const auto predefined = PredefinedLights();
+    for (const auto& item : lights.json().items()) {
+      const JsonReader l = lights.Child(item.key());
+      l.RejectUnknownKeys({"spd", "flicker"});
+      LightSpec spec = predefined.count(item.key()) ? predefined.at(item.key()) : LightSpec{};
+      spec.spd = l.String("spd", spec.spd);
+      if (spec.spd.empty()) l.Fail("spd", "expected an SPD name (e.g. FL2, LED-B3) or a CSV path");
+      if (l.Has("flicker")) {
+        const JsonReader f = l.Child("flicker");
+        f.RejectUnknownKeys({"enabled", "frequency_hz", "depth"});
+        spec.flicker.enabled = f.Bool("enabled", true);
+        spec.flicker.frequency_hz = f.NumberIn("frequency_hz", 1, 100000, spec.flicker.frequency_hz);
+        spec.flicker.depth = f.NumberIn("depth", 0, 1, spec.flicker.depth);
+      }
+      s.lights[item.key()] = spec;
+    }
+  }
+  // Every light source used must be known.
+  const auto resolved = s.ResolvedLights();
+  auto check_light = [&](const std::string& name, const std::string& where) {
+    if (resolved.count(name)) return;
+    std::vector<std::string> names;
+    for (const auto& [n, spec] : resolved) names.push_back(n);
+    std::string message = "unknown light source \"" + name + "\"";
+    if (auto near = NearestName(name, names)) message += " (did you mean \"" + *near + "\"?)";
+    throw InputError(where, message + "; define it under \"lights\": {\"" + name + "\": {\"spd\": ...}}");
+  };
+  for (const auto& l : s.light_sources) check_light(l, r.Where("light_sources"));
+  for (const auto& c : s.model_conditions) check_light(c.light_source, r.Where("model_conditions"));
+  if (r.Has("camera")) s.camera = SimCameraSettingsFromJson(r.Child("camera"));
+  s.model_camera_settings = r.Has("model_camera_settings")
+                                ? SimCameraSettingsFromJson(r.Child("model_camera_settings"))
+                                : s.camera;
+  s.rig_path = r.String("rig", "");
+  s.model_camera_path = r.String("model_camera", "");
+  if (r.Has("background_rgb")) {
+    const std::vector<double> v = r.NumberArray("background_rgb", 3);
+    for (int c = 0; c < 3; ++c) {
+      if (!(v[c] >= 0 && v[c] <= 255)) r.Fail("background_rgb", "expected three sRGB values 0-255");
+      s.background_rgb[c] = static_cast<uint8_t>(v[c] + 0.5);
+    }
+  }
+  if (r.Has("observation_pose")) s.observation_pose = PoseFromJson(r.Child("observation_pose"));
+  if (r.Has("pose_jitter")) {
+    const JsonReader j = r.Child("pose_jitter");
+    j.RejectUnknownKeys({"translation_mm", "rotation_deg"});
+    s.jitter_translation_mm = j.NumberIn("translation_mm", 0, 200, 0.0);
+    s.jitter_rotation_deg = j.NumberIn("rotation_deg", 0, 180, 0.0);
+  }
+  if (r.Has("wrinkles")) {
+    const JsonReader w = r.Child("wrinkles");
+    w.RejectUnknownKeys({"amplitude_mm", "wavelength_mm"});
+    s.wrinkle_amplitude_mm = w.NumberIn("amplitude_mm", 0, 50, s.wrinkle_amplitude_mm);
+    s.wrinkle_wavelength_mm = w.NumberIn("wavelength_mm", 5, 2000, s.wrinkle_wavelength_mm);
+  }
+  s.light_tilt_deg = r.NumberIn("light_tilt_deg", 0, 80, s.light_tilt_deg);
+  s.ground_truth = r.Bool("ground_truth", s.ground_truth);
+  return s;
+}
+
+Json SimulationSettingsToJson(const SimulationSettings& s) {
+  Json lights = Json::object();
+  for (const auto& [name, spec] : s.ResolvedLights())
+    lights[name] = {{"spd", spec.spd},
+                    {"flicker",
+                     {{"enabled", spec.flicker.enabled},
+                      {"frequency_hz", spec.flicker.frequency_hz},
+                      {"depth", spec.flicker.depth}}}};
+  Json model_conditions = Json::array();
+  for (const auto& c : s.ResolvedModelConditions())
+    model_conditions.push_back({{"light_source", c.light_source}, {"lux", c.lux}});
+  Json out = {{"seed", s.seed},
+              {"cloths", s.cloths.empty() ? CatalogClothIds() : s.cloths},
+              {"light_sources", s.light_sources},
+              {"lux", s.lux},
+              {"repeats", s.repeats},
+              {"model_conditions", model_conditions},
+              {"lights", lights},
+              {"camera", SimCameraSettingsToJson(s.camera)},
+              {"model_camera_settings", SimCameraSettingsToJson(s.model_camera_settings)},
+              {"background_rgb", {s.background_rgb[0], s.background_rgb[1], s.background_rgb[2]}},
+              {"observation_pose", PoseToJson(s.observation_pose)},
+              {"pose_jitter", {{"translation_mm", s.jitter_translation_mm}, {"rotation_deg", s.jitter_rotation_deg}}},
+              {"wrinkles", {{"amplitude_mm", s.wrinkle_amplitude_mm}, {"wavelength_mm", s.wrinkle_wavelength_mm}}},
+              {"light_tilt_deg", s.light_tilt_deg},
+              {"ground_truth", s.ground_truth}};
+  if (!s.rig_path.empty()) out["rig"] = s.rig_path;
+  if (!s.model_camera_path.empty()) out["model_camera"] = s.model_camera_path;
+  return out;
+}
+
+}  // namespace photomodel

@@ -1,0 +1,69 @@
+// The settings of the stereo simulator: which frames (cloths x light sources x lux x repeats), the
+// light sources' spectra, both cameras, the scene (background sheet, pose, jitter, wrinkles,
+// lamp direction) and the seed. Read from the "simulate" object of a dataset spec or from the
+// SPEC.json of `photomodel simulate`; unknown keys are rejected with the nearest valid name.
+// Format documented in datasets/README.md ("Simulation spec").
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "datasets/camera_model.h"
+#include "engine/frame_source.h"
+#include "engine/pose.h"
+
+namespace photomodel {
+
+struct FlickerSpec {
+  bool enabled = false;
+  double frequency_hz = 120.0;  // twice the mains frequency (60 Hz in western Japan)
+  double depth = 0.2;           // peak relative modulation of the light output
+};
+
+struct LightSpec {
+  std::string spd;     // built-in SPD name or CSV path (see datasets/illuminant.h)
+  FlickerSpec flicker;
+};
+
+struct SimulationSettings {
+  uint64_t seed = 1;
+  std::vector<std::string> cloths;          // catalog ids or cloth JSON paths; default No.1..No.12
+  std::vector<std::string> light_sources{"fluorescent", "led"};
+  std::vector<double> lux{100, 400, 700, 1000, 1300};
+  int repeats = 1;
+  // Conditions under which model images are made; empty: every (light source, lux) of the frames.
+  std::vector<Condition> model_conditions;
+  // Light-source name -> spectrum and flicker. "fluorescent" (FL11, flicker on, 120 Hz, 20 %) and
+  // "led" (LED-B3, no flicker) are predefined; entries here override or add names.
+  std::map<std::string, LightSpec> lights;
+  SimCameraSettings camera;                    // both stereo cameras
+  SimCameraSettings model_camera_settings;     // the model camera (default: the same as `camera`)
+  std::string rig_path;                     // stereo rig JSON; empty: DefaultRig()
+  std::string model_camera_path;            // model camera JSON; empty: DefaultModelCamera()
+  cv::Vec3b background_rgb{70, 140, 80};    // the sheet, sRGB (turned into a reflectance)
+  Pose observation_pose{0, 0, 685.0, 0, 0, 0};  // hand_from_cloth (engine ObservationPose())
+  double jitter_translation_mm = 0.0;       // per (cloth, repeat): uniform in +-value on x, y, z
+  double jitter_rotation_deg = 0.0;         // per (cloth, repeat): uniform in-plane rotation +-value
+  double wrinkle_amplitude_mm = 1.0;        // height of the mild wrinkles (0: perfectly flat)
+  double wrinkle_wavelength_mm = 60.0;      // their typical wavelength
+  double light_tilt_deg = 30.0;             // lamp direction from the table normal
+  bool ground_truth = true;                 // record the true pose with each frame
+  std::string base_dir;                     // for relative paths in the spec
+
+  std::map<std::string, LightSpec> ResolvedLights() const;
+  std::vector<Condition> ResolvedModelConditions() const;
+  std::vector<FrameKey> Keys() const;
+};
+
+// `reader` is the settings object. `base_dir` resolves relative paths.
+SimulationSettings SimulationSettingsFromJson(const JsonReader& reader, const std::string& base_dir);
+Json SimulationSettingsToJson(const SimulationSettings& settings);
+
+// Checks a lux value: positive and at most 200000 (bright sunlight), naming `where`.
+void ValidateLux(double lux, const std::string& where);
+
+}  // namespace photomodel

@@ -1,0 +1,94 @@
+// The physically based stereo simulator. Per pixel: the ray hits the table plane (the cloth lies
+// on the background sheet); the spectral irradiance of the light source scaled to the frame's lux
+// (on the table) times the spectral reflectance of the texel (or of the sheet) times the camera's
+// spectral sensitivities gives expected electrons; mild wrinkles tilt the normal (Lambert shading
+// against a lamp `light_tilt_deg` off the normal) and glossy cloths add a neutral Blinn-Phong
+// highlight; then the camera model exposes (auto/fixed), adds shot and read noise, clips, white
+// balances, colour-corrects, applies its transfer curve and quantises to 8 bits.
+//
+// Speed: per cloth and (light, camera) the texel responses (electrons per ms at 1 lx) are computed
+// once and cached (the camera response is linear in the light, so lux only scales them); the
+// plane maps of the fixed cameras are cached per pose.
+//
+// Determinism: a frame depends only on the settings and its key: the noise seed is
+// DeriveSeed(seed, "frame/" + key), the wrinkles and pose jitter DeriveSeed(seed, "scene/<cloth>/r<repeat>")
+// (the cloth lies still while the light changes), model images DeriveSeed(seed, "model/<cloth>/<condition>").
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "datasets/camera_model.h"
+#include "datasets/cloth_spec.h"
+#include "datasets/simulation_settings.h"
+#include "datasets/spectrum.h"
+#include "engine/frame_source.h"
+#include "engine/ideal_renderer.h"
+#include "engine/photo_model.h"
+#include "engine/stereo_rig.h"
+
+namespace photomodel {
+
+class StereoSimulator {
+ public:
+  explicit StereoSimulator(SimulationSettings settings);
+
+  const SimulationSettings& settings() const { return settings_; }
+  const StereoRig& Rig() const { return rig_; }
+  const ModelCamera& GetModelCamera() const { return model_camera_; }
+  std::vector<FrameKey> Keys() const { return settings_.Keys(); }
+
+  // The true pose (hand_from_cloth) of a (cloth, repeat): the observation pose plus jitter.
+  Pose TruePose(const std::string& cloth_id, int repeat) const;
+  StereoFrame RenderFrame(const FrameKey& key);
+  ModelImagePair RenderModelImages(const std::string& cloth_id, const Condition& condition);
+  // The cloth's mask (255 where alpha > 0.5) as the model camera sees it, for tests.
+  cv::Mat ModelCameraClothMask(const std::string& cloth_id);
+
+  // Expected electrons per ms (CV_32FC3, camera RGB) of one view: camera 0/1 = left/right,
+  // 2 = model camera. `cloth_id` empty: the sheet only. Exposed for tests.
+  cv::Mat ExpectedElectronsPerMs(int camera_index, const RigidTransform& camera_from_table,
+                                 const std::string& cloth_id, const Condition& condition,
+                                 uint64_t scene_seed);
+  const CameraModel& Camera(int camera_index) const;
+  const ClothSpec& Cloth(const std::string& cloth_id);
+  // The spectral irradiance on the table (W/m^2/nm) for a condition.
+  Spectrum Irradiance(const Condition& condition) const;
+
+ private:
+  struct ClothAssets {
+    ClothSpec spec;
+    PlanarCloth texture;
+    cv::Point2d origin_texel;
+    cv::Mat alpha;  // CV_32F 0-1
+  };
+  struct Response {   // per (cloth, light, camera)
+    cv::Mat electrons;  // CV_32FC3: alpha-premultiplied electrons per ms at 1 lx
+    cv::Vec3f white;    // a perfect white at 1 lx (for highlights)
+  };
+  const ClothAssets& Assets(const std::string& cloth_id);
+  const Response& GetResponse(const std::string& cloth_id, const std::string& light_source, int camera_index);
+  cv::Vec3f SheetResponse(const std::string& light_source, int camera_index);
+  const Spectrum& RelativeSpd(const std::string& light_source);
+  cv::Mat PlaneMap(int camera_index, const RigidTransform& camera_from_table);
+  double FlickerFactor(const std::string& light_source, double exposure_ms, Rng& rng) const;
+  cv::Mat Shoot(int camera_index, const cv::Mat& electrons_per_ms, const std::string& light_source, Rng& rng,
+                Json* meta);
+
+  SimulationSettings settings_;
+  std::map<std::string, LightSpec> lights_;
+  StereoRig rig_;
+  ModelCamera model_camera_;
+  std::unique_ptr<CameraModel> stereo_camera_, model_camera_model_;
+  Spectrum sheet_reflectance_;
+
+  std::mutex mutex_;  // guards the caches below
+  std::map<std::string, std::unique_ptr<ClothAssets>> assets_;
+  std::map<std::string, std::unique_ptr<Response>> responses_;
+  std::map<std::string, Spectrum> spds_;
+  std::map<std::string, cv::Mat> plane_maps_;
+};
+
+}  // namespace photomodel
