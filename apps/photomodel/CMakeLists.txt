@@ -7,6 +7,8 @@ add_executable(photomodel
   cmd_model.cc
   cmd_render.cc
   cmd_rig_import.cc
+  cmd_simulate.cc
+  cmd_dataset.cc
   cmd_report.cc
   cmd_scan.cc
   cmd_calibrate.cc

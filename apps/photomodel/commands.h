@@ -10,6 +10,8 @@ int RunEstimate(int argc, char** argv);
 int RunScan(int argc, char** argv);
 int RunRender(int argc, char** argv);
 int RunRigImport(int argc, char** argv);
+int RunSimulate(int argc, char** argv);
+int RunDataset(int argc, char** argv);
 int RunReport(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunCaptureTest(int argc, char** argv);

@@ -23,6 +23,8 @@ const Command kCommands[] = {
     {"scan", photomodel::cli::RunScan, "fitness distribution over x-y or an angle"},
     {"render", photomodel::cli::RunRender, "render an ideal synthetic stereo pair"},
     {"rig-import", photomodel::cli::RunRigImport, "OpenCV stereo calibration -> rig JSON"},
+    {"simulate", photomodel::cli::RunSimulate, "render a dataset with the spectral stereo simulator"},
+    {"dataset", photomodel::cli::RunDataset, "check or summarise a dataset directory"},
     {"report", photomodel::cli::RunReport, "run directory -> tables, figures, report; --compare"},
     {"calibrate", photomodel::cli::RunCalibrate, "chessboard stereo pairs -> rig JSON"},
     {"capture-test", photomodel::cli::RunCaptureTest, "grab paired frames from live sources"},
