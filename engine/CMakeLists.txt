@@ -6,6 +6,7 @@ add_library(photomodel_engine
   batch/progress.cc
   batch/results_store.cc
   batch/run_merge.cc
+  batch/synthetic_frame_source.cc
   batch/thread_pool.cc
   batch/trial_expansion.cc
   batch/trial_record.cc

@@ -14,5 +14,8 @@ add_executable(photomodel
   cmd_calibrate.cc
   cmd_capture_test.cc
   cmd_arm.cc
+  cmd_merge.cc
+  cmd_run.cc
+  cmd_slurm.cc
 )
 target_link_libraries(photomodel PRIVATE photomodel_engine photomodel_datasets photomodel_reports photomodel_hw photomodel_warnings)

@@ -16,5 +16,8 @@ int RunReport(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunCaptureTest(int argc, char** argv);
 int RunArm(int argc, char** argv);
+int RunRun(int argc, char** argv);
+int RunMerge(int argc, char** argv);
+int RunSlurm(int argc, char** argv);
 
 }  // namespace photomodel::cli

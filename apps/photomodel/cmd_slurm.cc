@@ -1,0 +1,114 @@
+// photomodel slurm: writes an sbatch script for a Slurm job array (one shard per array task) and a
+// dependent merge-and-report job, plus submit.sh that submits both.
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "apps/photomodel/cli_args.h"
+#include "apps/photomodel/commands.h"
+#include "engine/batch/experiment_spec.h"
+#include "engine/error.h"
+
+namespace photomodel::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out.append("'\\''");
+    else out.push_back(c);
+  }
+  return out + "'";
+}
+
+void WriteScript(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw InputError(path.string(), "cannot write file");
+  out << text;
+  out.close();
+  fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                  fs::perm_options::add);
+}
+
+}  // namespace
+
+int RunSlurm(int argc, char** argv) {
+  Args args("slurm",
+            "Write Slurm batch scripts for SPEC.json: a job array of N shards (photomodel run --shard) and a "
+            "dependent job that merges them into RUN_DIR (and reports when the spec asks). Usage: photomodel "
+            "slurm SPEC.json --array N [--out RUN_DIR]",
+            {{"array", "N", "number of shards (array tasks)"},
+             {"out", "RUN_DIR", "merged run directory (default runs/<spec name>); shards go to RUN_DIR.shards/"},
+             {"cpus-per-task", "C", "CPUs per array task, used as --jobs (default 2)"},
+             {"partition", "NAME", "Slurm partition"},
+             {"time", "LIMIT", "time limit per task (e.g. 02:00:00)"},
+             {"scripts", "DIR", "where to write the scripts (default RUN_DIR.slurm/)"}},
+            argc, argv, 2);
+  if (args.HelpRequested()) {
+    std::cout << args.HelpText();
+    return 0;
+  }
+  if (args.Positional().size() != 1) throw InputError("slurm", "expected one SPEC.json (see --help)");
+  const ExperimentSpec spec = LoadExperimentSpec(args.Positional()[0]);  // validates
+  const long n = args.GetInt("array", 0);
+  if (n < 1 || n > 100000) throw InputError("--array", "expected an integer 1 ... 100000");
+  const long cpus = args.GetInt("cpus-per-task", 2);
+  if (cpus < 1 || cpus > 4096) throw InputError("--cpus-per-task", "expected an integer 1 ... 4096");
+  const fs::path spec_path = fs::absolute(args.Positional()[0]);
+  const fs::path run_dir = fs::absolute(args.Get("out", "runs/" + spec.name));
+  const fs::path shards_dir = run_dir.string() + ".shards";
+  const fs::path scripts = fs::absolute(args.Get("scripts", run_dir.string() + ".slurm"));
+  const std::string program = fs::canonical("/proc/self/exe").string();
+  fs::create_directories(scripts / "logs");
+
+  std::string header = "#!/bin/bash\n";
+  if (args.Has("partition")) header += "#SBATCH --partition=" + args.Get("partition") + "\n";
+  if (args.Has("time")) header += "#SBATCH --time=" + args.Get("time") + "\n";
+
+  const std::string shard_name = "shard_${K}_of_" + std::to_string(n);
+  std::string array = header;
+  array += "#SBATCH --job-name=pm-" + spec.name + "\n";
+  array += "#SBATCH --array=0-" + std::to_string(n - 1) + "\n";
+  array += "#SBATCH --cpus-per-task=" + std::to_string(cpus) + "\n";
+  array += "#SBATCH --output=" + (scripts / "logs").string() + "/shard_%a.log\n";
+  array += "set -euo pipefail\n";
+  array += "K=${SLURM_ARRAY_TASK_ID}\n";
+  array += "OUT=" + Quote(shards_dir.string()) + "/" + shard_name + "\n";
+  array += "RESUME=\"\"\n";
+  array += "# A requeued or restarted task continues its shard.\n";
+  array += "if [ -d \"$OUT\" ] && [ -n \"$(ls -A \"$OUT\")\" ]; then RESUME=--resume; fi\n";
+  array += Quote(program) + " run " + Quote(spec_path.string()) + " --out \"$OUT\" --shard \"$K/" +
+           std::to_string(n) + "\" --jobs \"${SLURM_CPUS_PER_TASK:-" + std::to_string(cpus) + "}\" $RESUME\n";
+
+  std::string merge = header;
+  merge += "#SBATCH --job-name=pm-" + spec.name + "-merge\n";
+  merge += "#SBATCH --cpus-per-task=1\n";
+  merge += "#SBATCH --output=" + (scripts / "logs").string() + "/merge.log\n";
+  merge += "set -euo pipefail\n";
+  merge += "SHARDS=()\n";
+  merge += "for K in $(seq 0 " + std::to_string(n - 1) + "); do SHARDS+=(" + Quote(shards_dir.string()) + "/" +
+           shard_name + "); done\n";
+  merge += Quote(program) + " merge " + Quote(run_dir.string()) + " \"${SHARDS[@]}\"\n";
+  if (spec.outputs.value("report", false)) merge += Quote(program) + " report " + Quote(run_dir.string()) + "\n";
+
+  std::string submit = "#!/bin/bash\n# Submits the shard array and the merge job that waits for it.\nset -euo pipefail\n";
+  submit += "ARRAY=$(sbatch --parsable " + Quote((scripts / "array.sbatch").string()) + ")\n";
+  submit += "ARRAY=${ARRAY%%;*}\n";
+  submit += "MERGE=$(sbatch --parsable --dependency=afterok:$ARRAY " + Quote((scripts / "merge.sbatch").string()) +
+            ")\n";
+  submit += "echo \"array job $ARRAY, merge job ${MERGE%%;*}\"\n";
+
+  WriteScript(scripts / "array.sbatch", array);
+  WriteScript(scripts / "merge.sbatch", merge);
+  WriteScript(scripts / "submit.sh", submit);
+  std::printf("wrote %s/{array.sbatch,merge.sbatch,submit.sh}; submit with: %s/submit.sh\n",
+              scripts.string().c_str(), scripts.string().c_str());
+  return 0;
+}
+
+}  // namespace photomodel::cli
