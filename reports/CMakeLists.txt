@@ -1,6 +1,9 @@
 # photomodel_reports: run directory (docs/run_directory.md) -> tables, figures, Markdown/HTML
 # report, run comparison, BOP export. Reads only the run directory format.
 add_library(photomodel_reports
+  claims.cc
+  convergence.cc
+  distribution_figures.cc
   distribution_file.cc
   fitness_cells.cc
   fitness_tables.cc
@@ -8,6 +11,8 @@ add_library(photomodel_reports
   html_writer.cc
   markdown_writer.cc
   paper_tables.cc
+  pose_accuracy.cc
+  recognition.cc
   report.cc
   report_context.cc
   run_comparison.cc
@@ -15,6 +20,7 @@ add_library(photomodel_reports
   settings_section.cc
   statistics.cc
   table.cc
+  timing.cc
   trial_groups.cc
   trial_record.cc
 )

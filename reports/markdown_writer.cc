@@ -46,7 +46,13 @@ std::string MarkdownTable(const Table& t) {
   out << "|";
   for (const auto& c : t.columns) out << " " << EscapeCell(c) << " |";
   out << "\n|";
-  for (size_t i = 0; i < t.columns.size(); ++i) out << (i == 0 ? "---|" : "---:|");
+  for (size_t i = 0; i < t.columns.size(); ++i) {
+    // Right-align a column whose cells are all numbers (or empty).
+    bool numeric = !t.rows.empty();
+    for (const auto& row : t.rows)
+      if (i < row.size() && !row[i].number && row[i].text != "-") numeric = false;
+    out << (numeric ? "---:|" : "---|");
+  }
   out << "\n";
   for (const auto& row : t.rows) {
     out << "|";

@@ -4,12 +4,18 @@
 #include <fstream>
 
 #include "engine/error.h"
+#include "reports/claims.h"
+#include "reports/convergence.h"
+#include "reports/distribution_figures.h"
 #include "reports/fitness_tables.h"
 #include "reports/gnuplot.h"
 #include "reports/html_writer.h"
 #include "reports/markdown_writer.h"
+#include "reports/pose_accuracy.h"
+#include "reports/recognition.h"
 #include "reports/report_context.h"
 #include "reports/settings_section.h"
+#include "reports/timing.h"
 #include "reports/trial_groups.h"
 
 namespace photomodel {
@@ -66,6 +72,12 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
   for (const auto& w : run.warnings) d.summary.push_back("Warning: " + w);
   d.sections.push_back(OverviewSection(run, c, gnuplot));
   d.sections.push_back(BuildFitnessSection(c));
+  d.sections.push_back(BuildClaimsSection(c));
+  d.sections.push_back(BuildDistributionSection(c));
+  d.sections.push_back(BuildPoseAccuracySection(c));
+  d.sections.push_back(BuildRecognitionSection(c));
+  d.sections.push_back(BuildConvergenceSection(c));
+  d.sections.push_back(BuildTimingSection(c));
   d.sections.push_back(BuildSettingsSection(c));
   return d;
 }

@@ -1,0 +1,149 @@
+#include "reports/distribution_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "reports/gnuplot.h"
+#include "reports/trial_groups.h"
+
+namespace photomodel {
+namespace {
+
+struct Truth {
+  Pose pose;
+  bool from_ground_truth = false;
+};
+
+Truth TruePose(const ReportContext& c, const Distribution& d) {
+  for (const auto& t : c.run->trials)
+    if (t.ground_truth && t.cloth == d.cloth && SameLight(t.light_source, d.light_source) &&
+        SameLux(t.lux, d.lux))
+      return {*t.ground_truth, true};
+  return {d.base_pose, false};
+}
+
+// Angle of the true pose on the scan's axis, relative to the base pose (0 when base == truth).
+double TrueAngle(const Distribution& d, const Truth& truth) {
+  if (d.axis != "z") return 0;
+  return InPlaneErrorDeg(truth.pose, d.base_pose);
+}
+
+Figure XyFigure(const ReportContext& c, const Distribution& d) {
+  const Truth truth = TruePose(c, d);
+  const std::string id = "dist_" + FileStem(d.cloth + "_" + d.light_source + "_" + LuxText(d.lux)) + "lx_xy";
+  std::ostringstream data, gp;
+  data << "# x_mm y_mm fitness (index 0: grid; index 1: true pose; index 2: peak)\n";
+  for (size_t iy = 0; iy < d.y_mm.size(); ++iy) {
+    for (size_t ix = 0; ix < d.x_mm.size(); ++ix)
+      data << DatNumber(d.x_mm[ix]) << " " << DatNumber(d.y_mm[iy]) << " "
+           << DatNumber(d.fitness[iy][ix]) << "\n";
+    data << "\n";
+  }
+  data << "\n" << DatNumber(truth.pose.x_mm) << " " << DatNumber(truth.pose.y_mm) << "\n\n\n"
+       << DatNumber(d.PeakX()) << " " << DatNumber(d.PeakY()) << "\n";
+  gp << "set title " << GnuplotQuote("Fitness in the x-y plane: " + d.cloth + ", " + d.light_source + ", " + LuxText(d.lux) + " lx") << "\n"
+     << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset cblabel 'fitness'\n"
+     << "set size ratio -1\nset palette rgb 33,13,10\nset key outside bottom center horizontal\n"
+     << "plot '" << id << ".dat' index 0 using 1:2:3 with image notitle, \\\n"
+     << "  '' index 1 using 1:2 with points pt 2 ps 3 lw 3 lc rgb 'black' title "
+     << GnuplotQuote(truth.from_ground_truth ? "true pose" : "base pose of the scan") << ", \\\n"
+     << "  '' index 2 using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'magenta' title 'peak'\n";
+  Figure f;
+  f.id = id;
+  f.title = "Fitness distribution in x-y: " + d.cloth + ", " + d.light_source + ", " +
+            LuxText(d.lux) + " lx";
+  f.caption = "Full search over x and y through the scan's base pose (distributions/" + d.file +
+              "); cross: " + (truth.from_ground_truth ? "true pose" : "base pose") +
+              ", circle: peak.";
+  f.data = data.str();
+  f.script = gp.str();
+  f.width = 700;
+  f.height = 560;
+  return f;
+}
+
+Figure AngleFigure(const ReportContext& c, const std::vector<const Distribution*>& scans) {
+  const Distribution& first = *scans.front();
+  const std::string id = "dist_" + FileStem(first.cloth + "_" + first.light_source) + "_angle_" + first.axis;
+  std::ostringstream data, gp;
+  data << "# one block per lux (index k): angle_deg fitness\n";
+  for (size_t k = 0; k < scans.size(); ++k) {
+    data << "# " << LuxText(scans[k]->lux) << " lx\n";
+    for (size_t i = 0; i < scans[k]->angle_deg.size(); ++i)
+      data << DatNumber(scans[k]->angle_deg[i]) << " " << DatNumber(scans[k]->fitness[0][i]) << "\n";
+    data << "\n\n";
+  }
+  const Truth truth = TruePose(c, first);
+  const double true_angle = TrueAngle(first, truth);
+  gp << "set title " << GnuplotQuote("Fitness against rotation about " + first.axis + ": " + first.cloth + ", " + first.light_source) << "\n"
+     << "set xlabel 'angle (deg)'\nset ylabel 'fitness'\nset grid\nset key outside right top\n"
+     << "set arrow 1 from " << DatNumber(true_angle) << ", graph 0 to " << DatNumber(true_angle)
+     << ", graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
+     << "set label 1 " << GnuplotQuote(truth.from_ground_truth ? "true" : "base") << " at "
+     << DatNumber(true_angle) << ", graph 1.02 center\n"
+     << "plot \\\n";
+  for (size_t k = 0; k < scans.size(); ++k)
+    gp << "  '" << id << ".dat' index " << k << " using 1:2 with lines lw 2 lc " << k + 1
+       << " title '" << LuxText(scans[k]->lux) << " lx'" << (k + 1 < scans.size() ? ", \\\n" : "\n");
+  Figure f;
+  f.id = id;
+  f.title = "Fitness against angle (" + first.axis + "): " + first.cloth + ", " + first.light_source;
+  f.caption = "One curve per lux; dashed line: the " +
+              std::string(truth.from_ground_truth ? "true" : "base pose's") + " angle.";
+  f.data = data.str();
+  f.script = gp.str();
+  return f;
+}
+
+}  // namespace
+
+Section BuildDistributionSection(const ReportContext& c) {
+  Section s;
+  s.id = "distributions";
+  s.title = "Fitness distributions (Figs. 12-23)";
+  const auto& all = c.run->distributions;
+  if (all.empty()) {
+    s.Add(Paragraph{"Not in this run: distributions/ is empty or missing."});
+    return s;
+  }
+  Table peaks;
+  peaks.id = "distribution_peaks";
+  peaks.title = "Peaks of the fitness distributions";
+  peaks.columns = {"file", "cloth", "light_source", "lux", "kind", "peak_fitness", "peak_x_mm_or_deg",
+                   "peak_y_mm", "true_x_mm_or_deg", "true_y_mm", "peak_offset"};
+  for (const auto& d : all) {
+    const Truth truth = TruePose(c, d);
+    const bool xy = d.kind == Distribution::Kind::kXy;
+    const double tx = xy ? truth.pose.x_mm : TrueAngle(d, truth);
+    const double ty = xy ? truth.pose.y_mm : NAN;
+    const double offset = xy ? std::hypot(d.PeakX() - tx, d.PeakY() - ty) : std::abs(d.PeakX() - tx);
+    peaks.AddRow({d.file, d.cloth, d.light_source, LuxText(d.lux), xy ? "xy" : "angle_" + d.axis,
+                  Cell::Number(d.PeakValue()), Cell::Number(d.PeakX(), 1),
+                  Cell::Number(xy ? d.PeakY() : NAN, 1), Cell::Number(tx, 1), Cell::Number(ty, 1),
+                  Cell::Number(offset, 1)});
+  }
+  peaks.note = "peak_offset: distance of the peak from the true pose (mm for x-y, degrees for angle).";
+  s.Add(peaks);
+  // Group angle scans by cloth, light, axis; order by lux.
+  std::map<std::string, std::vector<const Distribution*>> angle_groups;
+  std::vector<std::string> order;
+  for (const auto& d : all) {
+    if (d.kind == Distribution::Kind::kXy) {
+      s.Add(XyFigure(c, d));
+      continue;
+    }
+    const std::string key = d.cloth + "|" + d.light_source + "|" + d.axis;
+    if (!angle_groups.count(key)) order.push_back(key);
+    angle_groups[key].push_back(&d);
+  }
+  for (const auto& key : order) {
+    auto& scans = angle_groups[key];
+    std::sort(scans.begin(), scans.end(), [](auto* a, auto* b) { return a->lux < b->lux; });
+    s.Add(AngleFigure(c, scans));
+  }
+  return s;
+}
+
+}  // namespace photomodel
