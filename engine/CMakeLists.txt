@@ -20,9 +20,11 @@ add_library(photomodel_engine
   ideal_renderer.cc
   json_reader.cc
   opencv_calibration.cc
+  optim/coarse_to_fine.cc
   optim/genetic_algorithm.cc
   optim/optimizer.cc
   optim/optimizer_factory.cc
+  optim/pagmo_optimizer.cc
   optim/random_search.cc
   optim/summary_json.cc
   photo_model.cc
@@ -36,10 +38,11 @@ add_library(photomodel_engine
 )
 target_include_directories(photomodel_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 find_package(hwy REQUIRED)
+find_package(pagmo REQUIRED)
 # Bit-identical fast and reference fitness need the same float operations in the same order:
 # no fused multiply-add contraction anywhere in the engine.
 target_compile_options(photomodel_engine PRIVATE -ffp-contract=off)
 target_link_libraries(photomodel_engine
   PUBLIC opencv_core opencv_imgproc opencv_calib3d Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE hwy::hwy
+  PRIVATE hwy::hwy Pagmo::pagmo
   PRIVATE photomodel_warnings)

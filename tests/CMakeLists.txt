@@ -9,6 +9,7 @@ add_executable(engine_tests
   engine/hue_test.cc
   engine/json_formats_test.cc
   engine/photo_model_test.cc
+  engine/peer_optimizers_test.cc
   engine/pose_test.cc
   engine/scan_test.cc
 )
