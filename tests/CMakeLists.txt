@@ -18,7 +18,11 @@ target_compile_definitions(engine_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAK
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(datasets_tests
+  datasets/camera_model_test.cc
+  datasets/colorimetry_test.cc
+  datasets/dataset_test.cc
   datasets/image_io_test.cc
+  datasets/stereo_simulator_test.cc
 )
 target_link_libraries(datasets_tests PRIVATE photomodel_datasets photomodel_warnings GTest::gtest_main)
 gtest_discover_tests(datasets_tests DISCOVERY_TIMEOUT 60)
