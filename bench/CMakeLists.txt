@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(fitness_benchmark fitness_benchmark.cc)
 target_link_libraries(fitness_benchmark PRIVATE photomodel_engine photomodel_warnings benchmark::benchmark)
+add_executable(tracking_benchmark tracking_benchmark.cc)
+target_link_libraries(tracking_benchmark PRIVATE photomodel_engine photomodel_warnings benchmark::benchmark)

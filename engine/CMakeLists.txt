@@ -29,6 +29,8 @@ add_library(photomodel_engine
   optim/summary_json.cc
   photo_model.cc
   pose.cc
+  pose_tracker.cc
+  moving_cloth.cc
   pose_json.cc
   prepared_frame.cc
   rng.cc

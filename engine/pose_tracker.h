@@ -1,0 +1,45 @@
+// Tracking mode: the lab's real-time multi-step GA. On a frame sequence the population is carried
+// from frame to frame and only a fixed number of generations runs per frame, so the estimate
+// follows a moving cloth at video rate instead of searching from scratch each time.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "engine/fitness.h"
+#include "engine/optim/genetic_algorithm.h"
+
+namespace photomodel {
+
+struct TrackingOptions {
+  GaOptions ga;                   // population, operators; max_generations is ignored
+  int generations_per_frame = 8;  // GA generations run on each new frame
+  void Validate(const std::string& where) const;
+};
+
+struct TrackingStep {
+  Pose pose;
+  double fitness = 0;
+  int64_t evaluations = 0;
+};
+
+class PoseTracker {
+ public:
+  PoseTracker(PhotoModel model, StereoRig rig, FitnessOptions fitness_options, SearchSpace space,
+              TrackingOptions options, uint64_t seed);
+  // Processes the next stereo frame (RGB, the rig's size).
+  TrackingStep Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb);
+
+ private:
+  PhotoModel model_;
+  StereoRig rig_;
+  FitnessOptions fitness_options_;
+  SearchSpace space_;
+  TrackingOptions options_;
+  uint64_t seed_;
+  int frame_index_ = 0;
+  std::vector<Pose> population_;
+};
+
+}  // namespace photomodel
