@@ -39,3 +39,15 @@ add_executable(hw_tests
 target_link_libraries(hw_tests PRIVATE photomodel_hw photomodel_warnings GTest::gtest_main)
 target_compile_definitions(hw_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(hw_tests DISCOVERY_TIMEOUT 60)
+
+# The batch runner (engine/batch): spec validation, expansion, results store, determinism, resume.
+add_executable(batch_tests
+  engine/batch/batch_runner_test.cc
+  engine/batch/experiment_spec_test.cc
+  engine/batch/results_store_test.cc
+  engine/batch/trial_expansion_test.cc
+)
+target_link_libraries(batch_tests PRIVATE photomodel_engine photomodel_warnings GTest::gtest_main)
+gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME batch_kill_resume_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/engine/batch/kill_resume_test.sh $<TARGET_FILE:photomodel>)

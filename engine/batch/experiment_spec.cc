@@ -87,8 +87,10 @@ void RejectUnknown(Problems& problems, const Json& object, const std::string& pa
 
 bool ExpectType(Problems& problems, const Json& j, const std::string& path, bool ok,
                 const std::string& expected) {
-  if (!ok) problems.Add(path, "expected " + expected + ", got " + TypeName(j));
-  return ok;
+  if (ok) return true;
+  const bool scalar = j.is_number() || j.is_boolean() || (j.is_string() && j.get<std::string>().size() < 40);
+  problems.Add(path, "expected " + expected + ", got " + (scalar ? j.dump() : TypeName(j)));
+  return false;
 }
 
 // Parses an object of engine options field by field (so that every bad field is reported, not
@@ -303,6 +305,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
   // optimizer
   Json optimizer_raw = Json{{"kind", "ga"}};
   bool optimizer_ok = true;
+  bool kind_ok = true;
   if (json.contains("optimizer") &&
       ExpectType(problems, json["optimizer"], "optimizer", json["optimizer"].is_object(), "an object")) {
     const Json& o = json["optimizer"];
@@ -311,6 +314,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
         const Json kind_only{{"kind", o["kind"]}};
         MakeOptimizer(JsonReader(kind_only, source, "optimizer"));
       });
+      kind_ok = optimizer_ok;
       if (optimizer_ok) optimizer_raw["kind"] = o["kind"];
     }
     if (optimizer_ok) {
@@ -351,7 +355,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
           sweep_ok = false;
           continue;
         }
-        if (optimizer_ok) {
+        if (kind_ok) {
           Json single{{"kind", optimizer_raw["kind"]}, {item.key(), v}};
           sweep_ok &= problems.Check([&] { MakeOptimizer(JsonReader(single, source, "sweep")); });
         }

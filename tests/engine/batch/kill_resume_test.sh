@@ -1,0 +1,79 @@
+#!/bin/bash
+# photomodel run end to end: kill -9 in the middle, then --resume, must equal an uninterrupted run;
+# --jobs 1 and --jobs 2 and a 2-shard run merged must equal it too. Usage: kill_resume_test.sh PHOTOMODEL
+set -euo pipefail
+PM=$1
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK"
+cat > spec.json <<'SPEC'
+{
+  "name": "kill_resume",
+  "dataset": {"synthetic": {"cloths": ["No.1", "No.2", "No.3"], "lux": [400, 700], "image_scale": 0.5}},
+  "conditions": {"cloths": "all", "light_sources": "all", "lux": "all"},
+  "model": {"reference": {"light_source": "fluorescent", "lux": 700}},
+  "optimizer": {"kind": "ga", "population": 40, "max_generations": 80, "stall_generations": 0},
+  "trials": 8,
+  "seed": 3
+}
+SPEC
+
+# Compares two trials.jsonl files without the timing fields.
+same() {
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+def load(p):
+    out = []
+    for line in open(p):
+        r = json.loads(line)
+        r.pop("wall_seconds"); r.pop("cpu_seconds")
+        out.append(r)
+    return out
+a, b = load(sys.argv[1]), load(sys.argv[2])
+if a != b:
+    sys.exit("records differ: %s (%d) vs %s (%d)" % (sys.argv[1], len(a), sys.argv[2], len(b)))
+PY
+}
+
+"$PM" run spec.json --out full --jobs 2 --quiet
+TOTAL=$(wc -l < full/trials.jsonl)
+[ "$TOTAL" -eq 96 ] || { echo "expected 96 trials, got $TOTAL"; exit 1; }
+
+"$PM" run spec.json --out one --jobs 1 --quiet
+same full/trials.jsonl one/trials.jsonl
+
+# Kill -9 twice at different points, resume each time.
+"$PM" run spec.json --out cut --jobs 2 --quiet &
+PID=$!
+for kill_after in 10 50; do
+  while [ ! -f cut/trials.jsonl ] || [ "$(wc -l < cut/trials.jsonl)" -lt "$kill_after" ]; do
+    if ! kill -0 "$PID" 2>/dev/null; then break; fi
+    sleep 0.02
+  done
+  kill -9 "$PID" 2>/dev/null || echo "note: the run finished before kill -9"
+  wait "$PID" 2>/dev/null || true
+  echo "killed with $(wc -l < cut/trials.jsonl) records; state $(python3 -c 'import json;print(json.load(open("cut/status.json"))["state"])')"
+  # Without --resume the directory is refused (exit 2).
+  set +e; "$PM" run spec.json --out cut --quiet 2>/dev/null; RC=$?; set -e
+  [ "$RC" -eq 2 ] || { echo "expected exit 2 on a non-empty RUN_DIR, got $RC"; exit 1; }
+  if [ "$kill_after" -eq 10 ]; then
+    "$PM" run spec.json --out cut --jobs 2 --resume --quiet &
+    PID=$!
+  fi
+done
+"$PM" run spec.json --out cut --jobs 1 --resume --quiet
+same full/trials.jsonl cut/trials.jsonl
+
+# Shards and merge.
+"$PM" run spec.json --out s0 --shard 0/2 --jobs 1 --quiet
+"$PM" run spec.json --out s1 --shard 1/2 --jobs 2 --quiet
+"$PM" merge merged s1 s0
+same full/trials.jsonl merged/trials.jsonl
+
+# Slurm scripts are written and name every shard.
+"$PM" slurm spec.json --array 2 --out "$WORK/slurm_run" > /dev/null
+grep -q -- "--array=0-1" "$WORK/slurm_run.slurm/array.sbatch"
+grep -q "afterok" "$WORK/slurm_run.slurm/submit.sh"
+bash -n "$WORK/slurm_run.slurm/array.sbatch"
+bash -n "$WORK/slurm_run.slurm/merge.sbatch"
+echo "kill_resume_test: OK"

@@ -1,0 +1,67 @@
+#include "engine/batch/results_store.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/engine/batch/batch_test_util.h"
+
+namespace photomodel {
+namespace {
+
+TEST(ResultsStore, AppendsOneLinePerRecordAndDropsATornTail) {
+  const std::string dir = testing::TempDir("store");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/trials.jsonl";
+  {
+    TrialAppender a(path);
+    a.Append(R"({"trial_id":"a","x":1})");
+    a.Append(R"({"trial_id":"b","x":2})");
+  }
+  EXPECT_EQ(testing::ReadText(path), "{\"trial_id\":\"a\",\"x\":1}\n{\"trial_id\":\"b\",\"x\":2}\n");
+  // A write torn by a crash: part of a third record, no newline.
+  { std::ofstream(path, std::ios::app) << R"({"trial_id":"c","x)"; }
+  TrialLog log = ReadTrialLog(path);
+  ASSERT_EQ(log.records.size(), 2u);
+  EXPECT_EQ(log.dropped_lines, 1u);
+  EXPECT_EQ(log.lines[1], R"({"trial_id":"b","x":2})");
+  // Resuming truncates to the last good record before appending.
+  {
+    TrialAppender a(path, static_cast<long long>(log.good_bytes));
+    a.Append(R"({"trial_id":"c","x":3})");
+  }
+  log = ReadTrialLog(path);
+  EXPECT_EQ(log.records.size(), 3u);
+  EXPECT_EQ(log.dropped_lines, 0u);
+  EXPECT_EQ(log.records[2]["x"], 3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResultsStore, UnparseableLineIsDropped) {
+  const std::string dir = testing::TempDir("store2");
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/trials.jsonl";
+  { std::ofstream(path) << "{\"trial_id\":\"a\"}\n{garbage\n"; }
+  const TrialLog log = ReadTrialLog(path);
+  EXPECT_EQ(log.records.size(), 1u);
+  EXPECT_EQ(log.dropped_lines, 1u);
+  EXPECT_EQ(log.good_bytes, std::string("{\"trial_id\":\"a\"}\n").size());
+  EXPECT_TRUE(ReadTrialLog(dir + "/missing.jsonl").records.empty());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ResultsStore, Status) {
+  const std::string dir = testing::TempDir("status");
+  std::filesystem::create_directories(dir);
+  WriteStatus(dir + "/status.json", "running", 10, 3);
+  const Json s = ReadJsonFile(dir + "/status.json");
+  EXPECT_EQ(s["state"], "running");
+  EXPECT_EQ(s["total"], 10);
+  EXPECT_EQ(s["done"], 3);
+  EXPECT_EQ(s["updated"].get<std::string>().size(), 20u);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace photomodel
