@@ -16,7 +16,7 @@ option(PHOTOMODEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 add_library(photomodel_warnings INTERFACE)
 target_compile_options(photomodel_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d features2d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

@@ -14,6 +14,7 @@ add_library(photomodel_engine
   estimator.cc
   fitness.cc
   fitness_kernel.cc
+  feature_pose.cc
   fitness_options.cc
   frame_source.cc
   hue.cc
@@ -45,6 +46,6 @@ find_package(pagmo REQUIRED)
 # no fused multiply-add contraction anywhere in the engine.
 target_compile_options(photomodel_engine PRIVATE -ffp-contract=off)
 target_link_libraries(photomodel_engine
-  PUBLIC opencv_core opencv_imgproc opencv_calib3d Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC opencv_core opencv_imgproc opencv_calib3d opencv_features2d Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE hwy::hwy Pagmo::pagmo
   PRIVATE photomodel_warnings)
