@@ -8,6 +8,15 @@ add_library(photomodel_hw
   camera/live_frame_source.cc
   camera/stereo_capture.cc
   camera/video_source_spec.cc
+  pa10/arcnet_packet.cc
+  pa10/arm.cc
+  pa10/simulated_arm.cc
+  pa10/simulated_controller.cc
+  pa10/clock.cc
+  pa10/pa10_arcnet_arm.cc
+  pa10/pa10_config.cc
+  pa10/pa10_kinematics.cc
+  pa10/transport.cc
 )
 target_link_libraries(photomodel_hw
   PUBLIC photomodel_engine photomodel_datasets opencv_videoio opencv_calib3d

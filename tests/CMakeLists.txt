@@ -36,6 +36,9 @@ add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TA
 add_executable(hw_tests
   hw/stereo_calibration_test.cc
   hw/stereo_capture_test.cc
+  hw/arcnet_packet_test.cc
+  hw/pa10_arm_test.cc
+  hw/pa10_kinematics_test.cc
 )
 target_link_libraries(hw_tests PRIVATE photomodel_hw photomodel_warnings GTest::gtest_main)
 target_compile_definitions(hw_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -52,3 +55,14 @@ target_link_libraries(batch_tests PRIVATE photomodel_engine photomodel_warnings 
 gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME batch_kill_resume_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/engine/batch/kill_resume_test.sh $<TARGET_FILE:photomodel>)
+
+# Reports: run directory reader, statistics, the full report of a synthetic run, comparison.
+add_executable(reports_tests
+  reports/report_test.cc
+  reports/run_comparison_test.cc
+  reports/run_reader_test.cc
+  reports/statistics_test.cc
+  reports/synthetic_run.cc
+)
+target_link_libraries(reports_tests PRIVATE photomodel_reports photomodel_warnings GTest::gtest_main)
+gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60)
