@@ -1,6 +1,7 @@
 # photomodel_reports: run directory (docs/run_directory.md) -> tables, figures, Markdown/HTML
 # report, run comparison, BOP export. Reads only the run directory format.
 add_library(photomodel_reports
+  bop_export.cc
   claims.cc
   convergence.cc
   distribution_figures.cc

@@ -283,7 +283,7 @@ Section BuildClaimsSection(const ReportContext& c) {
     t.columns = {"claim", "statement", "verdict on this run", "numbers", "on the paper's tables",
                  "paper numbers"};
     for (const auto& claim : EvaluateClaims(c, setting))
-      t.AddRow({claim.id, claim.text, "**" + ToString(claim.verdict) + "**", claim.numbers,
+      t.AddRow({claim.id, claim.text, ToString(claim.verdict), claim.numbers,
                 claim.id == "C5" || claim.id == "C6" || !c.paper ? std::string("-")
                                                                  : ToString(claim.paper_verdict),
                 claim.paper_numbers});

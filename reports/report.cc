@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "engine/error.h"
+#include "reports/bop_export.h"
 #include "reports/claims.h"
 #include "reports/convergence.h"
 #include "reports/distribution_figures.h"
@@ -79,6 +80,16 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
   d.sections.push_back(BuildConvergenceSection(c));
   d.sections.push_back(BuildTimingSection(c));
   d.sections.push_back(BuildSettingsSection(c));
+  Section files;
+  files.id = "files";
+  files.title = "Files";
+  files.Add(BulletList{{"`tables/*.csv`: every table above, numbers at full precision",
+                        "`figures/<id>.{png,svg}`, with `<id>.dat` (data) and `<id>.gp` (gnuplot "
+                        "script; rerun `gnuplot <id>.gp` in figures/ after restyling)",
+                        "`bop/results_<setting>.csv`: poses as a BOP results CSV (scene_id, im_id, "
+                        "obj_id, score, R, t, time); `bop/ids.csv` maps the ids to cloths and "
+                        "conditions. R, t are hand_from_model (no rig in the run directory)."}});
+  d.sections.push_back(files);
   return d;
 }
 
@@ -106,6 +117,13 @@ void WriteReport(const std::string& run_dir, const std::string& out_dir_arg) {
       if (auto* figure = std::get_if<Figure>(&block))
         WriteFigure((out / "figures").string(), *figure, gnuplot);
     }
+  // BOP results, one CSV per setting, and the id mapping.
+  fs::create_directories(out / "bop", ec);
+  for (const auto& setting : Settings(run.trials)) {
+    const auto trials = Select(run.trials, [&](const TrialRecord& t) { return t.setting == setting; });
+    WriteText(out / "bop" / ("results_" + FileStem(setting) + ".csv"), BopResultsCsv(trials, run.trials));
+  }
+  WriteText(out / "bop" / "ids.csv", BopIdsCsv(run.trials));
   WriteText(out / "report.md", RenderMarkdown(d));
   WriteText(out / "index.html", RenderHtml(d));
 }

@@ -1,0 +1,217 @@
+#include "reports/report.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "reports/statistics.h"
+#include "tests/reports/synthetic_run.h"
+
+namespace photomodel {
+namespace {
+namespace fs = std::filesystem;
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<std::string>> ReadCsv(const fs::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream in(ReadText(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    // RFC 4180 fields: quoted when they hold commas or quotes ("" is a quote).
+    std::vector<std::string> row(1);
+    bool quoted = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        row.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        row.emplace_back();
+      } else {
+        row.back() += c;
+      }
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+size_t Column(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::MakeTempDir("report");
+    testing::WriteSyntheticRun(dir_, options_);
+  }
+  void TearDown() override {
+    unsetenv("PHOTOMODEL_GNUPLOT");
+    fs::remove_all(dir_);
+  }
+  testing::SyntheticRunOptions options_;
+  std::string dir_;
+};
+
+TEST_F(ReportTest, HasEverySectionAndFile) {
+  WriteReport(dir_, "");
+  const fs::path out = fs::path(dir_) / "report";
+  const std::string md = ReadText(out / "report.md");
+  const std::string html = ReadText(out / "index.html");
+  for (const char* id : {"overview", "fitness", "claims", "distributions", "pose_accuracy",
+                         "recognition", "convergence", "timing", "settings", "files"}) {
+    EXPECT_NE(md.find(std::string("<a id=\"") + id + "\">"), std::string::npos) << id;
+    EXPECT_NE(html.find(std::string("<section id=\"") + id + "\">"), std::string::npos) << id;
+  }
+  for (const char* text : {"Table 1: fluorescent", "Table 2: led", "Fig. 10", "Fig. 11", "C1",
+                           "C2", "C3", "C4", "C5", "C6", "hue_scale", "git_commit",
+                           "false_recognitions", "aRT", "te<=5mm"})
+    EXPECT_NE(md.find(text), std::string::npos) << text;
+  for (const char* table : {"fitness", "fitness_wide_fluorescent", "fitness_wide_led", "claims",
+                            "distribution_peaks", "pose_errors", "pose_recall", "recognition",
+                            "convergence", "settings_benchmark", "timing", "settings",
+                            "provenance"})
+    EXPECT_TRUE(fs::exists(out / "tables" / (std::string(table) + ".csv"))) << table;
+  for (const char* figure : {"fitness_per_cloth_fluorescent", "fitness_per_cloth_led",
+                             "dist_No_11_led_100lx_xy", "dist_No_11_led_angle_z",
+                             "convergence_generations", "convergence_evaluations", "recall_te",
+                             "recall_re"}) {
+    EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".dat"))) << figure;
+    EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".gp"))) << figure;
+  }
+  EXPECT_TRUE(fs::exists(out / "bop" / "results_default.csv"));
+  EXPECT_TRUE(fs::exists(out / "bop" / "ids.csv"));
+  // The torn last line is reported, not fatal.
+  EXPECT_NE(md.find("torn write"), std::string::npos);
+}
+
+TEST_F(ReportTest, FitnessCsvEqualsTheTrialRecords) {
+  WriteReport(dir_, dir_ + "/out");
+  const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "fitness.csv");
+  ASSERT_EQ(rows.size(), 1 + options_.light_sources.size() * options_.cloths.size() *
+                                 options_.lux.size());
+  const auto& h = rows[0];
+  const size_t light = Column(h, "light_source"), cloth = Column(h, "cloth"),
+               lux = Column(h, "lux"), trials = Column(h, "trials"),
+               mean = Column(h, "mean_fitness"), sd = Column(h, "sd_fitness"),
+               best = Column(h, "best_fitness"), paper = Column(h, "paper_fitness");
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const auto& row = rows[r];
+    size_t cloth_index = 0;
+    while (options_.cloths[cloth_index] != row[cloth]) ++cloth_index;
+    std::vector<double> f;
+    for (int t = 0; t < options_.trials; ++t)
+      f.push_back(testing::SyntheticFitness(row[light], cloth_index, std::stod(row[lux]), t, 0));
+    EXPECT_EQ(std::stoi(row[trials]), options_.trials);
+    EXPECT_DOUBLE_EQ(std::stod(row[mean]), Mean(f)) << r;
+    EXPECT_DOUBLE_EQ(std::stod(row[sd]), SampleSd(f)) << r;
+    EXPECT_DOUBLE_EQ(std::stod(row[best]), Max(f)) << r;
+  }
+  // Paper's values side by side: Table 2, No.11 at 1300 lx is 0.338.
+  bool found = false;
+  for (const auto& row : rows)
+    if (row[light] == "led" && row[cloth] == "No.11" && row[lux] == "1300") {
+      EXPECT_DOUBLE_EQ(std::stod(row[paper]), 0.338);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST_F(ReportTest, TimingAndRecognitionCsvEqualTheTrialRecords) {
+  WriteReport(dir_, dir_ + "/out");
+  const auto timing = ReadCsv(fs::path(dir_) / "out" / "tables" / "timing.csv");
+  const size_t wall_mean = Column(timing[0], "wall_mean"), light = Column(timing[0], "light_source");
+  std::vector<double> all;
+  for (int t = 0; t < options_.trials; ++t) all.push_back(options_.seconds + 0.01 * t);
+  for (size_t r = 1; r < timing.size(); ++r)
+    if (timing[r][light] == "all") {
+      EXPECT_NEAR(std::stod(timing[r][wall_mean]), Mean(all), 1e-12);
+    }
+  // Recognition at 0.3: every synthetic trial is recognised; trial 2 (te 8, re 5) is correct,
+  // so none is a false recognition at 0.3 and all are correct: te <= 10 and re <= 5.
+  const auto rec = ReadCsv(fs::path(dir_) / "out" / "tables" / "recognition.csv");
+  const size_t threshold = Column(rec[0], "threshold"), recognized = Column(rec[0], "recognized"),
+               false_recognitions = Column(rec[0], "false_recognitions");
+  const size_t n = options_.light_sources.size() * options_.cloths.size() * options_.lux.size() *
+                   options_.trials;
+  bool seen = false;
+  for (size_t r = 1; r < rec.size(); ++r)
+    if (std::abs(std::stod(rec[r][threshold]) - 0.3) < 1e-9) {
+      EXPECT_EQ(std::stoul(rec[r][recognized]), n);
+      EXPECT_EQ(std::stoul(rec[r][false_recognitions]), 0u);
+      seen = true;
+    }
+  EXPECT_TRUE(seen);
+}
+
+TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
+  WriteReport(dir_, dir_ + "/out");
+  const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "claims.csv");
+  std::map<std::string, std::string> verdict;
+  for (size_t r = 1; r < rows.size(); ++r) verdict[rows[r][0]] = rows[r][2];
+  // Synthetic: fluorescent falls with lux, LED rises; LED is lower at 100 lx but higher at
+  // 1300 lx, on average lower (0.2 offset) -> C2 holds only if the mean difference is > 0.
+  EXPECT_EQ(verdict["C1"], "holds");
+  EXPECT_EQ(verdict["C3"], "holds");
+  EXPECT_EQ(verdict["C4"], "holds");
+  EXPECT_EQ(verdict["C5"], "holds");
+  EXPECT_EQ(verdict["C6"], "holds");
+  EXPECT_FALSE(verdict["C2"].empty());
+}
+
+TEST_F(ReportTest, WithoutGnuplotTheReportIsStillWritten) {
+  setenv("PHOTOMODEL_GNUPLOT", "/nonexistent/gnuplot", 1);
+  WriteReport(dir_, dir_ + "/nognuplot");
+  const fs::path out = fs::path(dir_) / "nognuplot";
+  const std::string md = ReadText(out / "report.md");
+  EXPECT_NE(md.find("skipped because gnuplot is not installed"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "tables" / "fitness.csv"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "fitness_per_cloth_led.gp"));
+  EXPECT_FALSE(fs::exists(out / "figures" / "fitness_per_cloth_led.png"));
+  EXPECT_NE(ReadText(out / "index.html").find("Figure not drawn"), std::string::npos);
+}
+
+TEST_F(ReportTest, WithGnuplotEveryFigureIsDrawnAndReferenced) {
+  if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  WriteReport(dir_, dir_ + "/out");
+  const fs::path out = fs::path(dir_) / "out";
+  const std::string html = ReadText(out / "index.html");
+  size_t images = 0;
+  for (size_t p = html.find("<img src=\""); p != std::string::npos;
+       p = html.find("<img src=\"", p + 1)) {
+    const size_t start = p + 10, end = html.find('"', start);
+    const std::string src = html.substr(start, end - start);
+    EXPECT_TRUE(fs::exists(out / src)) << src;
+    EXPECT_TRUE(fs::exists(out / (src.substr(0, src.size() - 4) + ".svg"))) << src;
+    ++images;
+  }
+  EXPECT_GE(images, 8u);
+  EXPECT_EQ(html.find("Figure not drawn"), std::string::npos);
+}
+
+TEST_F(ReportTest, EmptyRunStillReports) {
+  std::ofstream(dir_ + "/trials.jsonl", std::ios::trunc).close();
+  fs::remove_all(fs::path(dir_) / "distributions");
+  WriteReport(dir_, dir_ + "/empty");
+  EXPECT_NE(ReadText(fs::path(dir_) / "empty" / "report.md").find("No finished trials"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace photomodel
