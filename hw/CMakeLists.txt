@@ -17,6 +17,7 @@ add_library(photomodel_hw
   pa10/pa10_config.cc
   pa10/pa10_kinematics.cc
   pa10/transport.cc
+  session/capture_session.cc
 )
 target_link_libraries(photomodel_hw
   PUBLIC photomodel_engine photomodel_datasets opencv_videoio opencv_calib3d

@@ -37,6 +37,7 @@ add_executable(hw_tests
   hw/stereo_calibration_test.cc
   hw/stereo_capture_test.cc
   hw/arcnet_packet_test.cc
+  hw/capture_session_test.cc
   hw/pa10_arm_test.cc
   hw/pa10_kinematics_test.cc
 )

@@ -14,6 +14,7 @@ add_executable(photomodel
   cmd_calibrate.cc
   cmd_capture_test.cc
   cmd_arm.cc
+  cmd_capture.cc
   cmd_merge.cc
   cmd_run.cc
   cmd_slurm.cc

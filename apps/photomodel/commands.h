@@ -16,6 +16,7 @@ int RunReport(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunCaptureTest(int argc, char** argv);
 int RunArm(int argc, char** argv);
+int RunCapture(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunMerge(int argc, char** argv);
 int RunSlurm(int argc, char** argv);

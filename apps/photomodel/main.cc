@@ -29,6 +29,7 @@ const Command kCommands[] = {
     {"calibrate", photomodel::cli::RunCalibrate, "chessboard stereo pairs -> rig JSON"},
     {"capture-test", photomodel::cli::RunCaptureTest, "grab paired frames from live sources"},
     {"arm", photomodel::cli::RunArm, "PA10 kinematics and simulated/ARCNET arm moves"},
+    {"capture", photomodel::cli::RunCapture, "capture session -> dataset (model images, stereo pairs)"},
     {"run", photomodel::cli::RunRun, "run an experiment spec -> run directory (resumable, --shard)"},
     {"merge", photomodel::cli::RunMerge, "merge shard run directories into one run"},
     {"slurm", photomodel::cli::RunSlurm, "write Slurm array + merge job scripts for a spec"},
