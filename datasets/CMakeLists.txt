@@ -5,6 +5,7 @@ add_library(photomodel_datasets
   cloth_spec.cc
   cloth_texture.cc
   colorimetry.cc
+  contact_sheet.cc
   data_path.cc
   dataset_frame_source.cc
   dataset_manifest.cc

@@ -1,11 +1,14 @@
 // photomodel simulate: render a dataset with the physically based stereo simulator.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
+#include "datasets/contact_sheet.h"
 #include "datasets/dataset_writer.h"
+#include "datasets/image_io.h"
 #include "datasets/simulated_frame_source.h"
 #include "engine/build_info.h"
 #include "engine/error.h"
@@ -19,13 +22,15 @@ int RunSimulate(int argc, char** argv) {
             "The same SPEC (and seed) gives the same bytes. usage: photomodel simulate SPEC.json --out DIR",
             {{"out", "DIR", "output dataset directory (created)"},
              {"seed", "N", "override the spec's seed"},
+             {"contact-sheet", "PNG", "instead of a dataset: write a contact sheet of every cloth under every "
+                                      "(light source, lux) of the spec (left images, repeat 0)"},
              {"quiet", "", "no progress lines"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
     return 0;
   }
-  if (args.Positional().size() != 1) throw InputError("simulate", "expected one SPEC.json argument");
+  if (args.Positional().size() != 1 || (!args.Has("out") && !args.Has("contact-sheet"))) throw InputError("simulate", "expected SPEC.json and --out DIR (or --contact-sheet PNG)");
   const std::string spec_path = args.Positional()[0];
   const Json json = ReadJsonFile(spec_path);
   const std::string base_dir = std::filesystem::path(spec_path).parent_path().string();
@@ -37,6 +42,18 @@ int RunSimulate(int argc, char** argv) {
   }
   const auto start = std::chrono::steady_clock::now();
   SimulatedFrameSource source(settings);
+  if (args.Has("contact-sheet")) {
+    std::vector<std::string> cloths;
+    for (const auto& key : source.Keys())
+      if (std::find(cloths.begin(), cloths.end(), key.cloth_id) == cloths.end()) cloths.push_back(key.cloth_id);
+    std::vector<Condition> conditions;
+    for (const auto& light : settings.light_sources)
+      for (double lux : settings.lux) conditions.push_back(Condition{light, lux});
+    WriteImage(args.Get("contact-sheet"), MakeContactSheet(source, cloths, conditions));
+    std::cout << "wrote " << args.Get("contact-sheet") << ": " << cloths.size() << " cloths x " << conditions.size()
+              << " conditions\n";
+    return 0;
+  }
   DatasetWriteOptions options;
   options.description = "simulated by photomodel simulate from " + std::filesystem::path(spec_path).filename().string();
   options.generator = Json{{"program", "photomodel simulate"},
