@@ -17,6 +17,7 @@ struct Truth {
 };
 
 Truth TruePose(const ReportContext& c, const Distribution& d) {
+  if (d.base_kind == "ground_truth") return {d.base_pose, true};
   for (const auto& t : c.run->trials)
     if (t.ground_truth && t.cloth == d.cloth && SameLight(t.light_source, d.light_source) &&
         SameLux(t.lux, d.lux))

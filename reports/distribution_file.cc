@@ -1,5 +1,6 @@
 #include "reports/distribution_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <regex>
 
@@ -95,6 +96,12 @@ Distribution ReadDistributionFile(const std::string& path) {
   if (kind != expected_kind)
     r.Fail("kind", "\"" + kind + "\" contradicts the file name, expected \"" + expected_kind + "\"");
   if (r.Has("base_pose")) d.base_pose = PoseFromJson(r.Child("base_pose"));
+  // The runner also writes the condition into the file (engine/batch/distributions.cc); it wins
+  // over the file name, which is ambiguous for cloth ids with underscores.
+  d.cloth = r.String("cloth", d.cloth);
+  d.light_source = r.String("light_source", d.light_source);
+  d.lux = r.NumberIn("lux", 0, NAN, d.lux);
+  d.base_kind = r.String("base", "");
   if (d.kind == Distribution::Kind::kXy) {
     d.x_mm = r.NumberArray("x_mm");
     d.y_mm = r.NumberArray("y_mm");

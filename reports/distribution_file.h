@@ -20,6 +20,8 @@ struct Distribution {
   std::string axis;  // "z", "x" or "y" for angle scans
   std::string file;  // file name inside distributions/
   Pose base_pose;
+  // What base_pose is, when the runner says (`base`): "ground_truth" or "best_found"; else "".
+  std::string base_kind;
   // kXy: fitness[iy][ix] at (x_mm[ix], y_mm[iy]). kAngle: fitness[0][i] at angle_deg[i].
   std::vector<double> x_mm, y_mm, angle_deg;
   std::vector<std::vector<double>> fitness;

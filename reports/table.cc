@@ -45,7 +45,11 @@ std::string CsvField(const std::string& text) {
 
 std::string Table::ToCsv() const {
   std::string out;
-  for (size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + CsvField(columns[i]);
+  // append() rather than operator+: GCC 12 warns falsely (-Wrestrict, bug 105329) on the latter.
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (i) out.append(",");
+    out.append(CsvField(columns[i]));
+  }
   out += "\n";
   for (const auto& row : rows) {
     for (size_t i = 0; i < row.size(); ++i) {
