@@ -50,6 +50,7 @@ void ComputeDistribution(const ExperimentSpec& spec, const DistributionTask& tas
     auto optimizer = MakeOptimizer(JsonReader(spec.optimizer, "resolved spec", "optimizer"));
     base = optimizer->Maximize(objective, spec.search, DeriveSeed(spec.seed, "distribution/" + task.frame.ToString()))
                .best_pose;
+    if (base.VectorNormSquared() > 1.0) base = TransformToPose(PoseToTransform(base));
     base_kind = "best_found";
   }
   auto annotate = [&](Json j) {

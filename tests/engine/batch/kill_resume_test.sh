@@ -76,4 +76,13 @@ grep -q -- "--array=0-1" "$WORK/slurm_run.slurm/array.sbatch"
 grep -q "afterok" "$WORK/slurm_run.slurm/submit.sh"
 bash -n "$WORK/slurm_run.slurm/array.sbatch"
 bash -n "$WORK/slurm_run.slurm/merge.sbatch"
+# A bad spec: every problem listed with its JSON path, exit 2, nothing written.
+cat > bad.json <<'SPEC'
+{"name": "bad", "dataset": {"synthetic": {}}, "optimizer": {"population": 1, "mutaton_rate": 0.1}, "trials": 0}
+SPEC
+set +e; "$PM" run bad.json --out bad_run 2> bad.err; RC=$?; set -e
+[ "$RC" -eq 2 ] || { echo "expected exit 2 on a bad spec, got $RC"; cat bad.err; exit 1; }
+grep -q "optimizer.population" bad.err && grep -q 'did you mean "mutation_rate"' bad.err && grep -q "trials:" bad.err \
+  || { echo "bad spec message lacks a problem:"; cat bad.err; exit 1; }
+[ ! -e bad_run ] || { echo "a bad spec wrote a run directory"; exit 1; }
 echo "kill_resume_test: OK"
