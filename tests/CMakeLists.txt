@@ -56,6 +56,9 @@ target_link_libraries(batch_tests PRIVATE photomodel_engine photomodel_warnings 
 gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME batch_kill_resume_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/engine/batch/kill_resume_test.sh $<TARGET_FILE:photomodel>)
+add_test(NAME batch_slurm_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/engine/batch/slurm_test.sh $<TARGET_FILE:photomodel>)
+set_tests_properties(batch_slurm_test PROPERTIES SKIP_RETURN_CODE 77)
 
 # Reports: run directory reader, statistics, the full report of a synthetic run, comparison.
 add_executable(reports_tests
