@@ -1,6 +1,8 @@
 #include "datasets/simulation_settings.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "datasets/cloth_spec.h"
 #include "datasets/json_array.h"
@@ -59,6 +61,9 @@ std::vector<Condition> SimulationSettings::ResolvedModelConditions() const {
   std::vector<Condition> out;
   for (const auto& l : light_sources)
     for (double x : lux) out.push_back(Condition{l, x});
+  // The experiments' default model reference (fluorescent, 700 lx) is always there.
+  const Condition reference{"fluorescent", 700.0};
+  if (std::find(out.begin(), out.end(), reference) == out.end()) out.push_back(reference);
   return out;
 }
 
@@ -138,8 +143,12 @@ SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::st
   s.model_camera_settings = r.Has("model_camera_settings")
                                 ? SimCameraSettingsFromJson(r.Child("model_camera_settings"))
                                 : s.camera;
-  s.rig_path = r.String("rig", "");
-  s.model_camera_path = r.String("model_camera", "");
+  auto resolve = [&](const std::string& path) {
+    if (path.empty() || base_dir.empty() || !std::filesystem::path(path).is_relative()) return path;
+    return (std::filesystem::path(base_dir) / path).string();
+  };
+  s.rig_path = resolve(r.String("rig", ""));
+  s.model_camera_path = resolve(r.String("model_camera", ""));
   if (r.Has("background_rgb")) {
     const std::vector<double> v = r.NumberArray("background_rgb", 3);
     for (int c = 0; c < 3; ++c) {

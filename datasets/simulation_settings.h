@@ -35,7 +35,9 @@ struct SimulationSettings {
   std::vector<std::string> light_sources{"fluorescent", "led"};
   std::vector<double> lux{100, 400, 700, 1000, 1300};
   int repeats = 1;
-  // Conditions under which model images are made; empty: every (light source, lux) of the frames.
+  // Conditions under which model images are written; empty: every (light source, lux) of the frames
+  // plus (fluorescent, 700 lx), the experiments' default model reference. (SimulatedFrameSource
+  // renders model images for any condition on demand.)
   std::vector<Condition> model_conditions;
   // Light-source name -> spectrum and flicker. "fluorescent" (FL11, flicker on, 120 Hz, 20 %) and
   // "led" (LED-B3, no flicker) are predefined; entries here override or add names.
