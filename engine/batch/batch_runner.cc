@@ -222,7 +222,25 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   summary.skipped = trials.size() - pending.size();
   {
     ThreadPool pool(options.jobs);
-    for (const auto* t : pending) {
+    // A distribution is queued right after the last trial on its frame, so that the frame's
+    // prepared data is released early; the rest (frames without pending trials) at the end.
+    std::map<std::string, std::vector<const DistributionTask*>> distributions_by_frame;
+    for (const auto* d : pending_distributions) distributions_by_frame[d->frame.ToString()].push_back(d);
+    auto submit_distributions = [&](const std::string& frame_id) {
+      auto it = distributions_by_frame.find(frame_id);
+      if (it == distributions_by_frame.end()) return;
+      for (const auto* d : it->second) {
+        pool.Submit([&, d] {
+          const FrameCache::Use use = cache.Acquire(d->frame);
+          ComputeDistribution(spec, *d, *use.fitness, use.ground_truth, dist_dir);
+          cache.Release(d->frame);
+          progress.Step();
+        });
+      }
+      distributions_by_frame.erase(it);
+    };
+    for (size_t i = 0; i < pending.size(); ++i) {
+      const TrialSpec* t = pending[i];
       pool.Submit([&, t] {
         const FrameCache::Use use = cache.Acquire(t->frame);
         const SweepPoint& point = points[static_cast<size_t>(t->sweep_point)];
@@ -252,15 +270,9 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
           WriteStatus(status_path, "running", trials.size(), done);
         }
       });
+      if (i + 1 == pending.size() || !(pending[i + 1]->frame == t->frame)) submit_distributions(t->frame.ToString());
     }
-    for (const auto* d : pending_distributions) {
-      pool.Submit([&, d] {
-        const FrameCache::Use use = cache.Acquire(d->frame);
-        ComputeDistribution(spec, *d, *use.fitness, use.ground_truth, dist_dir);
-        cache.Release(d->frame);
-        progress.Step();
-      });
-    }
+    for (const auto* d : pending_distributions) submit_distributions(d->frame.ToString());
     pool.Wait();
   }
   progress.Finish();
