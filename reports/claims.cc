@@ -40,13 +40,19 @@ ClaimResult EvaluateC5(const ReportContext& c, const std::vector<const TrialReco
   struct Position {
     double lux, x, y, height;
   };
-  std::map<std::pair<std::string, std::string>, std::vector<Position>> positions;
+  using PositionMap = std::map<std::pair<std::string, std::string>, std::vector<Position>>;
+  const auto testable = [](const PositionMap& m) {
+    return std::any_of(m.begin(), m.end(), [](const auto& kv) { return kv.second.size() >= 2; });
+  };
+  PositionMap positions;
   std::string basis = "peaks of the x-y fitness distributions";
   for (const auto& d : c.run->distributions)
     if (d.kind == Distribution::Kind::kXy)
       positions[{d.light_source, d.cloth}].push_back({d.lux, d.PeakX(), d.PeakY(), d.PeakValue()});
-  if (positions.empty()) {
-    basis = "median best positions of the recognised trials";
+  if (!testable(positions)) {
+    positions.clear();
+    basis = "median best positions of the recognised trials (the x-y distributions do not cover "
+            "two lux levels of one cloth)";
     std::vector<TrialRecord> copies;
     for (const auto* t : trials) copies.push_back(*t);
     for (const auto& light : LightSources(copies))
