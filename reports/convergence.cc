@@ -112,6 +112,60 @@ Figure EvaluationsFigure(const std::vector<Curve>& curves) {
   return f;
 }
 
+Figure EcdfFigure(const std::vector<TrialRecord>& all, const std::vector<double>& targets) {
+  const auto settings = Settings(all);
+  double max_evaluations = 0;
+  for (const auto& t : all) max_evaluations = std::max(max_evaluations, TotalEvaluations(t));
+  std::ostringstream data, gp;
+  data << "# evaluations, then per setting and fitness target: fraction of trials that reached the "
+          "target within the budget (ECDF of the runtime to target)\n";
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> runtimes;
+  std::vector<size_t> sizes;
+  for (const auto& setting : settings)
+    for (double target : targets) {
+      const auto trials = Select(all, [&](const TrialRecord& t) { return t.setting == setting; });
+      std::vector<double> r;
+      for (const auto* t : trials)
+        if (auto e = EvaluationsToTarget(*t, target)) r.push_back(*e);
+      names.push_back((settings.size() > 1 ? setting + ", " : std::string()) + "F >= " +
+                      FormatNumber(target, 2));
+      runtimes.push_back(r);
+      sizes.push_back(trials.size());
+    }
+  constexpr int kSteps = 100;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double budget = max_evaluations * i / kSteps;
+    data << DatNumber(budget);
+    for (size_t k = 0; k < runtimes.size(); ++k) {
+      const size_t reached = std::count_if(runtimes[k].begin(), runtimes[k].end(),
+                                           [&](double e) { return e <= budget; });
+      data << " " << DatNumber(sizes[k] ? double(reached) / double(sizes[k]) : NAN);
+    }
+    data << "\n";
+  }
+  gp << "set title 'Success rate against evaluations (ECDF of the runtime to a fitness target)'\n"
+     << "set xlabel 'fitness evaluations'\nset ylabel 'fraction of trials at target'\n"
+     << "set yrange [0:1.02]\nset grid\nset key outside right top\n";
+  if (names.empty()) {
+    gp << "set label 'no trials' at graph 0.5,0.5\nplot 2 notitle\n";
+  } else {
+    gp << "plot \\\n";
+    for (size_t k = 0; k < names.size(); ++k)
+      gp << "  'convergence_ecdf.dat' using 1:" << k + 2 << " with steps lw 2 lc "
+         << k / targets.size() + 1 << " dt " << k % targets.size() + 1 << " title "
+         << GnuplotQuote(names[k]) << (k + 1 < names.size() ? ", \\\n" : "\n");
+  }
+  Figure f;
+  f.id = "convergence_ecdf";
+  f.title = "Settings benchmark: success rate against evaluations";
+  f.caption = "Fraction of trials whose best fitness reached each target within a budget of "
+              "evaluations (COCO-style runtime ECDF); one colour per setting, one dash per target.";
+  f.data = data.str();
+  f.script = gp.str();
+  return f;
+}
+
 }  // namespace
 
 double BestAtEvaluations(const TrialRecord& t, double evaluations) {
@@ -230,6 +284,7 @@ Section BuildConvergenceSection(const ReportContext& c) {
              "its evaluations. Pose targets use the final pose only (history has no poses): "
              "aRT_correct_pose = all evaluations / correct trials.";
   s.Add(art);
+  s.Add(EcdfFigure(all, targets));
   return s;
 }
 

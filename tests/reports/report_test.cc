@@ -90,7 +90,7 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
     EXPECT_TRUE(fs::exists(out / "tables" / (std::string(table) + ".csv"))) << table;
   for (const char* figure : {"fitness_per_cloth_fluorescent", "fitness_per_cloth_led",
                              "dist_No_11_led_100lx_xy", "dist_No_11_led_angle_z",
-                             "convergence_generations", "convergence_evaluations", "recall_te",
+                             "convergence_generations", "convergence_evaluations", "convergence_ecdf", "recall_te",
                              "recall_re"}) {
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".dat"))) << figure;
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".gp"))) << figure;
