@@ -29,6 +29,9 @@ add_executable(datasets_tests
 target_link_libraries(datasets_tests PRIVATE photomodel_datasets photomodel_warnings GTest::gtest_main)
 gtest_discover_tests(datasets_tests DISCOVERY_TIMEOUT 60)
 
+# photomodel simulate / dataset end to end.
+add_test(NAME datasets_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/datasets_cli_test.sh $<TARGET_FILE:photomodel>)
+
 # The CLI end to end: exit codes and messages on good and bad input.
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:photomodel>
          ${CMAKE_SOURCE_DIR})
