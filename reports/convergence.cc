@@ -270,7 +270,9 @@ Section BuildConvergenceSection(const ReportContext& c) {
     }
     cells.push_back(Cell::Number(known ? double(correct) / double(known) : NAN));
     cells.push_back(Cell::Number(correct ? evaluations / double(correct) : NAN, 0));
-    const double key = AverageRuntime(trials, c.recognition_threshold);
+    // Rank by the hardest target: a correct pose when known, else the highest fitness target.
+    const double key = known ? (correct ? evaluations / double(correct) : NAN)
+                             : AverageRuntime(trials, targets.back());
     rows.push_back({setting, cells, std::isnan(key) ? 1e300 : key});
   }
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.key < b.key; });
@@ -279,7 +281,8 @@ Section BuildConvergenceSection(const ReportContext& c) {
     cells.insert(cells.end(), rows[i].cells.begin(), rows[i].cells.end());
     art.AddRow(cells);
   }
-  art.note = "Ranked by aRT to the recognition threshold. A fitness target is reached at the "
+  art.note = "Ranked by aRT to a correct pose (when trials have ground truth), else to the "
+             "highest fitness target; settings that never reach it come last. A fitness target is reached at the "
              "first history entry whose best fitness >= target; an unsuccessful trial adds all "
              "its evaluations. Pose targets use the final pose only (history has no poses): "
              "aRT_correct_pose = all evaluations / correct trials.";
