@@ -7,8 +7,8 @@
 #include <iostream>
 #include <memory>
 
-#include "apps/photomodel/commands.h"
 #include "apps/photomodel/cli_args.h"
+#include "apps/photomodel/commands.h"
 #include "datasets/frame_source_factory.h"
 #include "engine/batch/batch_runner.h"
 #include "engine/batch/experiment_spec.h"
@@ -24,24 +24,26 @@ namespace {
 std::unique_ptr<FrameSource> OpenDataset(const ExperimentSpec& spec, const std::string& base_dir) {
   const JsonReader reader(spec.dataset, spec.source, "dataset");
   if (spec.dataset.contains("synthetic"))
-    return std::make_unique<SyntheticFrameSource>(SyntheticSourceOptionsFromJson(reader.Child("synthetic")));
+    return std::make_unique<SyntheticFrameSource>(
+        SyntheticSourceOptionsFromJson(reader.Child("synthetic")));
   return OpenFrameSource(reader, base_dir);
 }
 
 }  // namespace
 
 int RunRun(int argc, char** argv) {
-  Args args("run",
-            "Run an experiment spec (experiments/*.json) and write a run directory: spec.resolved.json, "
-            "manifest.json, trials.jsonl, status.json, distributions/. Usage: photomodel run SPEC.json "
-            "[--out RUN_DIR] [--jobs N] [--shard K/N] [--resume]",
-            {{"out", "RUN_DIR", "run directory (default runs/<spec name>, or runs/<name>/shard_K_of_N)"},
-             {"jobs", "N", "worker threads (default: hardware concurrency)"},
-             {"shard", "K/N", "run only shard K of N (0 <= K < N); combine with photomodel merge"},
-             {"resume", "", "continue an interrupted run in RUN_DIR (skips recorded trials)"},
-             {"check", "", "validate the spec and the dataset, print the trial count, run nothing"},
-             {"quiet", "", "no progress output"}},
-            argc, argv, 2);
+  Args args(
+      "run",
+      "Run an experiment spec (experiments/*.json) and write a run directory: spec.resolved.json, "
+      "manifest.json, trials.jsonl, status.json, distributions/. Usage: photomodel run SPEC.json "
+      "[--out RUN_DIR] [--jobs N] [--shard K/N] [--resume]",
+      {{"out", "RUN_DIR", "run directory (default runs/<spec name>, or runs/<name>/shard_K_of_N)"},
+       {"jobs", "N", "worker threads (default: hardware concurrency)"},
+       {"shard", "K/N", "run only shard K of N (0 <= K < N); combine with photomodel merge"},
+       {"resume", "", "continue an interrupted run in RUN_DIR (skips recorded trials)"},
+       {"check", "", "validate the spec and the dataset, print the trial count, run nothing"},
+       {"quiet", "", "no progress output"}},
+      argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
     return 0;
@@ -58,7 +60,8 @@ int RunRun(int argc, char** argv) {
   options.resume = args.Has("resume");
   std::string default_out = "runs/" + spec.name;
   if (options.shard.count > 1)
-    default_out += "/shard_" + std::to_string(options.shard.index) + "_of_" + std::to_string(options.shard.count);
+    default_out += "/shard_" + std::to_string(options.shard.index) + "_of_" +
+                   std::to_string(options.shard.count);
   options.out_dir = args.Get("out", default_out);
   options.log = args.Has("quiet") ? nullptr : stderr;
   options.terminal = isatty(STDERR_FILENO) == 1;
@@ -69,18 +72,21 @@ int RunRun(int argc, char** argv) {
   if (args.Has("check")) {
     ResolveConditions(spec, source->Keys());
     const auto trials = ExpandTrials(spec, source->Keys());
-    std::printf("%s: valid; %zu trials (%zu sweep points), dataset: %s\n", spec_path.c_str(), trials.size(),
-                ExpandSweep(spec).size(), source->Describe().c_str());
+    std::printf("%s: valid; %zu trials (%zu sweep points), dataset: %s\n", spec_path.c_str(),
+                trials.size(), ExpandSweep(spec).size(), source->Describe().c_str());
     return 0;
   }
   if (options.log)
-    std::fprintf(options.log, "run %s: dataset %s, %d jobs, out %s\n", spec.name.c_str(), source->Describe().c_str(),
-                 options.jobs > 0 ? options.jobs : ThreadPool::DefaultThreads(), options.out_dir.c_str());
+    std::fprintf(options.log, "run %s: dataset %s, %d jobs, out %s\n", spec.name.c_str(),
+                 source->Describe().c_str(),
+                 options.jobs > 0 ? options.jobs : ThreadPool::DefaultThreads(),
+                 options.out_dir.c_str());
   const bool want_report = spec.outputs.value("report", false);
   const RunSummary summary = RunExperiment(spec, *source, options);
-  std::printf("%s: %zu trials (%zu run now, %zu already recorded), %zu distribution frames, %.1f s\n",
-              options.out_dir.c_str(), summary.total, summary.ran, summary.skipped, summary.distributions,
-              summary.wall_seconds);
+  std::printf(
+      "%s: %zu trials (%zu run now, %zu already recorded), %zu distribution frames, %.1f s\n",
+      options.out_dir.c_str(), summary.total, summary.ran, summary.skipped, summary.distributions,
+      summary.wall_seconds);
   if (want_report && options.shard.count == 1) {
     std::string command = "report";
     std::string dir = options.out_dir;

@@ -20,8 +20,10 @@ namespace fs = std::filesystem;
 std::string Quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out.append("'\\''");
-    else out.push_back(c);
+    if (c == '\'')
+      out.append("'\\''");
+    else
+      out.push_back(c);
   }
   return out + "'";
 }
@@ -39,11 +41,14 @@ void WriteScript(const fs::path& path, const std::string& text) {
 
 int RunSlurm(int argc, char** argv) {
   Args args("slurm",
-            "Write Slurm batch scripts for SPEC.json: a job array of N shards (photomodel run --shard) and a "
-            "dependent job that merges them into RUN_DIR (and reports when the spec asks). Usage: photomodel "
+            "Write Slurm batch scripts for SPEC.json: a job array of N shards (photomodel run "
+            "--shard) and a "
+            "dependent job that merges them into RUN_DIR (and reports when the spec asks). Usage: "
+            "photomodel "
             "slurm SPEC.json --array N [--out RUN_DIR]",
             {{"array", "N", "number of shards (array tasks)"},
-             {"out", "RUN_DIR", "merged run directory (default runs/<spec name>); shards go to RUN_DIR.shards/"},
+             {"out", "RUN_DIR",
+              "merged run directory (default runs/<spec name>); shards go to RUN_DIR.shards/"},
              {"cpus-per-task", "C", "CPUs per array task, used as --jobs (default 2)"},
              {"partition", "NAME", "Slurm partition"},
              {"time", "LIMIT", "time limit per task (e.g. 02:00:00)"},
@@ -53,12 +58,14 @@ int RunSlurm(int argc, char** argv) {
     std::cout << args.HelpText();
     return 0;
   }
-  if (args.Positional().size() != 1) throw InputError("slurm", "expected one SPEC.json (see --help)");
+  if (args.Positional().size() != 1)
+    throw InputError("slurm", "expected one SPEC.json (see --help)");
   const ExperimentSpec spec = LoadExperimentSpec(args.Positional()[0]);  // validates
   const long n = args.GetInt("array", 0);
   if (n < 1 || n > 100000) throw InputError("--array", "expected an integer 1 ... 100000");
   const long cpus = args.GetInt("cpus-per-task", 2);
-  if (cpus < 1 || cpus > 4096) throw InputError("--cpus-per-task", "expected an integer 1 ... 4096");
+  if (cpus < 1 || cpus > 4096)
+    throw InputError("--cpus-per-task", "expected an integer 1 ... 4096");
   const fs::path spec_path = fs::absolute(args.Positional()[0]);
   const fs::path run_dir = fs::absolute(args.Get("out", "runs/" + spec.name));
   const fs::path shards_dir = run_dir.string() + ".shards";
@@ -83,7 +90,8 @@ int RunSlurm(int argc, char** argv) {
   array += "# A requeued or restarted task continues its shard.\n";
   array += "if [ -d \"$OUT\" ] && [ -n \"$(ls -A \"$OUT\")\" ]; then RESUME=--resume; fi\n";
   array += Quote(program) + " run " + Quote(spec_path.string()) + " --out \"$OUT\" --shard \"$K/" +
-           std::to_string(n) + "\" --jobs \"${SLURM_CPUS_PER_TASK:-" + std::to_string(cpus) + "}\" $RESUME\n";
+           std::to_string(n) + "\" --jobs \"${SLURM_CPUS_PER_TASK:-" + std::to_string(cpus) +
+           "}\" $RESUME\n";
 
   std::string merge = header;
   merge += "#SBATCH --job-name=pm-" + spec.name + "-merge\n";
@@ -91,16 +99,19 @@ int RunSlurm(int argc, char** argv) {
   merge += "#SBATCH --output=" + (scripts / "logs").string() + "/merge.log\n";
   merge += "set -euo pipefail\n";
   merge += "SHARDS=()\n";
-  merge += "for K in $(seq 0 " + std::to_string(n - 1) + "); do SHARDS+=(" + Quote(shards_dir.string()) + "/" +
-           shard_name + "); done\n";
+  merge += "for K in $(seq 0 " + std::to_string(n - 1) + "); do SHARDS+=(" +
+           Quote(shards_dir.string()) + "/" + shard_name + "); done\n";
   merge += Quote(program) + " merge " + Quote(run_dir.string()) + " \"${SHARDS[@]}\"\n";
-  if (spec.outputs.value("report", false)) merge += Quote(program) + " report " + Quote(run_dir.string()) + "\n";
+  if (spec.outputs.value("report", false))
+    merge += Quote(program) + " report " + Quote(run_dir.string()) + "\n";
 
-  std::string submit = "#!/bin/bash\n# Submits the shard array and the merge job that waits for it.\nset -euo pipefail\n";
+  std::string submit =
+      "#!/bin/bash\n# Submits the shard array and the merge job that waits for it.\nset -euo "
+      "pipefail\n";
   submit += "ARRAY=$(sbatch --parsable " + Quote((scripts / "array.sbatch").string()) + ")\n";
   submit += "ARRAY=${ARRAY%%;*}\n";
-  submit += "MERGE=$(sbatch --parsable --dependency=afterok:$ARRAY " + Quote((scripts / "merge.sbatch").string()) +
-            ")\n";
+  submit += "MERGE=$(sbatch --parsable --dependency=afterok:$ARRAY " +
+            Quote((scripts / "merge.sbatch").string()) + ")\n";
   submit += "echo \"array job $ARRAY, merge job ${MERGE%%;*}\"\n";
 
   WriteScript(scripts / "array.sbatch", array);

@@ -61,9 +61,10 @@ class FrameCache {
         std::lock_guard<std::mutex> source_lock(source_mutex_);
         frame = source_.LoadFrame(key);
       }
-      const PreparedFrame prepared =
-          PrepareFrame(source_.Rig(), frame.left_rgb, frame.right_rgb, fitness_.hue, key.ToString());
-      e.fitness = std::make_shared<const FitnessEvaluator>(models_.at(key.cloth_id), prepared, fitness_);
+      const PreparedFrame prepared = PrepareFrame(source_.Rig(), frame.left_rgb, frame.right_rgb,
+                                                  fitness_.hue, key.ToString());
+      e.fitness =
+          std::make_shared<const FitnessEvaluator>(models_.at(key.cloth_id), prepared, fitness_);
       e.ground_truth = frame.meta.ground_truth;
     }
     return Use{e.fitness, e.ground_truth};
@@ -89,7 +90,9 @@ class FrameCache {
   std::map<std::string, std::unique_ptr<Entry>> entries_;  // filled before the run, then fixed
 };
 
-std::string ShardName(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+std::string ShardName(const Shard& s) {
+  return std::to_string(s.index) + "/" + std::to_string(s.count);
+}
 
 bool DirectoryHasEntries(const std::string& dir) {
   std::error_code ec;
@@ -103,7 +106,8 @@ bool DirectoryHasEntries(const std::string& dir) {
 RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (options.out_dir.empty()) throw InputError("--out", "no run directory given");
-  if (options.shard.count < 1 || options.shard.index < 0 || options.shard.index >= options.shard.count)
+  if (options.shard.count < 1 || options.shard.index < 0 ||
+      options.shard.index >= options.shard.count)
     throw InputError("--shard", "expected 0 <= K < N");
   const std::vector<FrameKey> keys = source.Keys();
   ResolveConditions(spec, keys);
@@ -125,18 +129,20 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   Json manifest;
   if (DirectoryHasEntries(dir)) {
     if (!options.resume)
-      throw InputError(dir, "run directory exists and is not empty (use --resume to continue it, "
-                            "or choose another --out)");
+      throw InputError(dir,
+                       "run directory exists and is not empty (use --resume to continue it, "
+                       "or choose another --out)");
     if (!fs::exists(manifest_path) || !fs::exists(dir + "/spec.resolved.json"))
       throw InputError(dir, "not a run directory (no manifest.json / spec.resolved.json)");
     manifest = ReadJsonFile(manifest_path);
     if (manifest.value("spec_hash", "") != spec_hash)
       throw InputError(dir, "the spec differs from the one this run was started with (spec hash " +
-                                manifest.value("spec_hash", std::string("?")) + " there, " + spec_hash +
-                                " now); start a new run directory");
+                                manifest.value("spec_hash", std::string("?")) + " there, " +
+                                spec_hash + " now); start a new run directory");
     if (manifest.value("shard", "") != ShardName(options.shard))
-      throw InputError(dir, "this run directory is shard " + manifest.value("shard", std::string("?")) +
-                                ", not " + ShardName(options.shard));
+      throw InputError(dir, "this run directory is shard " +
+                                manifest.value("shard", std::string("?")) + ", not " +
+                                ShardName(options.shard));
     if (manifest.value("dataset_hash", "") != dataset_hash)
       throw InputError(dir, "the dataset differs from the one this run was started with");
   } else {
@@ -170,20 +176,23 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   std::set<std::string> finished;
   for (const auto& r : log.records) finished.insert(r["trial_id"].get<std::string>());
   if (options.log && log.dropped_lines)
-    std::fprintf(options.log, "run: dropped %zu torn record(s) at the end of %s\n", log.dropped_lines,
-                 trials_path.c_str());
+    std::fprintf(options.log, "run: dropped %zu torn record(s) at the end of %s\n",
+                 log.dropped_lines, trials_path.c_str());
   std::vector<const TrialSpec*> pending;
   for (const auto* t : trials)
     if (!finished.count(t->trial_id)) pending.push_back(t);
   std::vector<const DistributionTask*> pending_distributions;
   for (const auto* d : distributions) {
     const auto names = d->FileNames(spec.distributions);
-    if (!std::all_of(names.begin(), names.end(), [&](const std::string& n) { return fs::exists(dist_dir + "/" + n); }))
+    if (!std::all_of(names.begin(), names.end(),
+                     [&](const std::string& n) { return fs::exists(dist_dir + "/" + n); }))
       pending_distributions.push_back(d);
   }
 
-  Json session{{"start_time", IsoTimeUtc()}, {"jobs", options.jobs > 0 ? options.jobs : ThreadPool::DefaultThreads()},
-               {"host", HostName()}, {"skipped", trials.size() - pending.size()}};
+  Json session{{"start_time", IsoTimeUtc()},
+               {"jobs", options.jobs > 0 ? options.jobs : ThreadPool::DefaultThreads()},
+               {"host", HostName()},
+               {"skipped", trials.size() - pending.size()}};
   manifest["state"] = "running";
   manifest["sessions"].push_back(session);
   WriteJsonFile(manifest_path, manifest);
@@ -198,9 +207,10 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
     for (const auto* d : pending_distributions) cloths.insert(d->frame.cloth_id);
     for (const auto& cloth : cloths) {
       const ModelImagePair images = source.LoadModelImages(cloth, spec.model_reference);
-      models[cloth] = BuildPhotoModel(images.background_rgb, images.cloth_rgb, source.GetModelCamera(), spec.model);
-      models[cloth].Validate("photo-model of " + cloth + " (" + spec.model_reference.light_source + ", " +
-                             LuxName(spec.model_reference.lux) + " lx)");
+      models[cloth] = BuildPhotoModel(images.background_rgb, images.cloth_rgb,
+                                      source.GetModelCamera(), spec.model);
+      models[cloth].Validate("photo-model of " + cloth + " (" + spec.model_reference.light_source +
+                             ", " + LuxName(spec.model_reference.lux) + " lx)");
     }
   }
 
@@ -209,10 +219,11 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   for (const auto* d : pending_distributions) cache.AddUse(d->frame);
 
   TrialAppender appender(trials_path, static_cast<long long>(log.good_bytes));
-  ProgressReporter progress("run " + spec.name + (options.shard.count > 1 ? " shard " + ShardName(options.shard) : ""),
-                            trials.size() + distributions.size(),
-                            trials.size() - pending.size() + distributions.size() - pending_distributions.size(),
-                            options.terminal, options.log, options.log_interval_seconds);
+  ProgressReporter progress(
+      "run " + spec.name + (options.shard.count > 1 ? " shard " + ShardName(options.shard) : ""),
+      trials.size() + distributions.size(),
+      trials.size() - pending.size() + distributions.size() - pending_distributions.size(),
+      options.terminal, options.log, options.log_interval_seconds);
   std::mutex status_mutex;
   size_t done = trials.size() - pending.size();
   auto last_status = std::chrono::steady_clock::now();
@@ -225,7 +236,8 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
     // A distribution is queued right after the last trial on its frame, so that the frame's
     // prepared data is released early; the rest (frames without pending trials) at the end.
     std::map<std::string, std::vector<const DistributionTask*>> distributions_by_frame;
-    for (const auto* d : pending_distributions) distributions_by_frame[d->frame.ToString()].push_back(d);
+    for (const auto* d : pending_distributions)
+      distributions_by_frame[d->frame.ToString()].push_back(d);
     auto submit_distributions = [&](const std::string& frame_id) {
       auto it = distributions_by_frame.find(frame_id);
       if (it == distributions_by_frame.end()) return;
@@ -248,10 +260,12 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         const auto wall_start = std::chrono::steady_clock::now();
         const double cpu_start = ThreadCpuSeconds();
         EstimateResult result;
-        result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); }, spec.search, t->seed);
+        result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); },
+                                             spec.search, t->seed);
         TrialTiming timing;
         timing.cpu_seconds = ThreadCpuSeconds() - cpu_start;
-        timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        timing.wall_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
         // A gene with |e| > 1 is read as the normalized rotation (QuaternionOverflow::kNormalize);
         // record that rotation as a valid pose (|e| <= 1, e0 >= 0), and F there.
         if (result.summary.best_pose.VectorNormSquared() > 1.0)
@@ -270,7 +284,8 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
           WriteStatus(status_path, "running", trials.size(), done);
         }
       });
-      if (i + 1 == pending.size() || !(pending[i + 1]->frame == t->frame)) submit_distributions(t->frame.ToString());
+      if (i + 1 == pending.size() || !(pending[i + 1]->frame == t->frame))
+        submit_distributions(t->frame.ToString());
     }
     for (const auto* d : pending_distributions) submit_distributions(d->frame.ToString());
     pool.Wait();
@@ -295,7 +310,8 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   WriteTrialLog(trials_path, lines);
   WriteStatus(status_path, "done", trials.size(), lines.size());
 
-  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  summary.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   manifest["state"] = "done";
   manifest["end_time"] = IsoTimeUtc();
   Json& last = manifest["sessions"].back();

@@ -19,8 +19,8 @@ struct RunOptions {
   int jobs = 0;         // worker threads; <= 0: hardware concurrency
   Shard shard;          // which 1/N of the trials (and distributions) this run does
   bool resume = false;  // continue an existing run directory; otherwise it must be empty or absent
-  std::FILE* log = stderr;   // progress and messages; null: silent
-  bool terminal = false;     // live progress line (stderr is a terminal) instead of log lines
+  std::FILE* log = stderr;  // progress and messages; null: silent
+  bool terminal = false;    // live progress line (stderr is a terminal) instead of log lines
   double log_interval_seconds = 10;
   // Identity of the dataset for the manifest; empty: a hash of the source's description, the
   // dataset spec and the frame keys.

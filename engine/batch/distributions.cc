@@ -11,7 +11,8 @@ namespace photomodel {
 std::vector<std::string> DistributionTask::FileNames(const DistributionSpec& spec) const {
   std::vector<std::string> names;
   if (spec.xy) names.push_back(stem + "_xy.json");
-  for (RotationAxis axis : spec.angle_axes) names.push_back(stem + "_angle_" + ToString(axis) + ".json");
+  for (RotationAxis axis : spec.angle_axes)
+    names.push_back(stem + "_angle_" + ToString(axis) + ".json");
   return names;
 }
 
@@ -48,7 +49,9 @@ void ComputeDistribution(const ExperimentSpec& spec, const DistributionTask& tas
     base_kind = "ground_truth";
   } else {
     auto optimizer = MakeOptimizer(JsonReader(spec.optimizer, "resolved spec", "optimizer"));
-    base = optimizer->Maximize(objective, spec.search, DeriveSeed(spec.seed, "distribution/" + task.frame.ToString()))
+    base = optimizer
+               ->Maximize(objective, spec.search,
+                          DeriveSeed(spec.seed, "distribution/" + task.frame.ToString()))
                .best_pose;
     if (base.VectorNormSquared() > 1.0) base = TransformToPose(PoseToTransform(base));
     base_kind = "best_found";
@@ -64,9 +67,12 @@ void ComputeDistribution(const ExperimentSpec& spec, const DistributionTask& tas
   };
   const DistributionSpec& d = spec.distributions;
   if (d.xy) {
-    const Axis x{base.x_mm + d.x_offset_mm.start, base.x_mm + d.x_offset_mm.stop, d.x_offset_mm.step};
-    const Axis y{base.y_mm + d.y_offset_mm.start, base.y_mm + d.y_offset_mm.stop, d.y_offset_mm.step};
-    WriteJsonFile(directory + "/" + task.stem + "_xy.json", annotate(XyScanToJson(ScanXy(objective, base, x, y))));
+    const Axis x{base.x_mm + d.x_offset_mm.start, base.x_mm + d.x_offset_mm.stop,
+                 d.x_offset_mm.step};
+    const Axis y{base.y_mm + d.y_offset_mm.start, base.y_mm + d.y_offset_mm.stop,
+                 d.y_offset_mm.step};
+    WriteJsonFile(directory + "/" + task.stem + "_xy.json",
+                  annotate(XyScanToJson(ScanXy(objective, base, x, y))));
   }
   for (RotationAxis axis : d.angle_axes)
     WriteJsonFile(directory + "/" + task.stem + "_angle_" + ToString(axis) + ".json",

@@ -13,11 +13,22 @@
 namespace photomodel {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {
-    "$schema",      "name",   "description", "dataset", "conditions",
-    "model",        "fitness", "search",     "optimizer", "sweep",
-    "trials",       "seed",   "recognition_threshold", "pose_tolerance",
-    "distributions", "outputs"};
+const std::vector<std::string> kTopLevelKeys = {"$schema",
+                                                "name",
+                                                "description",
+                                                "dataset",
+                                                "conditions",
+                                                "model",
+                                                "fitness",
+                                                "search",
+                                                "optimizer",
+                                                "sweep",
+                                                "trials",
+                                                "seed",
+                                                "recognition_threshold",
+                                                "pose_tolerance",
+                                                "distributions",
+                                                "outputs"};
 
 std::string TypeName(const Json& j) {
   if (j.is_null()) return "null";
@@ -63,8 +74,8 @@ class Problems {
   void ThrowIfAny() const {
     if (list_.empty()) return;
     std::string message = std::to_string(list_.size()) +
-                          (list_.size() == 1 ? " problem" : " problems") +
-                          " in experiment spec " + source_ + ":";
+                          (list_.size() == 1 ? " problem" : " problems") + " in experiment spec " +
+                          source_ + ":";
     for (const auto& p : list_) message += "\n  " + p;
     throw InputError(message);
   }
@@ -80,7 +91,8 @@ void RejectUnknown(Problems& problems, const Json& object, const std::string& pa
   for (const auto& item : object.items()) {
     if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
     std::string message = "unknown key \"" + item.key() + "\"";
-    if (auto near = NearestName(item.key(), allowed)) message += " (did you mean \"" + *near + "\"?)";
+    if (auto near = NearestName(item.key(), allowed))
+      message += " (did you mean \"" + *near + "\"?)";
     problems.Add(JoinPath(path, item.key()), message);
   }
 }
@@ -88,7 +100,8 @@ void RejectUnknown(Problems& problems, const Json& object, const std::string& pa
 bool ExpectType(Problems& problems, const Json& j, const std::string& path, bool ok,
                 const std::string& expected) {
   if (ok) return true;
-  const bool scalar = j.is_number() || j.is_boolean() || (j.is_string() && j.get<std::string>().size() < 40);
+  const bool scalar =
+      j.is_number() || j.is_boolean() || (j.is_string() && j.get<std::string>().size() < 40);
   problems.Add(path, "expected " + expected + ", got " + (scalar ? j.dump() : TypeName(j)));
   return false;
 }
@@ -116,7 +129,8 @@ bool CheckFieldwise(Problems& problems, const Json& object, const std::string& p
 bool ValidId(const std::string& s) {
   if (s.empty()) return false;
   for (char c : s)
-    if (c == '/' || c == '\\' || c == ',' || c == ' ' || static_cast<unsigned char>(c) < 32) return false;
+    if (c == '/' || c == '\\' || c == ',' || c == ' ' || static_cast<unsigned char>(c) < 32)
+      return false;
   return true;
 }
 
@@ -157,7 +171,8 @@ std::optional<std::vector<double>> LuxListOrAll(Problems& problems, const Json& 
       problems.Add(p, "lux " + j[i].dump() + " out of range, expected a value > 0");
       continue;
     }
-    if (std::find(out.begin(), out.end(), v) != out.end()) problems.Add(p, j[i].dump() + " listed twice");
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      problems.Add(p, j[i].dump() + " listed twice");
     out.push_back(v);
   }
   return out;
@@ -172,12 +187,13 @@ std::optional<std::vector<int>> RepeatListOrAll(Problems& problems, const Json& 
   std::vector<int> out;
   for (size_t i = 0; i < j.size(); ++i) {
     const std::string p = IndexPath(path, i);
-    if (!ExpectType(problems, j[i], p, j[i].is_number_integer() && j[i].get<long>() >= 0 &&
-                                           j[i].get<long>() < 1000000,
+    if (!ExpectType(problems, j[i], p,
+                    j[i].is_number_integer() && j[i].get<long>() >= 0 && j[i].get<long>() < 1000000,
                     "an integer 0 <= repeat < 1000000"))
       continue;
     const int v = j[i].get<int>();
-    if (std::find(out.begin(), out.end(), v) != out.end()) problems.Add(p, j[i].dump() + " listed twice");
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      problems.Add(p, j[i].dump() + " listed twice");
     out.push_back(v);
   }
   return out;
@@ -188,11 +204,14 @@ void ParseSelection(Problems& problems, const Json& j, const std::string& path,
   std::vector<std::string> allowed = {"cloths", "light_sources", "lux", "repeats"};
   allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
   RejectUnknown(problems, j, path, allowed);
-  if (j.contains("cloths")) selection.cloths = StringListOrAll(problems, j["cloths"], JoinPath(path, "cloths"));
+  if (j.contains("cloths"))
+    selection.cloths = StringListOrAll(problems, j["cloths"], JoinPath(path, "cloths"));
   if (j.contains("light_sources"))
-    selection.light_sources = StringListOrAll(problems, j["light_sources"], JoinPath(path, "light_sources"));
+    selection.light_sources =
+        StringListOrAll(problems, j["light_sources"], JoinPath(path, "light_sources"));
   if (j.contains("lux")) selection.lux = LuxListOrAll(problems, j["lux"], JoinPath(path, "lux"));
-  if (j.contains("repeats")) selection.repeats = RepeatListOrAll(problems, j["repeats"], JoinPath(path, "repeats"));
+  if (j.contains("repeats"))
+    selection.repeats = RepeatListOrAll(problems, j["repeats"], JoinPath(path, "repeats"));
 }
 
 Axis ParseAxis(Problems& problems, const Json& j, const std::string& path, const Axis& fallback) {
@@ -224,7 +243,8 @@ Json SelectionToJson(const ConditionSelection& s) {
 }  // namespace
 
 std::string LuxName(double lux) {
-  if (lux == std::floor(lux) && std::fabs(lux) < 1e12) return std::to_string(static_cast<long long>(lux));
+  if (lux == std::floor(lux) && std::fabs(lux) < 1e12)
+    return std::to_string(static_cast<long long>(lux));
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%g", lux);
   return buffer;
@@ -245,16 +265,19 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     problems.Add("name", "missing required field (a short name, e.g. \"smoke\")");
   } else if (ExpectType(problems, json["name"], "name", json["name"].is_string(), "a string")) {
     spec.name = json["name"].get<std::string>();
-    const bool ok = !spec.name.empty() && std::all_of(spec.name.begin(), spec.name.end(), [](char c) {
-      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-    });
-    if (!ok) problems.Add("name", "\"" + spec.name + "\": expected letters, digits, '_', '-' or '.'");
+    const bool ok =
+        !spec.name.empty() && std::all_of(spec.name.begin(), spec.name.end(), [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+        });
+    if (!ok)
+      problems.Add("name", "\"" + spec.name + "\": expected letters, digits, '_', '-' or '.'");
   }
 
   // dataset: passed through; only its shape is checked here.
   if (!json.contains("dataset")) {
     problems.Add("dataset", "missing required field ({\"path\": DIR} or {\"simulate\": {...}})");
-  } else if (ExpectType(problems, json["dataset"], "dataset", json["dataset"].is_object(), "an object")) {
+  } else if (ExpectType(problems, json["dataset"], "dataset", json["dataset"].is_object(),
+                        "an object")) {
     spec.dataset = json["dataset"];
     if (spec.dataset.size() != 1)
       problems.Add("dataset", "expected exactly one of \"path\", \"simulate\" or \"synthetic\"");
@@ -262,20 +285,21 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
       problems.Add("dataset.path", "expected a string, got " + TypeName(spec.dataset["path"]));
     for (const char* kind : {"simulate", "synthetic"})
       if (spec.dataset.contains(kind) && !spec.dataset[kind].is_object())
-        problems.Add(std::string("dataset.") + kind, "expected an object, got " + TypeName(spec.dataset[kind]));
+        problems.Add(std::string("dataset.") + kind,
+                     "expected an object, got " + TypeName(spec.dataset[kind]));
   }
 
   // conditions
-  if (json.contains("conditions") &&
-      ExpectType(problems, json["conditions"], "conditions", json["conditions"].is_object(), "an object"))
+  if (json.contains("conditions") && ExpectType(problems, json["conditions"], "conditions",
+                                                json["conditions"].is_object(), "an object"))
     ParseSelection(problems, json["conditions"], "conditions", spec.conditions);
 
   // model
   if (json.contains("model") &&
       ExpectType(problems, json["model"], "model", json["model"].is_object(), "an object")) {
     const Json& m = json["model"];
-    if (m.contains("reference") &&
-        ExpectType(problems, m["reference"], "model.reference", m["reference"].is_object(), "an object")) {
+    if (m.contains("reference") && ExpectType(problems, m["reference"], "model.reference",
+                                              m["reference"].is_object(), "an object")) {
       const Json& r = m["reference"];
       RejectUnknown(problems, r, "model.reference", {"light_source", "lux"});
       if (r.contains("light_source") &&
@@ -306,8 +330,8 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
   Json optimizer_raw = Json{{"kind", "ga"}};
   bool optimizer_ok = true;
   bool kind_ok = true;
-  if (json.contains("optimizer") &&
-      ExpectType(problems, json["optimizer"], "optimizer", json["optimizer"].is_object(), "an object")) {
+  if (json.contains("optimizer") && ExpectType(problems, json["optimizer"], "optimizer",
+                                               json["optimizer"].is_object(), "an object")) {
     const Json& o = json["optimizer"];
     if (o.contains("kind")) {
       optimizer_ok = problems.Check([&] {
@@ -318,13 +342,16 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
       if (optimizer_ok) optimizer_raw["kind"] = o["kind"];
     }
     if (optimizer_ok) {
-      optimizer_ok = CheckFieldwise(problems, o, "optimizer", Json{{"kind", optimizer_raw["kind"]}}, {},
-                                    [&](const JsonReader& r) { MakeOptimizer(r); });
+      optimizer_ok = CheckFieldwise(problems, o, "optimizer", Json{{"kind", optimizer_raw["kind"]}},
+                                    {}, [&](const JsonReader& r) { MakeOptimizer(r); });
       for (const auto& item : o.items()) optimizer_raw[item.key()] = item.value();
     }
   }
   if (optimizer_ok)
-    problems.Check([&] { spec.optimizer = MakeOptimizer(JsonReader(optimizer_raw, source, "optimizer"))->SettingsJson(); });
+    problems.Check([&] {
+      spec.optimizer =
+          MakeOptimizer(JsonReader(optimizer_raw, source, "optimizer"))->SettingsJson();
+    });
 
   // sweep: {"setting": [values...], ...}, Cartesian product over the axes.
   if (json.contains("sweep") &&
@@ -337,7 +364,8 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
         sweep_ok = false;
         continue;
       }
-      if (!ExpectType(problems, item.value(), path, item.value().is_array() && !item.value().empty(),
+      if (!ExpectType(problems, item.value(), path,
+                      item.value().is_array() && !item.value().empty(),
                       "a non-empty array of values")) {
         sweep_ok = false;
         continue;
@@ -351,7 +379,8 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
           continue;
         }
         if (!v.is_number() && !v.is_string() && !v.is_boolean()) {
-          problems.Add(IndexPath(path, i), "expected a number, string or boolean, got " + TypeName(v));
+          problems.Add(IndexPath(path, i),
+                       "expected a number, string or boolean, got " + TypeName(v));
           sweep_ok = false;
           continue;
         }
@@ -383,7 +412,8 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
           }
           for (size_t a = 0; a < spec.sweep.size(); ++a) {
             settings[spec.sweep[a].name] = spec.sweep[a].values[index[a]];
-            point += (a ? "," : "") + spec.sweep[a].name + "=" + spec.sweep[a].values[index[a]].dump();
+            point +=
+                (a ? "," : "") + spec.sweep[a].name + "=" + spec.sweep[a].values[index[a]].dump();
           }
           try {
             MakeOptimizer(JsonReader(settings, source, "sweep"));
@@ -418,8 +448,8 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
 
   // pose_tolerance
   if (json.contains("pose_tolerance") &&
-      ExpectType(problems, json["pose_tolerance"], "pose_tolerance", json["pose_tolerance"].is_object(),
-                 "an object")) {
+      ExpectType(problems, json["pose_tolerance"], "pose_tolerance",
+                 json["pose_tolerance"].is_object(), "an object")) {
     const Json& t = json["pose_tolerance"];
     RejectUnknown(problems, t, "pose_tolerance", {"translation_mm", "rotation_deg"});
     if (t.contains("translation_mm") &&
@@ -437,14 +467,14 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
 
   // distributions
   if (json.contains("distributions") &&
-      ExpectType(problems, json["distributions"], "distributions", json["distributions"].is_object(),
-                 "an object")) {
+      ExpectType(problems, json["distributions"], "distributions",
+                 json["distributions"].is_object(), "an object")) {
     const Json& d = json["distributions"];
     DistributionSpec& dist = spec.distributions;
     dist.enabled = true;
     ParseSelection(problems, d, "distributions", dist.conditions, {"enabled", "xy", "angle"});
-    if (d.contains("enabled") &&
-        ExpectType(problems, d["enabled"], "distributions.enabled", d["enabled"].is_boolean(), "a boolean"))
+    if (d.contains("enabled") && ExpectType(problems, d["enabled"], "distributions.enabled",
+                                            d["enabled"].is_boolean(), "a boolean"))
       dist.enabled = d["enabled"].get<bool>();
     if (d.contains("xy")) {
       const Json& xy = d["xy"];
@@ -453,16 +483,21 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
       } else if (ExpectType(problems, xy, "distributions.xy", xy.is_object(),
                             "false or {\"x_mm\": [start, stop, step], \"y_mm\": [...]}")) {
         RejectUnknown(problems, xy, "distributions.xy", {"x_mm", "y_mm"});
-        if (xy.contains("x_mm")) dist.x_offset_mm = ParseAxis(problems, xy["x_mm"], "distributions.xy.x_mm", dist.x_offset_mm);
-        if (xy.contains("y_mm")) dist.y_offset_mm = ParseAxis(problems, xy["y_mm"], "distributions.xy.y_mm", dist.y_offset_mm);
+        if (xy.contains("x_mm"))
+          dist.x_offset_mm =
+              ParseAxis(problems, xy["x_mm"], "distributions.xy.x_mm", dist.x_offset_mm);
+        if (xy.contains("y_mm"))
+          dist.y_offset_mm =
+              ParseAxis(problems, xy["y_mm"], "distributions.xy.y_mm", dist.y_offset_mm);
       }
     }
     if (d.contains("angle")) {
       const Json& an = d["angle"];
       if (an.is_boolean()) {
         if (!an.get<bool>()) dist.angle_axes.clear();
-      } else if (ExpectType(problems, an, "distributions.angle", an.is_object(),
-                            "false or {\"axes\": [\"z\", ...], \"angle_deg\": [start, stop, step]}")) {
+      } else if (ExpectType(
+                     problems, an, "distributions.angle", an.is_object(),
+                     "false or {\"axes\": [\"z\", ...], \"angle_deg\": [start, stop, step]}")) {
         RejectUnknown(problems, an, "distributions.angle", {"axes", "angle_deg"});
         if (an.contains("axes") &&
             ExpectType(problems, an["axes"], "distributions.angle.axes", an["axes"].is_array(),
@@ -473,20 +508,24 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
             const Json& a = an["axes"][i];
             if (!ExpectType(problems, a, p, a.is_string(), "a string")) continue;
             problems.Check([&] {
-              const RotationAxis axis = RotationAxisFromString(a.get<std::string>(), source + ": " + p);
-              if (std::find(dist.angle_axes.begin(), dist.angle_axes.end(), axis) != dist.angle_axes.end())
+              const RotationAxis axis =
+                  RotationAxisFromString(a.get<std::string>(), source + ": " + p);
+              if (std::find(dist.angle_axes.begin(), dist.angle_axes.end(), axis) !=
+                  dist.angle_axes.end())
                 throw InputError(source + ": " + p, a.dump() + " listed twice");
               dist.angle_axes.push_back(axis);
             });
           }
         }
         if (an.contains("angle_deg"))
-          dist.angle_deg = ParseAxis(problems, an["angle_deg"], "distributions.angle.angle_deg", dist.angle_deg);
+          dist.angle_deg =
+              ParseAxis(problems, an["angle_deg"], "distributions.angle.angle_deg", dist.angle_deg);
       }
     }
     if (dist.enabled && !dist.xy && dist.angle_axes.empty())
-      problems.Add("distributions", "both \"xy\" and \"angle\" are off: nothing to compute "
-                                    "(set \"enabled\": false instead)");
+      problems.Add("distributions",
+                   "both \"xy\" and \"angle\" are off: nothing to compute "
+                   "(set \"enabled\": false instead)");
   }
 
   // outputs
@@ -496,8 +535,8 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     RejectUnknown(problems, o, "outputs", {"report", "history"});
     spec.outputs = Json{{"report", false}, {"history", true}};
     for (const char* key : {"report", "history"})
-      if (o.contains(key) &&
-          ExpectType(problems, o[key], std::string("outputs.") + key, o[key].is_boolean(), "a boolean"))
+      if (o.contains(key) && ExpectType(problems, o[key], std::string("outputs.") + key,
+                                        o[key].is_boolean(), "a boolean"))
         spec.outputs[key] = o[key];
   } else {
     spec.outputs = Json{{"report", false}, {"history", true}};
@@ -513,8 +552,8 @@ ExperimentSpec LoadExperimentSpec(const std::string& path) {
 
 Json ExperimentSpecToJson(const ExperimentSpec& spec) {
   Json model = ModelOptionsToJson(spec.model);
-  model["reference"] = Json{{"light_source", spec.model_reference.light_source},
-                            {"lux", spec.model_reference.lux}};
+  model["reference"] =
+      Json{{"light_source", spec.model_reference.light_source}, {"lux", spec.model_reference.lux}};
   Json sweep = Json::object();
   for (const auto& a : spec.sweep) sweep[a.name] = a.values;
   Json j{{"name", spec.name},
@@ -528,8 +567,9 @@ Json ExperimentSpecToJson(const ExperimentSpec& spec) {
          {"trials", spec.trials},
          {"seed", spec.seed},
          {"recognition_threshold", spec.recognition_threshold},
-         {"pose_tolerance", {{"translation_mm", spec.pose_tolerance.translation_mm},
-                             {"rotation_deg", spec.pose_tolerance.rotation_deg}}},
+         {"pose_tolerance",
+          {{"translation_mm", spec.pose_tolerance.translation_mm},
+           {"rotation_deg", spec.pose_tolerance.rotation_deg}}},
          {"outputs", spec.outputs}};
   const DistributionSpec& d = spec.distributions;
   Json dist = SelectionToJson(d.conditions);
@@ -538,8 +578,9 @@ Json ExperimentSpecToJson(const ExperimentSpec& spec) {
                     : Json(false);
   Json axes = Json::array();
   for (auto a : d.angle_axes) axes.push_back(ToString(a));
-  dist["angle"] = d.angle_axes.empty() ? Json(false)
-                                       : Json{{"axes", axes}, {"angle_deg", AxisToJson(d.angle_deg)}};
+  dist["angle"] = d.angle_axes.empty()
+                      ? Json(false)
+                      : Json{{"axes", axes}, {"angle_deg", AxisToJson(d.angle_deg)}};
   j["distributions"] = dist;
   return j;
 }
@@ -558,11 +599,14 @@ void ResolveConditions(ExperimentSpec& spec, const std::vector<FrameKey>& keys) 
     std::vector<double> luxes;
     std::vector<int> repeats;
     for (const auto& k : keys) {
-      if (std::find(cloths.begin(), cloths.end(), k.cloth_id) == cloths.end()) cloths.push_back(k.cloth_id);
+      if (std::find(cloths.begin(), cloths.end(), k.cloth_id) == cloths.end())
+        cloths.push_back(k.cloth_id);
       if (std::find(lights.begin(), lights.end(), k.condition.light_source) == lights.end())
         lights.push_back(k.condition.light_source);
-      if (std::find(luxes.begin(), luxes.end(), k.condition.lux) == luxes.end()) luxes.push_back(k.condition.lux);
-      if (std::find(repeats.begin(), repeats.end(), k.repeat) == repeats.end()) repeats.push_back(k.repeat);
+      if (std::find(luxes.begin(), luxes.end(), k.condition.lux) == luxes.end())
+        luxes.push_back(k.condition.lux);
+      if (std::find(repeats.begin(), repeats.end(), k.repeat) == repeats.end())
+        repeats.push_back(k.repeat);
     }
     std::sort(luxes.begin(), luxes.end());
     std::sort(repeats.begin(), repeats.end());
@@ -578,10 +622,22 @@ void ResolveConditions(ExperimentSpec& spec, const std::vector<FrameKey>& keys) 
     auto id = [](const std::string& s) { return s; };
     auto lux_name = [](double v) { return LuxName(v); };
     auto int_name = [](int v) { return std::to_string(v); };
-    if (s.cloths) check(*s.cloths, cloths, "cloths", id); else s.cloths = cloths;
-    if (s.light_sources) check(*s.light_sources, lights, "light_sources", id); else s.light_sources = lights;
-    if (s.lux) check(*s.lux, luxes, "lux", lux_name); else s.lux = luxes;
-    if (s.repeats) check(*s.repeats, repeats, "repeats", int_name); else s.repeats = repeats;
+    if (s.cloths)
+      check(*s.cloths, cloths, "cloths", id);
+    else
+      s.cloths = cloths;
+    if (s.light_sources)
+      check(*s.light_sources, lights, "light_sources", id);
+    else
+      s.light_sources = lights;
+    if (s.lux)
+      check(*s.lux, luxes, "lux", lux_name);
+    else
+      s.lux = luxes;
+    if (s.repeats)
+      check(*s.repeats, repeats, "repeats", int_name);
+    else
+      s.repeats = repeats;
   };
   if (keys.empty()) problems.Add("dataset", "the dataset has no frames");
   resolve(spec.conditions, "conditions");
@@ -592,9 +648,10 @@ void ResolveConditions(ExperimentSpec& spec, const std::vector<FrameKey>& keys) 
     for (const auto& light : *spec.conditions.light_sources)
       for (double lux : *spec.conditions.lux) {
         const bool found = std::any_of(keys.begin(), keys.end(), [&](const FrameKey& k) {
-          return k.cloth_id == cloth && k.condition.light_source == light && k.condition.lux == lux &&
-                 std::find(spec.conditions.repeats->begin(), spec.conditions.repeats->end(), k.repeat) !=
-                     spec.conditions.repeats->end();
+          return k.cloth_id == cloth && k.condition.light_source == light &&
+                 k.condition.lux == lux &&
+                 std::find(spec.conditions.repeats->begin(), spec.conditions.repeats->end(),
+                           k.repeat) != spec.conditions.repeats->end();
         });
         if (!found)
           problems.Add("conditions", "the dataset has no frame for " + cloth + "/" + light + "/" +

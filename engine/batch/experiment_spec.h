@@ -28,7 +28,7 @@ struct ConditionSelection {
 
 // One named sweep axis: an optimizer setting and the values it takes.
 struct SweepAxis {
-  std::string name;         // an optimizer setting, e.g. "population"
+  std::string name;  // an optimizer setting, e.g. "population"
   std::vector<Json> values;
 };
 
@@ -43,7 +43,7 @@ struct DistributionSpec {
   bool enabled = false;
   ConditionSelection conditions;  // cloths, light sources, lux (repeat: first of `repeats`)
   bool xy = true;
-  Axis x_offset_mm{-60, 60, 2};   // offsets from the base pose
+  Axis x_offset_mm{-60, 60, 2};  // offsets from the base pose
   Axis y_offset_mm{-60, 60, 2};
   std::vector<RotationAxis> angle_axes = {RotationAxis::kZ};
   Axis angle_deg{-180, 180, 2};

@@ -3,10 +3,9 @@
 #include <unistd.h>
 
 #include <Eigen/Core>
-#include <opencv2/core/version.hpp>
-
 #include <cstdio>
 #include <fstream>
+#include <opencv2/core/version.hpp>
 #include <thread>
 
 #include "engine/build_info.h"
@@ -40,8 +39,9 @@ std::string HexHash(uint64_t hash) {
 }
 
 Json ProvenanceJson() {
-  const std::string eigen = std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
-                            "." + std::to_string(EIGEN_MINOR_VERSION);
+  const std::string eigen = std::to_string(EIGEN_WORLD_VERSION) + "." +
+                            std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                            std::to_string(EIGEN_MINOR_VERSION);
   const std::string json = std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
                            std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
                            std::to_string(NLOHMANN_JSON_VERSION_PATCH);

@@ -18,8 +18,8 @@ std::string FormatDuration(double seconds) {
   return buffer;
 }
 
-ProgressReporter::ProgressReporter(std::string label, size_t total, size_t already_done, bool terminal,
-                                   std::FILE* out, double log_interval_seconds)
+ProgressReporter::ProgressReporter(std::string label, size_t total, size_t already_done,
+                                   bool terminal, std::FILE* out, double log_interval_seconds)
     : label_(std::move(label)),
       total_(total),
       done_(already_done),
@@ -52,17 +52,20 @@ void ProgressReporter::Finish() {
 
 void ProgressReporter::Print(bool final_line) {
   if (!out_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_ - start_done_) / elapsed : 0;
   const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : NAN;
-  const double percent = total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0;
+  const double percent =
+      total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0;
   if (terminal_) {
-    std::fprintf(out_, "\r\033[K%s %zu/%zu (%.0f%%) %.2f/s ETA %s", label_.c_str(), done_, total_, percent,
-                 rate, final_line ? "0s" : FormatDuration(eta).c_str());
+    std::fprintf(out_, "\r\033[K%s %zu/%zu (%.0f%%) %.2f/s ETA %s", label_.c_str(), done_, total_,
+                 percent, rate, final_line ? "0s" : FormatDuration(eta).c_str());
     if (final_line) std::fprintf(out_, " elapsed %s\n", FormatDuration(elapsed).c_str());
   } else {
-    std::fprintf(out_, "%s %zu/%zu (%.0f%%) %.2f/s elapsed %s ETA %s\n", label_.c_str(), done_, total_, percent,
-                 rate, FormatDuration(elapsed).c_str(), final_line ? "0s" : FormatDuration(eta).c_str());
+    std::fprintf(out_, "%s %zu/%zu (%.0f%%) %.2f/s elapsed %s ETA %s\n", label_.c_str(), done_,
+                 total_, percent, rate, FormatDuration(elapsed).c_str(),
+                 final_line ? "0s" : FormatDuration(eta).c_str());
   }
   std::fflush(out_);
 }

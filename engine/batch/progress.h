@@ -12,8 +12,8 @@ namespace photomodel {
 class ProgressReporter {
  public:
   // `out` may be null (silent). `already_done` counts trials finished by an earlier session.
-  ProgressReporter(std::string label, size_t total, size_t already_done, bool terminal, std::FILE* out,
-                   double log_interval_seconds = 10.0);
+  ProgressReporter(std::string label, size_t total, size_t already_done, bool terminal,
+                   std::FILE* out, double log_interval_seconds = 10.0);
   // Thread-safe: one more unit finished.
   void Step();
   // Prints the final line.

@@ -112,7 +112,8 @@ std::string IsoTimeUtc() {
 }
 
 void WriteStatus(const std::string& path, const std::string& state, size_t total, size_t done) {
-  WriteJsonFile(path, Json{{"state", state}, {"total", total}, {"done", done}, {"updated", IsoTimeUtc()}});
+  WriteJsonFile(
+      path, Json{{"state", state}, {"total", total}, {"done", done}, {"updated", IsoTimeUtc()}});
 }
 
 }  // namespace photomodel

@@ -12,10 +12,10 @@
 namespace photomodel {
 
 struct TrialLog {
-  std::vector<Json> records;        // every complete, parseable record, in file order
-  std::vector<std::string> lines;   // the same records as written (field order kept)
-  size_t good_bytes = 0;      // length of the file up to the end of the last good record
-  size_t dropped_lines = 0;   // torn or unparseable lines
+  std::vector<Json> records;       // every complete, parseable record, in file order
+  std::vector<std::string> lines;  // the same records as written (field order kept)
+  size_t good_bytes = 0;           // length of the file up to the end of the last good record
+  size_t dropped_lines = 0;        // torn or unparseable lines
 };
 
 // Reads trials.jsonl. A missing file gives no records. A line without its newline or that does

@@ -25,7 +25,8 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
     manifests.push_back(ReadJsonFile(d + "/manifest.json"));
     const Json status = ReadJsonFile(d + "/status.json");
     if (status.value("state", "") != "done")
-      throw InputError(d, "shard is not finished (status.json state \"" + status.value("state", std::string("?")) +
+      throw InputError(d, "shard is not finished (status.json state \"" +
+                              status.value("state", std::string("?")) +
                               "\"); resume it with photomodel run --resume");
   }
   const Json& first = manifests[0];
@@ -41,15 +42,20 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
     const int k = std::stoi(shard.substr(0, shard.find('/')));
     const int n = std::stoi(shard.substr(shard.find('/') + 1));
     if (shard_count >= 0 && n != shard_count)
-      throw InputError(shard_dirs[i], "shard " + shard + " does not match the shard count " + std::to_string(shard_count));
+      throw InputError(shard_dirs[i], "shard " + shard + " does not match the shard count " +
+                                          std::to_string(shard_count));
     shard_count = n;
-    if (!shard_indices.insert(k).second) throw InputError(shard_dirs[i], "shard " + shard + " given twice");
+    if (!shard_indices.insert(k).second)
+      throw InputError(shard_dirs[i], "shard " + shard + " given twice");
   }
   if (static_cast<int>(shard_indices.size()) != shard_count) {
     std::string missing;
     for (int k = 0; k < shard_count; ++k)
       if (!shard_indices.count(k))
-        missing.append(" ").append(std::to_string(k)).append("/").append(std::to_string(shard_count));
+        missing.append(" ")
+            .append(std::to_string(k))
+            .append("/")
+            .append(std::to_string(shard_count));
     throw InputError("merge", "missing shard(s):" + missing);
   }
 
@@ -58,13 +64,15 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
   std::vector<std::pair<int, std::string>> ordered;
   for (const auto& d : shard_dirs) {
     const TrialLog log = ReadTrialLog(d + "/trials.jsonl");
-    if (log.dropped_lines) throw InputError(d + "/trials.jsonl", "has torn records; resume the shard first");
+    if (log.dropped_lines)
+      throw InputError(d + "/trials.jsonl", "has torn records; resume the shard first");
     for (size_t i = 0; i < log.records.size(); ++i) {
       const std::string id = log.records[i]["trial_id"].get<std::string>();
       auto it = by_id.find(id);
       if (it != by_id.end()) {
         if (WithoutTimings(it->second.first) != WithoutTimings(log.records[i]))
-          throw InputError(d, "trial " + id + " is recorded with a different result in another shard");
+          throw InputError(d,
+                           "trial " + id + " is recorded with a different result in another shard");
         continue;
       }
       by_id.emplace(id, std::make_pair(log.records[i], log.lines[i]));
@@ -73,9 +81,10 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
   }
   const size_t total = first.value("total_trials", size_t{0});
   if (ordered.size() != total)
-    throw InputError("merge", "the shards hold " + std::to_string(ordered.size()) + " trials, the run has " +
-                                  std::to_string(total));
-  std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    throw InputError("merge", "the shards hold " + std::to_string(ordered.size()) +
+                                  " trials, the run has " + std::to_string(total));
+  std::stable_sort(ordered.begin(), ordered.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
 
   fs::create_directories(out_dir + "/distributions");
   fs::copy_file(shard_dirs[0] + "/spec.resolved.json", out_dir + "/spec.resolved.json");
@@ -99,15 +108,18 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
   }
 
   Json manifest = ProvenanceJson();
-  for (const char* key : {"format_version", "experiment", "spec_source", "spec_hash", "dataset", "dataset_hash",
-                          "total_trials"})
+  for (const char* key : {"format_version", "experiment", "spec_source", "spec_hash", "dataset",
+                          "dataset_hash", "total_trials"})
     if (first.contains(key)) manifest[key] = first[key];
   manifest["shard"] = "0/1";
   manifest["shard_trials"] = lines.size();
-  std::string start = first.value("start_time", std::string()), end = first.value("end_time", std::string());
+  std::string start = first.value("start_time", std::string()),
+              end = first.value("end_time", std::string());
   for (const auto& m : manifests) {
-    if (m.contains("start_time") && m["start_time"].is_string()) start = std::min(start, m["start_time"].get<std::string>());
-    if (m.contains("end_time") && m["end_time"].is_string()) end = std::max(end, m["end_time"].get<std::string>());
+    if (m.contains("start_time") && m["start_time"].is_string())
+      start = std::min(start, m["start_time"].get<std::string>());
+    if (m.contains("end_time") && m["end_time"].is_string())
+      end = std::max(end, m["end_time"].get<std::string>());
   }
   manifest["start_time"] = start;
   manifest["end_time"] = end;
@@ -115,7 +127,8 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
   manifest["state"] = "done";
   manifest["merged_from"] = Json::array();
   for (size_t i = 0; i < manifests.size(); ++i)
-    manifest["merged_from"].push_back(Json{{"directory", shard_dirs[i]}, {"manifest", manifests[i]}});
+    manifest["merged_from"].push_back(
+        Json{{"directory", shard_dirs[i]}, {"manifest", manifests[i]}});
   WriteJsonFile(out_dir + "/manifest.json", manifest);
   WriteStatus(out_dir + "/status.json", "done", lines.size(), lines.size());
   return summary;

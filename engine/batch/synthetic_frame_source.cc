@@ -26,21 +26,28 @@ void SyntheticSourceOptions::Validate(const std::string& where) const {
   if (cloths.empty() || light_sources.empty() || lux.empty())
     throw InputError(where, "cloths, light_sources and lux must not be empty");
   if (repeats < 1) throw InputError(where + ".repeats", "expected >= 1");
-  if (!(image_scale >= 0.05 && image_scale <= 4)) throw InputError(where + ".image_scale", "expected 0.05 ... 4");
-  if (!(max_offset_mm >= 0 && max_offset_mm <= 200)) throw InputError(where + ".max_offset_mm", "expected 0 ... 200");
-  if (!(max_yaw_deg >= 0 && max_yaw_deg <= 180)) throw InputError(where + ".max_yaw_deg", "expected 0 ... 180");
+  if (!(image_scale >= 0.05 && image_scale <= 4))
+    throw InputError(where + ".image_scale", "expected 0.05 ... 4");
+  if (!(max_offset_mm >= 0 && max_offset_mm <= 200))
+    throw InputError(where + ".max_offset_mm", "expected 0 ... 200");
+  if (!(max_yaw_deg >= 0 && max_yaw_deg <= 180))
+    throw InputError(where + ".max_yaw_deg", "expected 0 ... 180");
 }
 
 Json SyntheticSourceOptionsToJson(const SyntheticSourceOptions& o) {
-  return Json{{"cloths", o.cloths},           {"light_sources", o.light_sources},
-              {"lux", o.lux},                 {"repeats", o.repeats},
-              {"image_scale", o.image_scale}, {"seed", o.seed},
-              {"max_offset_mm", o.max_offset_mm}, {"max_yaw_deg", o.max_yaw_deg}};
+  return Json{{"cloths", o.cloths},
+              {"light_sources", o.light_sources},
+              {"lux", o.lux},
+              {"repeats", o.repeats},
+              {"image_scale", o.image_scale},
+              {"seed", o.seed},
+              {"max_offset_mm", o.max_offset_mm},
+              {"max_yaw_deg", o.max_yaw_deg}};
 }
 
 SyntheticSourceOptions SyntheticSourceOptionsFromJson(const JsonReader& r) {
-  r.RejectUnknownKeys({"cloths", "light_sources", "lux", "repeats", "image_scale", "seed", "max_offset_mm",
-                       "max_yaw_deg"});
+  r.RejectUnknownKeys({"cloths", "light_sources", "lux", "repeats", "image_scale", "seed",
+                       "max_offset_mm", "max_yaw_deg"});
   SyntheticSourceOptions o;
   auto strings = [&](const char* key, std::vector<std::string>& out) {
     if (!r.Has(key)) return;
@@ -49,7 +56,8 @@ SyntheticSourceOptions SyntheticSourceOptionsFromJson(const JsonReader& r) {
     if (!j.is_array()) r.Fail(key, "expected an array of names");
     out.clear();
     for (size_t i = 0; i < list.ArraySize(); ++i) {
-      if (!j[i].is_string()) r.Fail(std::string(key) + "[" + std::to_string(i) + "]", "expected a string");
+      if (!j[i].is_string())
+        r.Fail(std::string(key) + "[" + std::to_string(i) + "]", "expected a string");
       out.push_back(j[i].get<std::string>());
     }
   };
@@ -65,7 +73,8 @@ SyntheticSourceOptions SyntheticSourceOptionsFromJson(const JsonReader& r) {
   return o;
 }
 
-SyntheticFrameSource::SyntheticFrameSource(SyntheticSourceOptions options) : options_(std::move(options)) {
+SyntheticFrameSource::SyntheticFrameSource(SyntheticSourceOptions options)
+    : options_(std::move(options)) {
   options_.Validate("synthetic dataset");
   rig_ = DefaultRig();
   rig_.left.camera = Scaled(rig_.left.camera, options_.image_scale);
@@ -84,14 +93,16 @@ std::vector<FrameKey> SyntheticFrameSource::Keys() const {
   for (const auto& cloth : options_.cloths)
     for (const auto& light : options_.light_sources)
       for (double lux : options_.lux)
-        for (int r = 0; r < options_.repeats; ++r) keys.push_back(FrameKey{cloth, Condition{light, lux}, r});
+        for (int r = 0; r < options_.repeats; ++r)
+          keys.push_back(FrameKey{cloth, Condition{light, lux}, r});
   return keys;
 }
 
 bool SyntheticFrameSource::Known(const std::string& cloth_id, const Condition& c) const {
   const auto& o = options_;
   return std::find(o.cloths.begin(), o.cloths.end(), cloth_id) != o.cloths.end() &&
-         std::find(o.light_sources.begin(), o.light_sources.end(), c.light_source) != o.light_sources.end() &&
+         std::find(o.light_sources.begin(), o.light_sources.end(), c.light_source) !=
+             o.light_sources.end() &&
          std::find(o.lux.begin(), o.lux.end(), c.lux) != o.lux.end();
 }
 
@@ -114,10 +125,12 @@ StereoFrame SyntheticFrameSource::LoadFrame(const FrameKey& key) {
   return frame;
 }
 
-ModelImagePair SyntheticFrameSource::LoadModelImages(const std::string& cloth_id, const Condition& condition) {
+ModelImagePair SyntheticFrameSource::LoadModelImages(const std::string& cloth_id,
+                                                     const Condition& condition) {
   if (!Known(cloth_id, condition))
-    throw InputError(Describe(), "no model images for " + cloth_id + " under " + condition.light_source + " " +
-                                     std::to_string(condition.lux) + " lx");
+    throw InputError(Describe(), "no model images for " + cloth_id + " under " +
+                                     condition.light_source + " " + std::to_string(condition.lux) +
+                                     " lx");
   return RenderIdealModelImages(model_camera_, cloth_, DefaultBackgroundRgb());
 }
 

@@ -19,10 +19,10 @@ struct SyntheticSourceOptions {
   std::vector<std::string> light_sources = {"fluorescent", "led"};
   std::vector<double> lux = {100, 400, 700, 1000, 1300};
   int repeats = 1;
-  double image_scale = 1.0;       // scales every camera's image size and intrinsics
-  uint64_t seed = 7;              // ground-truth poses
-  double max_offset_mm = 30.0;    // |x|, |y| of the true pose; z within +-max_offset_mm / 2 of 685
-  double max_yaw_deg = 180.0;     // |in-plane angle| of the true pose
+  double image_scale = 1.0;     // scales every camera's image size and intrinsics
+  uint64_t seed = 7;            // ground-truth poses
+  double max_offset_mm = 30.0;  // |x|, |y| of the true pose; z within +-max_offset_mm / 2 of 685
+  double max_yaw_deg = 180.0;   // |in-plane angle| of the true pose
   void Validate(const std::string& where) const;
 };
 Json SyntheticSourceOptionsToJson(const SyntheticSourceOptions& options);

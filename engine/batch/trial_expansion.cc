@@ -52,7 +52,8 @@ std::vector<TrialSpec> ExpandTrials(const ExperimentSpec& spec, const std::vecto
         for (int repeat : *c.repeats) {
           FrameKey key{cloth, Condition{light, lux}, repeat};
           if (std::find(keys.begin(), keys.end(), key) == keys.end()) continue;
-          const std::string frame_id = cloth + "/" + light + "/" + LuxName(lux) + "lx/r" + std::to_string(repeat);
+          const std::string frame_id =
+              cloth + "/" + light + "/" + LuxName(lux) + "lx/r" + std::to_string(repeat);
           for (size_t p = 0; p < points.size(); ++p)
             for (int t = 0; t < spec.trials; ++t) {
               TrialSpec trial;
@@ -79,7 +80,9 @@ Shard ParseShard(const std::string& text, const std::string& where) {
     size_t used_k = 0, used_n = 0;
     const std::string k = text.substr(0, slash), n = text.substr(slash + 1);
     Shard s{std::stoi(k, &used_k), std::stoi(n, &used_n)};
-    if (used_k != k.size() || used_n != n.size() || s.count < 1 || s.index < 0 || s.index >= s.count) bad();
+    if (used_k != k.size() || used_n != n.size() || s.count < 1 || s.index < 0 ||
+        s.index >= s.count)
+      bad();
     return s;
   } catch (const std::logic_error&) {
     bad();

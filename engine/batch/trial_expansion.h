@@ -13,9 +13,9 @@
 namespace photomodel {
 
 struct SweepPoint {
-  std::string name = "default";    // "population=30,mutation_rate=0.01"; "default" without a sweep
-  Json values = Json::object();    // the swept values of this point
-  Json optimizer = Json::object(); // the full optimizer settings of this point
+  std::string name = "default";     // "population=30,mutation_rate=0.01"; "default" without a sweep
+  Json values = Json::object();     // the swept values of this point
+  Json optimizer = Json::object();  // the full optimizer settings of this point
 };
 
 struct TrialSpec {
@@ -23,7 +23,7 @@ struct TrialSpec {
   std::string trial_id;  // "<cloth>/<light>/<lux>lx/r<repeat>/t<trial>[/<setting>]"
   FrameKey frame;
   int trial = 0;
-  int sweep_point = 0;   // index into ExpandSweep()
+  int sweep_point = 0;  // index into ExpandSweep()
   uint64_t seed = 0;
 };
 

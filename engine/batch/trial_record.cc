@@ -24,9 +24,10 @@ double ThreadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial, const SweepPoint& point,
-                            const EstimateResult& result, const std::optional<Pose>& ground_truth,
-                            const PhotoModel& model, const TrialTiming& timing) {
+OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
+                            const SweepPoint& point, const EstimateResult& result,
+                            const std::optional<Pose>& ground_truth, const PhotoModel& model,
+                            const TrialTiming& timing) {
   const OptimizerSummary& s = result.summary;
   OrderedJson r;
   r["trial_id"] = trial.trial_id;
@@ -54,10 +55,11 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial, 
     r["in_plane_error_deg"] = InPlaneErrorDeg(s.best_pose, t);
     r["depth_error_mm"] = s.best_pose.z_mm - t.z_mm;
     r["tilt_error_deg"] = TiltDeg(s.best_pose) - TiltDeg(t);
-    r["correct"] = te <= spec.pose_tolerance.translation_mm && re <= spec.pose_tolerance.rotation_deg;
+    r["correct"] =
+        te <= spec.pose_tolerance.translation_mm && re <= spec.pose_tolerance.rotation_deg;
   } else {
-    for (const char* k : {"ground_truth", "translation_error_mm", "rotation_error_deg", "in_plane_error_deg",
-                          "depth_error_mm", "tilt_error_deg", "correct"})
+    for (const char* k : {"ground_truth", "translation_error_mm", "rotation_error_deg",
+                          "in_plane_error_deg", "depth_error_mm", "tilt_error_deg", "correct"})
       r[k] = nullptr;
   }
   r["generations"] = s.generations;
@@ -68,7 +70,8 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial, 
   OrderedJson history = OrderedJson::array();
   if (spec.outputs.value("history", true))
     for (const auto& g : s.history)
-      history.push_back(OrderedJson::array({g.generation, g.evaluations, g.best_fitness, g.mean_fitness}));
+      history.push_back(
+          OrderedJson::array({g.generation, g.evaluations, g.best_fitness, g.mean_fitness}));
   r["history"] = std::move(history);
   OrderedJson m;
   m["reference_light_source"] = spec.model_reference.light_source;

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 
@@ -21,9 +20,10 @@ struct TrialTiming {
 
 // The record, fields in the documented order (plus "index", the trial's position in the full
 // expansion, used to order merged shards).
-OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial, const SweepPoint& point,
-                            const EstimateResult& result, const std::optional<Pose>& ground_truth,
-                            const PhotoModel& model, const TrialTiming& timing);
+OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
+                            const SweepPoint& point, const EstimateResult& result,
+                            const std::optional<Pose>& ground_truth, const PhotoModel& model,
+                            const TrialTiming& timing);
 
 // The fields that depend on the machine and load (wall_seconds, cpu_seconds): equality of two runs
 // is equality of records without them.

@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 RunSummary RunSmall(const std::string& dir, int jobs, Shard shard = {}, bool resume = false,
-               const Json& spec_json = testing::SmallSpecJson()) {
+                    const Json& spec_json = testing::SmallSpecJson()) {
   SyntheticFrameSource source(testing::SmallSourceOptions());
   RunOptions o;
   o.out_dir = dir;
@@ -28,7 +28,9 @@ RunSummary RunSmall(const std::string& dir, int jobs, Shard shard = {}, bool res
 
 class BatchRunner : public ::testing::Test {
  protected:
-  void SetUp() override { root_ = testing::TempDir(::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+  void SetUp() override {
+    root_ = testing::TempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
   void TearDown() override { fs::remove_all(root_); }
   std::string Dir(const std::string& name) const { return root_ + "/" + name; }
   std::string root_;
@@ -49,8 +51,8 @@ TEST_F(BatchRunner, WritesTheDocumentedRunDirectory) {
   EXPECT_EQ(status["total"], 12);
   EXPECT_EQ(status["done"], 12);
   const Json manifest = ReadJsonFile(Dir("a") + "/manifest.json");
-  for (const char* k : {"version", "git_commit", "compiler", "build_type", "libraries", "host", "cpu",
-                        "start_time", "end_time", "spec_hash", "dataset_hash"})
+  for (const char* k : {"version", "git_commit", "compiler", "build_type", "libraries", "host",
+                        "cpu", "start_time", "end_time", "spec_hash", "dataset_hash"})
     EXPECT_TRUE(manifest.contains(k)) << k;
   EXPECT_EQ(manifest["spec_hash"], SpecHash([] {
               ExperimentSpec s = ParseExperimentSpec(testing::SmallSpecJson(), "small.json");
@@ -65,11 +67,35 @@ TEST_F(BatchRunner, WritesTheDocumentedRunDirectory) {
   // Records: documented fields in the documented order, one per line, in expansion order.
   const std::string text = testing::ReadText(Dir("a") + "/trials.jsonl");
   const std::string first_line = text.substr(0, text.find('\n'));
-  const std::vector<std::string> order = {
-      "trial_id", "cloth", "light_source", "lux", "repeat", "trial", "setting", "setting_values", "seed",
-      "optimizer", "best_pose", "fitness", "f_left", "f_right", "recognized", "ground_truth",
-      "translation_error_mm", "rotation_error_deg", "in_plane_error_deg", "depth_error_mm", "tilt_error_deg",
-      "correct", "generations", "evaluations", "termination", "wall_seconds", "cpu_seconds", "history", "model"};
+  const std::vector<std::string> order = {"trial_id",
+                                          "cloth",
+                                          "light_source",
+                                          "lux",
+                                          "repeat",
+                                          "trial",
+                                          "setting",
+                                          "setting_values",
+                                          "seed",
+                                          "optimizer",
+                                          "best_pose",
+                                          "fitness",
+                                          "f_left",
+                                          "f_right",
+                                          "recognized",
+                                          "ground_truth",
+                                          "translation_error_mm",
+                                          "rotation_error_deg",
+                                          "in_plane_error_deg",
+                                          "depth_error_mm",
+                                          "tilt_error_deg",
+                                          "correct",
+                                          "generations",
+                                          "evaluations",
+                                          "termination",
+                                          "wall_seconds",
+                                          "cpu_seconds",
+                                          "history",
+                                          "model"};
   size_t at = 0;
   for (const auto& key : order) {
     const size_t found = first_line.find("\"" + key + "\":", at);
@@ -125,7 +151,8 @@ TEST_F(BatchRunner, ShardsMergeIntoTheUnshardedRun) {
 TEST_F(BatchRunner, ResumeAfterATornWriteEqualsAnUninterruptedRun) {
   RunSmall(Dir("full"), 2);
   RunSmall(Dir("cut"), 2);
-  // Simulate a crash: keep 5 records and half of the 6th, status still "running", a distribution lost.
+  // Simulate a crash: keep 5 records and half of the 6th, status still "running", a distribution
+  // lost.
   const std::string path = Dir("cut") + "/trials.jsonl";
   const auto log = ReadTrialLog(path);
   std::string text;

@@ -28,7 +28,8 @@ inline Json SmallSpecJson() {
     "distributions": {"cloths": ["No.2"], "light_sources": ["fluorescent"], "lux": [700],
                       "xy": {"x_mm": [-10, 10, 5], "y_mm": [-10, 10, 5]},
                       "angle": {"axes": ["z", "x"], "angle_deg": [-30, 30, 10]}}
-  })", "small.json");
+  })",
+                       "small.json");
 }
 
 inline SyntheticSourceOptions SmallSourceOptions() {
@@ -42,7 +43,8 @@ inline SyntheticSourceOptions SmallSourceOptions() {
 
 // A fresh empty directory under the test temp dir.
 inline std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("photomodel_batch_" + name + "_" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("photomodel_batch_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }
@@ -57,7 +59,8 @@ inline std::string ReadText(const std::string& path) {
 // The records of a run without the machine-dependent timings.
 inline std::vector<Json> Records(const std::string& run_dir) {
   std::vector<Json> out;
-  for (const auto& r : ReadTrialLog(run_dir + "/trials.jsonl").records) out.push_back(WithoutTimings(r));
+  for (const auto& r : ReadTrialLog(run_dir + "/trials.jsonl").records)
+    out.push_back(WithoutTimings(r));
   return out;
 }
 

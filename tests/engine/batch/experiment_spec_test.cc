@@ -18,8 +18,8 @@ std::string ProblemsOf(const std::string& text) {
 }
 
 TEST(ExperimentSpec, MinimalSpecGetsDefaults) {
-  const ExperimentSpec s =
-      ParseExperimentSpec(ParseJsonText(R"({"name": "m", "dataset": {"simulate": {}}})", "m.json"), "m.json");
+  const ExperimentSpec s = ParseExperimentSpec(
+      ParseJsonText(R"({"name": "m", "dataset": {"simulate": {}}})", "m.json"), "m.json");
   EXPECT_EQ(s.name, "m");
   EXPECT_EQ(s.trials, 10);
   EXPECT_DOUBLE_EQ(s.recognition_threshold, 0.3);
@@ -52,9 +52,10 @@ TEST(ExperimentSpec, ReportsEveryProblemWithItsPath) {
   })");
   for (const char* expected :
        {"spec.json: optimizr: unknown key \"optimizr\" (did you mean \"optimizer\"?)",
-        "optimizer.population", "optimizer.mutation_rate", "spec.json: trials:", "spec.json: seed:",
-        "conditions.cloths[1]: \"No.1\" listed twice", "conditions.lux[0]", "pose_tolerance.rotation_deg",
-        "unknown key \"popsize\"", "sweep.crossover_rate", "fitness.vote_in_match", "spec.json: distributions:"})
+        "optimizer.population", "optimizer.mutation_rate",
+        "spec.json: trials:", "spec.json: seed:", "conditions.cloths[1]: \"No.1\" listed twice",
+        "conditions.lux[0]", "pose_tolerance.rotation_deg", "unknown key \"popsize\"",
+        "sweep.crossover_rate", "fitness.vote_in_match", "spec.json: distributions:"})
     EXPECT_NE(m.find(expected), std::string::npos) << "missing \"" << expected << "\" in:\n" << m;
   EXPECT_NE(m.find("problems in experiment spec spec.json"), std::string::npos) << m;
 }
@@ -76,17 +77,21 @@ TEST(ExperimentSpec, ImpossibleSweepCombination) {
 
 TEST(ExperimentSpec, ResolveConditionsChecksTheDataset) {
   ExperimentSpec s = ParseExperimentSpec(ParseJsonText(R"({"name": "x", "dataset": {"simulate": {}},
-      "conditions": {"cloths": ["No.1", "No.99"], "lux": [700, 555]}})", "spec.json"), "spec.json");
+      "conditions": {"cloths": ["No.1", "No.99"], "lux": [700, 555]}})",
+                                                       "spec.json"),
+                                         "spec.json");
   SyntheticFrameSource source(testing::SmallSourceOptions());
   try {
     ResolveConditions(s, source.Keys());
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("conditions.cloths[1]: \"No.99\" is not in the dataset"), std::string::npos) << m;
+    EXPECT_NE(m.find("conditions.cloths[1]: \"No.99\" is not in the dataset"), std::string::npos)
+        << m;
     EXPECT_NE(m.find("conditions.lux[1]: \"555\" is not in the dataset"), std::string::npos) << m;
   }
-  ExperimentSpec all = ParseExperimentSpec(ParseJsonText(R"({"name": "x", "dataset": {"simulate": {}}})", "a"), "a");
+  ExperimentSpec all =
+      ParseExperimentSpec(ParseJsonText(R"({"name": "x", "dataset": {"simulate": {}}})", "a"), "a");
   ResolveConditions(all, source.Keys());
   EXPECT_EQ(all.conditions.cloths->size(), 3u);
   EXPECT_EQ(*all.conditions.lux, (std::vector<double>{400, 700}));

@@ -19,7 +19,8 @@ TEST(ResultsStore, AppendsOneLinePerRecordAndDropsATornTail) {
     a.Append(R"({"trial_id":"a","x":1})");
     a.Append(R"({"trial_id":"b","x":2})");
   }
-  EXPECT_EQ(testing::ReadText(path), "{\"trial_id\":\"a\",\"x\":1}\n{\"trial_id\":\"b\",\"x\":2}\n");
+  EXPECT_EQ(testing::ReadText(path),
+            "{\"trial_id\":\"a\",\"x\":1}\n{\"trial_id\":\"b\",\"x\":2}\n");
   // A write torn by a crash: part of a third record, no newline.
   { std::ofstream(path, std::ios::app) << R"({"trial_id":"c","x)"; }
   TrialLog log = ReadTrialLog(path);

@@ -45,7 +45,8 @@ TEST(TrialExpansion, SeedsDependOnlyOnSpecSeedAndKey) {
   const auto all = ExpandTrials(Resolved(testing::SmallSpecJson(), source), source.Keys());
   const auto some = ExpandTrials(Resolved(narrow, source), source.Keys());
   for (const auto& t : some) {
-    auto it = std::find_if(all.begin(), all.end(), [&](const TrialSpec& a) { return a.trial_id == t.trial_id; });
+    auto it = std::find_if(all.begin(), all.end(),
+                           [&](const TrialSpec& a) { return a.trial_id == t.trial_id; });
     ASSERT_NE(it, all.end());
     EXPECT_EQ(it->seed, t.seed);
   }
@@ -81,7 +82,8 @@ TEST(TrialExpansion, ShardsPartitionTheTrials) {
     covered += owners;
   }
   EXPECT_EQ(covered, 30);
-  for (const char* bad : {"3/3", "-1/2", "a/2", "1", "1/0", "1/2x"}) EXPECT_THROW(ParseShard(bad, "--shard"), InputError) << bad;
+  for (const char* bad : {"3/3", "-1/2", "a/2", "1", "1/0", "1/2x"})
+    EXPECT_THROW(ParseShard(bad, "--shard"), InputError) << bad;
 }
 
 }  // namespace
