@@ -15,6 +15,7 @@ add_executable(photomodel
   cmd_capture_test.cc
   cmd_arm.cc
   cmd_capture.cc
+  live_input.cc
   cmd_merge.cc
   cmd_run.cc
   cmd_slurm.cc

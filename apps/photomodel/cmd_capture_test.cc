@@ -6,29 +6,13 @@
 
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
+#include "apps/photomodel/live_input.h"
 #include "datasets/image_io.h"
 #include "engine/error.h"
 #include "hw/camera/stereo_capture.h"
 
 namespace photomodel::cli {
 namespace {
-
-std::pair<std::string, std::string> SplitLive(const std::string& text) {
-  // LEFT,RIGHT; GStreamer caps may contain commas, so LEFT,,RIGHT splits at the double comma.
-  const auto double_comma = text.find(",,");
-  size_t at = double_comma;
-  size_t width = 2;
-  if (double_comma == std::string::npos) {
-    at = text.find(',');
-    width = 1;
-    if (at != std::string::npos && text.find(',', at + 1) != std::string::npos) at = std::string::npos;
-  }
-  if (at == std::string::npos || at == 0 || at + width >= text.size()) {
-    throw InputError("--live", "\"" + text + "\": expected LEFT,RIGHT (or LEFT,,RIGHT when a "
-                                             "pipeline contains commas)");
-  }
-  return {text.substr(0, at), text.substr(at + width)};
-}
 
 CameraSettings LoadSettings(const Args& args, const std::string& name) {
   if (!args.Has(name)) return {};
@@ -57,7 +41,7 @@ int RunCaptureTest(int argc, char** argv) {
     std::cout << args.HelpText();
     return 0;
   }
-  const auto [left, right] = SplitLive(args.Get("live"));
+  const auto [left, right] = SplitLiveSpec(args.Get("live"));
   StereoCaptureOptions options;
   options.left = ParseVideoSourceSpec(left, "--live (left)");
   options.right = ParseVideoSourceSpec(right, "--live (right)");

@@ -5,6 +5,7 @@
 #include "apps/photomodel/cli_common.h"
 #include "engine/error.h"
 #include "apps/photomodel/commands.h"
+#include "apps/photomodel/live_input.h"
 #include "engine/estimator.h"
 #include "engine/optim/summary_json.h"
 #include "engine/pose_json.h"
@@ -41,6 +42,7 @@ int RunEstimate(int argc, char** argv) {
   specs.push_back({"seed", "N", "random seed of the search (default 1)"});
   specs.push_back({"truth", "X,Y,Z,E1,E2,E3", "ground-truth pose, to report the pose error"});
   specs.push_back({"demo", "", "use the built-in synthetic example instead of files"});
+  specs.push_back(LiveSpec());
   specs.push_back({"json", "", "print JSON instead of text"});
   specs.push_back({"progress", "", "print best fitness per generation to stderr"});
   Args args("estimate",
@@ -75,6 +77,8 @@ int RunEstimate(int argc, char** argv) {
     if (!args.Has("json"))
       std::printf("demo: synthetic shirt rendered at %s; model with %d S_in + %d S_out points\n",
                   ToString(demo_truth).c_str(), in.model.inner_count(), in.model.outer_count());
+  } else if (args.Has("live")) {
+    in = LoadLiveStereoInputs(args);
   } else {
     in = LoadStereoInputs(args);
   }
