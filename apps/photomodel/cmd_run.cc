@@ -76,6 +76,11 @@ int RunRun(int argc, char** argv) {
                 trials.size(), ExpandSweep(spec).size(), source->Describe().c_str());
     return 0;
   }
+  {
+    ExperimentSpec resolved =
+        spec;  // reports a spec that does not fit the dataset before any output
+    ResolveConditions(resolved, source->Keys());
+  }
   if (options.log)
     std::fprintf(options.log, "run %s: dataset %s, %d jobs, out %s\n", spec.name.c_str(),
                  source->Describe().c_str(),
