@@ -1,10 +1,9 @@
 #include "datasets/camera_model.h"
 
 #include <Eigen/LU>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "datasets/colorimetry.h"
 #include "datasets/illuminant.h"
@@ -23,9 +22,12 @@ double DbToLinear(double db) { return std::pow(10.0, db / 20.0); }
 double Transfer(TransferCurve curve, double v) {
   v = std::clamp(v, 0.0, 1.0);
   switch (curve) {
-    case TransferCurve::kBt709: return v < 0.018 ? 4.5 * v : 1.099 * std::pow(v, 0.45) - 0.099;
-    case TransferCurve::kSrgb: return LinearToSrgb(v);
-    case TransferCurve::kLinear: return v;
+    case TransferCurve::kBt709:
+      return v < 0.018 ? 4.5 * v : 1.099 * std::pow(v, 0.45) - 0.099;
+    case TransferCurve::kSrgb:
+      return LinearToSrgb(v);
+    case TransferCurve::kLinear:
+      return v;
   }
   return v;
 }
@@ -35,24 +37,31 @@ double Transfer(TransferCurve curve, double v) {
 std::string ToString(ExposureMode mode) { return mode == ExposureMode::kAuto ? "auto" : "fixed"; }
 std::string ToString(WhiteBalanceMode mode) {
   switch (mode) {
-    case WhiteBalanceMode::kCalibrated: return "calibrated";
-    case WhiteBalanceMode::kFixed: return "fixed";
-    case WhiteBalanceMode::kAuto: return "auto";
+    case WhiteBalanceMode::kCalibrated:
+      return "calibrated";
+    case WhiteBalanceMode::kFixed:
+      return "fixed";
+    case WhiteBalanceMode::kAuto:
+      return "auto";
   }
   return "?";
 }
 std::string ToString(TransferCurve curve) {
   switch (curve) {
-    case TransferCurve::kBt709: return "bt709";
-    case TransferCurve::kSrgb: return "srgb";
-    case TransferCurve::kLinear: return "linear";
+    case TransferCurve::kBt709:
+      return "bt709";
+    case TransferCurve::kSrgb:
+      return "srgb";
+    case TransferCurve::kLinear:
+      return "linear";
   }
   return "?";
 }
 
 void SimCameraSettings::Validate(const std::string& where) const {
   auto positive = [&](double v, const char* name) {
-    if (!(v > 0) || !std::isfinite(v)) throw InputError(where, std::string(name) + ": expected a positive number");
+    if (!(v > 0) || !std::isfinite(v))
+      throw InputError(where, std::string(name) + ": expected a positive number");
   };
   positive(f_number, "f_number");
   positive(pixel_pitch_um, "pixel_pitch_um");
@@ -63,14 +72,18 @@ void SimCameraSettings::Validate(const std::string& where) const {
   positive(max_exposure_ms, "exposure.max_exposure_ms");
   positive(target_level, "exposure.target_level");
   positive(full_well_e, "full_well_e");
-  if (quantum_efficiency > 1) throw InputError(where, "quantum_efficiency: expected a value in (0, 1]");
-  if (optics_transmission > 1) throw InputError(where, "optics_transmission: expected a value in (0, 1]");
+  if (quantum_efficiency > 1)
+    throw InputError(where, "quantum_efficiency: expected a value in (0, 1]");
+  if (optics_transmission > 1)
+    throw InputError(where, "optics_transmission: expected a value in (0, 1]");
   if (min_exposure_ms > max_exposure_ms)
     throw InputError(where, "exposure.min_exposure_ms: must not exceed exposure.max_exposure_ms");
-  if (target_level >= 1) throw InputError(where, "exposure.target_level: expected a value in (0, 1)");
+  if (target_level >= 1)
+    throw InputError(where, "exposure.target_level: expected a value in (0, 1)");
   if (!(read_noise_e >= 0)) throw InputError(where, "read_noise_e: expected a number >= 0");
   if (!(gain_db >= 0 && gain_db <= 48)) throw InputError(where, "gain_db: expected 0-48 dB");
-  if (!(max_gain_db >= 0 && max_gain_db <= 48)) throw InputError(where, "exposure.max_gain_db: expected 0-48 dB");
+  if (!(max_gain_db >= 0 && max_gain_db <= 48))
+    throw InputError(where, "exposure.max_gain_db: expected 0-48 dB");
   if (!(blur_px >= 0 && blur_px <= 10)) throw InputError(where, "blur_px: expected 0-10 pixels");
   for (int c = 0; c < 3; ++c)
     if (!(white_balance_gains[c] > 0))
@@ -78,13 +91,17 @@ void SimCameraSettings::Validate(const std::string& where) const {
 }
 
 Json SimCameraSettingsToJson(const SimCameraSettings& s) {
-  Json exposure = {{"mode", ToString(s.exposure_mode)},   {"exposure_ms", s.exposure_ms},
-                   {"gain_db", s.gain_db},                {"min_exposure_ms", s.min_exposure_ms},
-                   {"max_exposure_ms", s.max_exposure_ms}, {"max_gain_db", s.max_gain_db},
+  Json exposure = {{"mode", ToString(s.exposure_mode)},
+                   {"exposure_ms", s.exposure_ms},
+                   {"gain_db", s.gain_db},
+                   {"min_exposure_ms", s.min_exposure_ms},
+                   {"max_exposure_ms", s.max_exposure_ms},
+                   {"max_gain_db", s.max_gain_db},
                    {"target_level", s.target_level}};
-  Json wb = {{"mode", ToString(s.white_balance)},
-             {"reference", s.white_balance_reference},
-             {"gains", {s.white_balance_gains[0], s.white_balance_gains[1], s.white_balance_gains[2]}}};
+  Json wb = {
+      {"mode", ToString(s.white_balance)},
+      {"reference", s.white_balance_reference},
+      {"gains", {s.white_balance_gains[0], s.white_balance_gains[1], s.white_balance_gains[2]}}};
   return Json{{"sensitivity", s.sensitivity},
               {"f_number", s.f_number},
               {"pixel_pitch_um", s.pixel_pitch_um},
@@ -115,9 +132,12 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
     e.RejectUnknownKeys({"mode", "exposure_ms", "gain_db", "min_exposure_ms", "max_exposure_ms",
                          "max_gain_db", "target_level"});
     const std::string mode = e.String("mode", ToString(s.exposure_mode));
-    if (mode == "auto") s.exposure_mode = ExposureMode::kAuto;
-    else if (mode == "fixed") s.exposure_mode = ExposureMode::kFixed;
-    else e.Fail("mode", "expected \"auto\" or \"fixed\", got \"" + mode + "\"");
+    if (mode == "auto")
+      s.exposure_mode = ExposureMode::kAuto;
+    else if (mode == "fixed")
+      s.exposure_mode = ExposureMode::kFixed;
+    else
+      e.Fail("mode", "expected \"auto\" or \"fixed\", got \"" + mode + "\"");
     s.exposure_ms = e.NumberIn("exposure_ms", 0.001, 10000, s.exposure_ms);
     s.gain_db = e.NumberIn("gain_db", 0, 48, s.gain_db);
     s.min_exposure_ms = e.NumberIn("min_exposure_ms", 0.001, 10000, s.min_exposure_ms);
@@ -132,10 +152,14 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
     const JsonReader w = r.Child("white_balance");
     w.RejectUnknownKeys({"mode", "reference", "gains"});
     const std::string mode = w.String("mode", ToString(s.white_balance));
-    if (mode == "calibrated") s.white_balance = WhiteBalanceMode::kCalibrated;
-    else if (mode == "fixed") s.white_balance = WhiteBalanceMode::kFixed;
-    else if (mode == "auto") s.white_balance = WhiteBalanceMode::kAuto;
-    else w.Fail("mode", "expected \"calibrated\", \"fixed\" or \"auto\", got \"" + mode + "\"");
+    if (mode == "calibrated")
+      s.white_balance = WhiteBalanceMode::kCalibrated;
+    else if (mode == "fixed")
+      s.white_balance = WhiteBalanceMode::kFixed;
+    else if (mode == "auto")
+      s.white_balance = WhiteBalanceMode::kAuto;
+    else
+      w.Fail("mode", "expected \"calibrated\", \"fixed\" or \"auto\", got \"" + mode + "\"");
     s.white_balance_reference = w.String("reference", s.white_balance_reference);
     if (w.Has("gains")) {
       const std::vector<double> g = w.NumberArray("gains", 3);
@@ -147,21 +171,26 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
   }
   s.color_matrix = r.Bool("color_matrix", s.color_matrix);
   const std::string transfer = r.String("transfer", ToString(s.transfer));
-  if (transfer == "bt709") s.transfer = TransferCurve::kBt709;
-  else if (transfer == "srgb") s.transfer = TransferCurve::kSrgb;
-  else if (transfer == "linear") s.transfer = TransferCurve::kLinear;
-  else r.Fail("transfer", "expected \"bt709\", \"srgb\" or \"linear\", got \"" + transfer + "\"");
+  if (transfer == "bt709")
+    s.transfer = TransferCurve::kBt709;
+  else if (transfer == "srgb")
+    s.transfer = TransferCurve::kSrgb;
+  else if (transfer == "linear")
+    s.transfer = TransferCurve::kLinear;
+  else
+    r.Fail("transfer", "expected \"bt709\", \"srgb\" or \"linear\", got \"" + transfer + "\"");
   s.blur_px = r.NumberIn("blur_px", 0, 10, s.blur_px);
   s.Validate(r.Where());
   return s;
 }
 
 Json ExposureInfoToJson(const ExposureInfo& info) {
-  return Json{{"exposure_ms", info.exposure_ms},
-              {"gain_db", info.gain_db},
-              {"white_balance_gains",
-               {info.white_balance_gains[0], info.white_balance_gains[1], info.white_balance_gains[2]}},
-              {"exposure_limited", info.clipped_exposure}};
+  return Json{
+      {"exposure_ms", info.exposure_ms},
+      {"gain_db", info.gain_db},
+      {"white_balance_gains",
+       {info.white_balance_gains[0], info.white_balance_gains[1], info.white_balance_gains[2]}},
+      {"exposure_limited", info.clipped_exposure}};
 }
 
 CameraModel::CameraModel(const SimCameraSettings& settings, const std::string& base_dir)
@@ -171,8 +200,9 @@ CameraModel::CameraModel(const SimCameraSettings& settings, const std::string& b
   // Sensor irradiance of a Lambertian scene point: E * R * T / (4 N^2) (distant object); photons
   // per joule at lambda: lambda / (h c); one pixel's area; per millisecond.
   const double pitch_m = settings_.pixel_pitch_um * 1e-6;
-  const double scale = settings_.optics_transmission / (4.0 * settings_.f_number * settings_.f_number) *
-                       pitch_m * pitch_m * settings_.quantum_efficiency * 1e-3;
+  const double scale = settings_.optics_transmission /
+                       (4.0 * settings_.f_number * settings_.f_number) * pitch_m * pitch_m *
+                       settings_.quantum_efficiency * 1e-3;
   for (int c = 0; c < 3; ++c)
     for (int i = 0; i < kSpectrumSamples; ++i)
       electron_weights_[c][i] =
@@ -199,8 +229,8 @@ CameraModel::CameraModel(const SimCameraSettings& settings, const std::string& b
     for (int row = 0; row < 3; ++row) color_matrix_.row(row) /= color_matrix_.row(row).sum();
   }
   if (settings_.white_balance == WhiteBalanceMode::kCalibrated) {
-    const Eigen::Vector3d white =
-        WhiteResponse(LoadIlluminant(settings_.white_balance_reference, "camera.white_balance.reference", base_dir));
+    const Eigen::Vector3d white = WhiteResponse(LoadIlluminant(
+        settings_.white_balance_reference, "camera.white_balance.reference", base_dir));
     calibrated_gains_ = Eigen::Vector3d(white[1] / white[0], 1.0, white[1] / white[2]);
   } else if (settings_.white_balance == WhiteBalanceMode::kFixed) {
     calibrated_gains_ = settings_.white_balance_gains;
@@ -217,7 +247,8 @@ Eigen::Vector3d CameraModel::WhiteResponse(const Spectrum& spd) const {
   return w;
 }
 
-Eigen::Vector3d CameraModel::ElectronsPerMs(const Spectrum& irradiance, const Spectrum& reflectance) const {
+Eigen::Vector3d CameraModel::ElectronsPerMs(const Spectrum& irradiance,
+                                            const Spectrum& reflectance) const {
   Eigen::Vector3d e;
   for (int c = 0; c < 3; ++c) e[c] = Integrate(irradiance, reflectance, electron_weights_[c]);
   return e;
@@ -236,7 +267,8 @@ ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms) const {
   }
   if (n > 0) mean /= n;
   if (settings_.white_balance == WhiteBalanceMode::kAuto) {
-    // Gray world, limited to a plausible range (real cameras restrict AWB to near-Planckian lights).
+    // Gray world, limited to a plausible range (real cameras restrict AWB to near-Planckian
+    // lights).
     for (int c = 0; c < 3; ++c)
       info.white_balance_gains[c] = mean[c] > 0 ? std::clamp(mean[1] / mean[c], 0.25, 4.0) : 1.0;
     info.white_balance_gains[1] = 1.0;
@@ -273,7 +305,8 @@ cv::Mat CameraModel::Expose(const cv::Mat& electrons_per_ms, const ExposureInfo&
                             double light_factor, Rng& rng) const {
   CV_Assert(electrons_per_ms.type() == CV_32FC3);
   cv::Mat expected = electrons_per_ms;
-  if (settings_.blur_px > 0) cv::GaussianBlur(electrons_per_ms, expected, cv::Size(0, 0), settings_.blur_px);
+  if (settings_.blur_px > 0)
+    cv::GaussianBlur(electrons_per_ms, expected, cv::Size(0, 0), settings_.blur_px);
   cv::Mat raw(expected.size(), CV_32FC3);
   const double t = info.exposure_ms * light_factor;
   const double full_well = settings_.full_well_e;
@@ -308,7 +341,8 @@ cv::Mat CameraModel::Develop(const cv::Mat& raw, const ExposureInfo& info) const
     cv::Vec3b* o = out.ptr<cv::Vec3b>(y);
     for (int x = 0; x < raw.cols; ++x) {
       // Each channel saturates at full scale before the matrix, as in a real pipeline.
-      const Eigen::Vector3f v(std::min(in[x][0], 1.0f), std::min(in[x][1], 1.0f), std::min(in[x][2], 1.0f));
+      const Eigen::Vector3f v(std::min(in[x][0], 1.0f), std::min(in[x][1], 1.0f),
+                              std::min(in[x][2], 1.0f));
       const Eigen::Vector3f rgb = m * v;
       for (int c = 0; c < 3; ++c) {
         const float clamped = std::clamp(rgb[c], 0.0f, 1.0f);

@@ -2,13 +2,12 @@
 // shot noise, read noise, full-well clipping, white balance (fixed, calibrated under a reference
 // light, or auto gray-world), a colour-correction matrix, a transfer curve ("gamma") and 8-bit
 // output. Defaults model a 1/4-inch CCD block camera at 640x480 like the paper's Sony FCB-IX11A
-// (F1.6-2.8 lens, ~5.6 um pixels, NTSC field time 1/60 s as the longest exposure, up to 18 dB gain).
-// The JSON format ("camera" in a simulation spec) is documented in datasets/README.md.
+// (F1.6-2.8 lens, ~5.6 um pixels, NTSC field time 1/60 s as the longest exposure, up to 18 dB
+// gain). The JSON format ("camera" in a simulation spec) is documented in datasets/README.md.
 #pragma once
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
-
 #include <string>
 
 #include "datasets/camera_sensitivity.h"
@@ -23,26 +22,26 @@ enum class TransferCurve { kBt709, kSrgb, kLinear };
 
 struct SimCameraSettings {
   std::string sensitivity = "nikon_d5100";  // built-in name or CSV (columns R, G, B)
-  double f_number = 2.0;               // lens aperture
-  double pixel_pitch_um = 5.6;         // 3.6 mm x 2.7 mm (1/4 inch) over 640 x 480
-  double quantum_efficiency = 0.45;    // at the peak of the sensitivity curves
+  double f_number = 2.0;                    // lens aperture
+  double pixel_pitch_um = 5.6;              // 3.6 mm x 2.7 mm (1/4 inch) over 640 x 480
+  double quantum_efficiency = 0.45;         // at the peak of the sensitivity curves
   double optics_transmission = 0.9;
   ExposureMode exposure_mode = ExposureMode::kAuto;
-  double exposure_ms = 16.7;           // kFixed: the exposure time
-  double gain_db = 0.0;                // kFixed: the analog gain
-  double min_exposure_ms = 0.1;        // kAuto: shutter range...
-  double max_exposure_ms = 16.7;       // ...(NTSC field: 1/60 s)
-  double max_gain_db = 18.0;           // kAuto: gain added when the longest exposure is not enough
-  double target_level = 0.18;          // kAuto: mean white-balanced linear level (0-1 of full scale)
-  double full_well_e = 20000.0;        // electrons at clipping (= full scale at 0 dB)
-  double read_noise_e = 12.0;          // electrons rms
-  bool noise = true;                   // false: expected values only (for tests and references)
+  double exposure_ms = 16.7;      // kFixed: the exposure time
+  double gain_db = 0.0;           // kFixed: the analog gain
+  double min_exposure_ms = 0.1;   // kAuto: shutter range...
+  double max_exposure_ms = 16.7;  // ...(NTSC field: 1/60 s)
+  double max_gain_db = 18.0;      // kAuto: gain added when the longest exposure is not enough
+  double target_level = 0.18;     // kAuto: mean white-balanced linear level (0-1 of full scale)
+  double full_well_e = 20000.0;   // electrons at clipping (= full scale at 0 dB)
+  double read_noise_e = 12.0;     // electrons rms
+  bool noise = true;              // false: expected values only (for tests and references)
   WhiteBalanceMode white_balance = WhiteBalanceMode::kCalibrated;
-  std::string white_balance_reference = "FL11";  // kCalibrated: SPD of the one-push WB light
+  std::string white_balance_reference = "FL11";        // kCalibrated: SPD of the one-push WB light
   Eigen::Vector3d white_balance_gains{1.0, 1.0, 1.0};  // kFixed
-  bool color_matrix = true;            // apply the 3x3 matrix fitted to sRGB on ColorChecker/CES under D65
+  bool color_matrix = true;  // apply the 3x3 matrix fitted to sRGB on ColorChecker/CES under D65
   TransferCurve transfer = TransferCurve::kBt709;
-  double blur_px = 0.5;                // Gaussian optical blur sigma in pixels (0: none)
+  double blur_px = 0.5;  // Gaussian optical blur sigma in pixels (0: none)
   void Validate(const std::string& where) const;
 };
 Json SimCameraSettingsToJson(const SimCameraSettings& settings);

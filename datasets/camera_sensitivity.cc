@@ -25,7 +25,9 @@ CameraSensitivity LoadCameraSensitivity(const std::string& name_or_path, const s
     std::string message = "unknown camera sensitivity \"" + name_or_path + "\"";
     if (auto near = NearestName(name_or_path, {"nikon_d5100", "canon_5d_mark_ii"}))
       message += " (did you mean \"" + *near + "\"?)";
-    throw InputError(where, message + "; expected nikon_d5100, canon_5d_mark_ii or a CSV path with columns R,G,B");
+    throw InputError(
+        where,
+        message + "; expected nikon_d5100, canon_5d_mark_ii or a CSV path with columns R,G,B");
   }
   CameraSensitivity s;
   s.name = name_or_path;

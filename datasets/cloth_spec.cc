@@ -11,8 +11,8 @@ namespace photomodel {
 namespace {
 
 template <typename E>
-E EnumFromString(const JsonReader& r, const std::string& key, const std::vector<std::pair<const char*, E>>& table,
-                 E fallback) {
+E EnumFromString(const JsonReader& r, const std::string& key,
+                 const std::vector<std::pair<const char*, E>>& table, E fallback) {
   if (!r.Has(key)) return fallback;
   const std::string value = r.String(key);
   std::vector<std::string> names;
@@ -28,15 +28,20 @@ E EnumFromString(const JsonReader& r, const std::string& key, const std::vector<
 }
 
 const std::vector<std::pair<const char*, ClothShape>> kShapes = {
-    {"shirt", ClothShape::kShirt}, {"long_sleeve", ClothShape::kLongSleeve},
+    {"shirt", ClothShape::kShirt},       {"long_sleeve", ClothShape::kLongSleeve},
     {"trousers", ClothShape::kTrousers}, {"shorts", ClothShape::kShorts},
-    {"towel", ClothShape::kTowel}, {"skirt", ClothShape::kSkirt}};
+    {"towel", ClothShape::kTowel},       {"skirt", ClothShape::kSkirt}};
 const std::vector<std::pair<const char*, PatternKind>> kPatterns = {
-    {"solid", PatternKind::kSolid}, {"stripes", PatternKind::kStripes}, {"checks", PatternKind::kChecks},
-    {"dots", PatternKind::kDots}, {"print", PatternKind::kPrint}};
+    {"solid", PatternKind::kSolid},
+    {"stripes", PatternKind::kStripes},
+    {"checks", PatternKind::kChecks},
+    {"dots", PatternKind::kDots},
+    {"print", PatternKind::kPrint}};
 const std::vector<std::pair<const char*, LogoShape>> kLogoShapes = {
-    {"circle", LogoShape::kCircle}, {"rectangle", LogoShape::kRectangle},
-    {"triangle", LogoShape::kTriangle}, {"star", LogoShape::kStar}};
+    {"circle", LogoShape::kCircle},
+    {"rectangle", LogoShape::kRectangle},
+    {"triangle", LogoShape::kTriangle},
+    {"star", LogoShape::kStar}};
 
 template <typename E>
 std::string NameOf(const std::vector<std::pair<const char*, E>>& table, E e) {
@@ -64,8 +69,8 @@ std::string ToString(PatternKind kind) { return NameOf(kPatterns, kind); }
 std::string ToString(LogoShape shape) { return NameOf(kLogoShapes, shape); }
 
 ClothSpec ClothSpecFromJson(const JsonReader& r) {
-  r.RejectUnknownKeys({"id", "description", "shape", "size_mm", "body_color", "trim_color", "pattern",
-                       "logos", "specular", "shininess", "wrinkle_scale", "symmetric"});
+  r.RejectUnknownKeys({"id", "description", "shape", "size_mm", "body_color", "trim_color",
+                       "pattern", "logos", "specular", "shininess", "wrinkle_scale", "symmetric"});
   ClothSpec s;
   s.id = r.String("id");
   s.description = r.String("description", "");
@@ -131,19 +136,18 @@ ClothSpec ClothSpecFromJson(const JsonReader& r) {
   s.wrinkle_scale = r.NumberIn("wrinkle_scale", 0, 10, s.wrinkle_scale);
   s.symmetric = r.Bool("symmetric", false);
   if (!s.symmetric && s.logos.empty())
-    r.Fail("logos", "a cloth that is not marked \"symmetric\": true needs at least one logo or patch, "
-                    "so that a 180-degree rotation does not map it onto itself");
+    r.Fail("logos",
+           "a cloth that is not marked \"symmetric\": true needs at least one logo or patch, "
+           "so that a 180-degree rotation does not map it onto itself");
   s.source = r.Where();
   return s;
 }
 
 Json ClothSpecToJson(const ClothSpec& s) {
-  Json pattern = {{"kind", ToString(s.pattern.kind)},
-                  {"colors", Json::array()},
-                  {"period_mm", s.pattern.period_mm},
-                  {"width_mm", s.pattern.width_mm},
-                  {"angle_deg", s.pattern.angle_deg},
-                  {"region", {s.pattern.region_from, s.pattern.region_to}}};
+  Json pattern = {
+      {"kind", ToString(s.pattern.kind)}, {"colors", Json::array()},
+      {"period_mm", s.pattern.period_mm}, {"width_mm", s.pattern.width_mm},
+      {"angle_deg", s.pattern.angle_deg}, {"region", {s.pattern.region_from, s.pattern.region_to}}};
   for (const auto& c : s.pattern.colors) pattern["colors"].push_back(ColorJson(c));
   Json logos = Json::array();
   for (const auto& l : s.logos)

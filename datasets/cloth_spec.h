@@ -4,7 +4,6 @@
 #pragma once
 
 #include <opencv2/core.hpp>
-
 #include <string>
 #include <vector>
 
@@ -18,10 +17,10 @@ enum class LogoShape { kCircle, kRectangle, kTriangle, kStar };
 
 struct PatternSpec {
   PatternKind kind = PatternKind::kSolid;
-  std::vector<cv::Vec3b> colors;  // stripe/check/dot colours; print: the palette
-  double period_mm = 40;          // stripe/check/dot spacing; print: blob size
-  double width_mm = 12;           // stripe/check line width; dot diameter
-  double angle_deg = 0;           // 0: horizontal stripes
+  std::vector<cv::Vec3b> colors;          // stripe/check/dot colours; print: the palette
+  double period_mm = 40;                  // stripe/check/dot spacing; print: blob size
+  double width_mm = 12;                   // stripe/check line width; dot diameter
+  double angle_deg = 0;                   // 0: horizontal stripes
   double region_from = 0, region_to = 1;  // fraction of the height the pattern covers (top = 0)
 };
 
@@ -33,21 +32,21 @@ struct LogoSpec {
 };
 
 struct ClothSpec {
-  std::string id;           // "No.3"
+  std::string id;  // "No.3"
   std::string description;
   ClothShape shape = ClothShape::kShirt;
-  cv::Size2d size_mm{300, 320};      // bounding box width x height
-  cv::Vec3b body_color{200, 200, 200};   // sRGB 8-bit
-  cv::Vec3b trim_color{200, 200, 200};   // sleeves, waistband, hems
+  cv::Size2d size_mm{300, 320};         // bounding box width x height
+  cv::Vec3b body_color{200, 200, 200};  // sRGB 8-bit
+  cv::Vec3b trim_color{200, 200, 200};  // sleeves, waistband, hems
   PatternSpec pattern;
   std::vector<LogoSpec> logos;
-  double specular = 0.0;      // gloss: Blinn-Phong specular albedo (0: matte)
-  double shininess = 10.0;    // Blinn-Phong exponent
-  double wrinkle_scale = 1.0; // multiplies the scene's wrinkle amplitude
+  double specular = 0.0;       // gloss: Blinn-Phong specular albedo (0: matte)
+  double shininess = 10.0;     // Blinn-Phong exponent
+  double wrinkle_scale = 1.0;  // multiplies the scene's wrinkle amplitude
   // True when the cloth is plain and symmetric (a 180-degree rotation maps it onto itself): the
   // paper's No.11 is. Every other cloth carries a logo or patch that breaks the symmetry.
   bool symmetric = false;
-  std::string source;         // file it was read from
+  std::string source;  // file it was read from
 };
 
 ClothSpec ClothSpecFromJson(const JsonReader& reader);

@@ -1,8 +1,7 @@
 #include "datasets/cloth_texture.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "engine/rng.h"
 
@@ -17,16 +16,51 @@ using Polygon = std::vector<cv::Point>;
 std::vector<std::vector<cv::Point2d>> UnitOutline(ClothShape shape) {
   switch (shape) {
     case ClothShape::kShirt:
-      return {{{0.27, 0.0}, {0.40, 0.0}, {0.5, 0.06}, {0.60, 0.0}, {0.73, 0.0}, {1.0, 0.20}, {0.90, 0.40},
-               {0.76, 0.32}, {0.76, 1.0}, {0.24, 1.0}, {0.24, 0.32}, {0.10, 0.40}, {0.0, 0.20}}};
+      return {{{0.27, 0.0},
+               {0.40, 0.0},
+               {0.5, 0.06},
+               {0.60, 0.0},
+               {0.73, 0.0},
+               {1.0, 0.20},
+               {0.90, 0.40},
+               {0.76, 0.32},
+               {0.76, 1.0},
+               {0.24, 1.0},
+               {0.24, 0.32},
+               {0.10, 0.40},
+               {0.0, 0.20}}};
     case ClothShape::kLongSleeve:
-      return {{{0.30, 0.0}, {0.42, 0.0}, {0.5, 0.05}, {0.58, 0.0}, {0.70, 0.0}, {0.86, 0.10}, {1.0, 0.80},
-               {0.90, 0.83}, {0.73, 0.30}, {0.73, 1.0}, {0.27, 1.0}, {0.27, 0.30}, {0.10, 0.83}, {0.0, 0.80},
+      return {{{0.30, 0.0},
+               {0.42, 0.0},
+               {0.5, 0.05},
+               {0.58, 0.0},
+               {0.70, 0.0},
+               {0.86, 0.10},
+               {1.0, 0.80},
+               {0.90, 0.83},
+               {0.73, 0.30},
+               {0.73, 1.0},
+               {0.27, 1.0},
+               {0.27, 0.30},
+               {0.10, 0.83},
+               {0.0, 0.80},
                {0.14, 0.10}}};
     case ClothShape::kTrousers:
-      return {{{0.05, 0.0}, {0.95, 0.0}, {1.0, 1.0}, {0.58, 1.0}, {0.5, 0.25}, {0.42, 1.0}, {0.0, 1.0}}};
+      return {{{0.05, 0.0},
+               {0.95, 0.0},
+               {1.0, 1.0},
+               {0.58, 1.0},
+               {0.5, 0.25},
+               {0.42, 1.0},
+               {0.0, 1.0}}};
     case ClothShape::kShorts:
-      return {{{0.05, 0.0}, {0.95, 0.0}, {1.0, 1.0}, {0.56, 1.0}, {0.5, 0.45}, {0.44, 1.0}, {0.0, 1.0}}};
+      return {{{0.05, 0.0},
+               {0.95, 0.0},
+               {1.0, 1.0},
+               {0.56, 1.0},
+               {0.5, 0.45},
+               {0.44, 1.0},
+               {0.0, 1.0}}};
     case ClothShape::kTowel:
       return {{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}};
     case ClothShape::kSkirt:
@@ -56,7 +90,8 @@ std::vector<std::vector<cv::Point2d>> UnitTrim(ClothShape shape) {
   return {};
 }
 
-std::vector<Polygon> Scale(const std::vector<std::vector<cv::Point2d>>& unit, const cv::Size2d& size) {
+std::vector<Polygon> Scale(const std::vector<std::vector<cv::Point2d>>& unit,
+                           const cv::Size2d& size) {
   std::vector<Polygon> out;
   for (const auto& poly : unit) {
     Polygon p;
@@ -106,25 +141,28 @@ void DrawPattern(const ClothSpec& spec, cv::Mat& rgb) {
       for (double x = kMarginTexels + (i % 2 ? p.period_mm : p.period_mm / 2);
            x < kMarginTexels + spec.size_mm.width; x += p.period_mm)
         cv::circle(layer, cv::Point(static_cast<int>(x), static_cast<int>(y)),
-                   static_cast<int>(p.width_mm / 2), Rgb(p.colors[(i + static_cast<int>(x)) % p.colors.size()]),
-                   cv::FILLED, cv::LINE_AA);
+                   static_cast<int>(p.width_mm / 2),
+                   Rgb(p.colors[(i + static_cast<int>(x)) % p.colors.size()]), cv::FILLED,
+                   cv::LINE_AA);
   } else if (p.kind == PatternKind::kPrint) {
     // A colourful all-over print: blobs (ellipses) of palette colours, seeded by the id.
     Rng rng(HashString("print/" + spec.id));
     const double area = spec.size_mm.width * (y1 - y0);
     const int blobs = static_cast<int>(2.5 * area / (p.period_mm * p.period_mm));
     for (int b = 0; b < blobs; ++b) {
-      const cv::Point center(static_cast<int>(rng.Uniform(kMarginTexels, kMarginTexels + spec.size_mm.width)),
-                             static_cast<int>(rng.Uniform(y0, y1)));
+      const cv::Point center(
+          static_cast<int>(rng.Uniform(kMarginTexels, kMarginTexels + spec.size_mm.width)),
+          static_cast<int>(rng.Uniform(y0, y1)));
       const cv::Size axes(static_cast<int>(rng.Uniform(0.3, 0.7) * p.period_mm),
                           static_cast<int>(rng.Uniform(0.2, 0.5) * p.period_mm));
-      cv::ellipse(layer, center, axes, rng.Uniform(0, 180), 0, 360, Rgb(p.colors[rng.Below(p.colors.size())]),
-                  cv::FILLED, cv::LINE_AA);
+      cv::ellipse(layer, center, axes, rng.Uniform(0, 180), 0, 360,
+                  Rgb(p.colors[rng.Below(p.colors.size())]), cv::FILLED, cv::LINE_AA);
     }
   }
   // Only inside the pattern's vertical region.
   const cv::Rect region(0, static_cast<int>(y0), rgb.cols, std::max(0, static_cast<int>(y1 - y0)));
-  layer(region & cv::Rect(0, 0, rgb.cols, rgb.rows)).copyTo(rgb(region & cv::Rect(0, 0, rgb.cols, rgb.rows)));
+  layer(region & cv::Rect(0, 0, rgb.cols, rgb.rows))
+      .copyTo(rgb(region & cv::Rect(0, 0, rgb.cols, rgb.rows)));
 }
 
 void DrawLogo(const ClothSpec& spec, const LogoSpec& logo, cv::Mat& rgb) {
@@ -134,12 +172,13 @@ void DrawLogo(const ClothSpec& spec, const LogoSpec& logo, cv::Mat& rgb) {
   const cv::Scalar color = Rgb(logo.color);
   switch (logo.shape) {
     case LogoShape::kCircle:
-      cv::ellipse(rgb, cv::Point(c), cv::Size(static_cast<int>(w), static_cast<int>(h)), 0, 0, 360, color,
-                  cv::FILLED, cv::LINE_AA);
+      cv::ellipse(rgb, cv::Point(c), cv::Size(static_cast<int>(w), static_cast<int>(h)), 0, 0, 360,
+                  color, cv::FILLED, cv::LINE_AA);
       break;
     case LogoShape::kRectangle:
       cv::rectangle(rgb, cv::Point(static_cast<int>(c.x - w), static_cast<int>(c.y - h)),
-                    cv::Point(static_cast<int>(c.x + w), static_cast<int>(c.y + h)), color, cv::FILLED);
+                    cv::Point(static_cast<int>(c.x + w), static_cast<int>(c.y + h)), color,
+                    cv::FILLED);
       break;
     case LogoShape::kTriangle: {
       Polygon p{cv::Point(static_cast<int>(c.x), static_cast<int>(c.y - h)),
@@ -152,7 +191,8 @@ void DrawLogo(const ClothSpec& spec, const LogoSpec& logo, cv::Mat& rgb) {
       Polygon p;
       for (int k = 0; k < 10; ++k) {
         const double a = -M_PI / 2 + k * M_PI / 5, rr = k % 2 ? 0.45 : 1.0;
-        p.emplace_back(static_cast<int>(c.x + rr * w * std::cos(a)), static_cast<int>(c.y + rr * h * std::sin(a)));
+        p.emplace_back(static_cast<int>(c.x + rr * w * std::cos(a)),
+                       static_cast<int>(c.y + rr * h * std::sin(a)));
       }
       cv::fillPoly(rgb, std::vector<Polygon>{p}, color, cv::LINE_AA);
       break;

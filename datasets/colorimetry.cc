@@ -1,7 +1,6 @@
 #include "datasets/colorimetry.h"
 
 #include <Eigen/LU>
-
 #include <cmath>
 
 #include "engine/error.h"
@@ -33,15 +32,15 @@ double IlluminanceLux(const Spectrum& irradiance) {
 
 Spectrum ScaleToLux(const Spectrum& relative_spd, double lux) {
   const double current = IlluminanceLux(relative_spd);
-  if (!(current > 0)) throw InputError("spectral power distribution", "has no visible power (V-weighted integral 0)");
+  if (!(current > 0))
+    throw InputError("spectral power distribution", "has no visible power (V-weighted integral 0)");
   return relative_spd * (lux / current);
 }
 
 Eigen::Matrix3d XyzFromLinearSrgb() {
   Eigen::Matrix3d m;
-  m << 0.4124564, 0.3575761, 0.1804375,
-       0.2126729, 0.7151522, 0.0721750,
-       0.0193339, 0.1191920, 0.9503041;
+  m << 0.4124564, 0.3575761, 0.1804375, 0.2126729, 0.7151522, 0.0721750, 0.0193339, 0.1191920,
+      0.9503041;
   return m;
 }
 Eigen::Matrix3d LinearSrgbFromXyz() { return XyzFromLinearSrgb().inverse(); }

@@ -18,8 +18,9 @@ std::string DataPath(const std::string& relative) {
   const std::string path = DataRoot() + "/" + relative;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
-    throw InputError(path, "run-time data file not found (set PHOTOMODEL_DATA_DIR to the directory "
-                           "holding datasets/)");
+    throw InputError(path,
+                     "run-time data file not found (set PHOTOMODEL_DATA_DIR to the directory "
+                     "holding datasets/)");
   return path;
 }
 

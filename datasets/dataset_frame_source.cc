@@ -41,7 +41,8 @@ StereoFrame DatasetFrameSource::LoadFrame(const FrameKey& key) {
   throw InputError(Describe(), "no frame " + key.ToString() + " in manifest.json");
 }
 
-ModelImagePair DatasetFrameSource::LoadModelImages(const std::string& cloth_id, const Condition& condition) {
+ModelImagePair DatasetFrameSource::LoadModelImages(const std::string& cloth_id,
+                                                   const Condition& condition) {
   std::string available;
   for (const auto& e : manifest_.model_images) {
     if (e.cloth_id != cloth_id) continue;
@@ -51,11 +52,13 @@ ModelImagePair DatasetFrameSource::LoadModelImages(const std::string& cloth_id, 
       images.cloth_rgb = ReadImageRgb8((std::filesystem::path(dir_) / e.cloth).string());
       return images;
     }
-    available += (available.empty() ? "" : ", ") + e.condition.light_source + " " + LuxLabel(e.condition.lux) + " lx";
+    available += (available.empty() ? "" : ", ") + e.condition.light_source + " " +
+                 LuxLabel(e.condition.lux) + " lx";
   }
-  throw InputError(Describe(), "no model images for " + cloth_id + " under " + condition.light_source + " " +
-                                   LuxLabel(condition.lux) + " lx" +
-                                   (available.empty() ? " (the cloth has none)" : " (available: " + available + ")"));
+  throw InputError(Describe(), "no model images for " + cloth_id + " under " +
+                                   condition.light_source + " " + LuxLabel(condition.lux) + " lx" +
+                                   (available.empty() ? " (the cloth has none)"
+                                                      : " (available: " + available + ")"));
 }
 
 }  // namespace photomodel

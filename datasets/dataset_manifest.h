@@ -23,7 +23,7 @@ inline constexpr int kDatasetFormatVersion = 1;
 struct ModelImageEntry {
   std::string cloth_id;
   Condition condition;
-  std::string background;   // paths relative to the dataset directory
+  std::string background;  // paths relative to the dataset directory
   std::string cloth;
 };
 
@@ -55,17 +55,20 @@ struct DatasetManifest {
 Json ManifestToJson(const DatasetManifest& manifest);
 // Parses and validates the manifest's structure, appending every problem ("file: field: what") to
 // `problems` instead of stopping at the first; returns what could be read.
-DatasetManifest ManifestFromJson(const Json& json, const std::string& source, std::vector<std::string>* problems);
+DatasetManifest ManifestFromJson(const Json& json, const std::string& source,
+                                 std::vector<std::string>* problems);
 
 // Everything `photomodel dataset check` verifies: the manifest, rig.json, model_camera.json, that
 // every listed image exists and decodes (`decode_images`: fully; otherwise its header) with the
 // size of its camera, duplicate keys, frames of cloths without model images. Returns the problems,
 // each naming its file; empty when the dataset is usable. `manifest` receives what was read.
-std::vector<std::string> CheckDataset(const std::string& dir, bool decode_images, DatasetManifest* manifest = nullptr);
+std::vector<std::string> CheckDataset(const std::string& dir, bool decode_images,
+                                      DatasetManifest* manifest = nullptr);
 
 // File names used by the writer: "frames/No.3/fluorescent_700lx_r0_left.png", ...
 std::string FrameImagePath(const FrameKey& key, const std::string& side);
-std::string ModelImagePath(const std::string& cloth_id, const Condition& condition, const std::string& which);
+std::string ModelImagePath(const std::string& cloth_id, const Condition& condition,
+                           const std::string& which);
 std::string LuxLabel(double lux);  // "700", "1.5e+03" never: shortest exact text
 
 }  // namespace photomodel

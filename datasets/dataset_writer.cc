@@ -10,8 +10,8 @@
 
 namespace photomodel {
 
-DatasetManifest WriteDataset(FrameSource& source, const std::vector<FrameKey>& keys, const std::string& dir,
-                             const DatasetWriteOptions& options) {
+DatasetManifest WriteDataset(FrameSource& source, const std::vector<FrameKey>& keys,
+                             const std::string& dir, const DatasetWriteOptions& options) {
   namespace fs = std::filesystem;
   if (options.model_conditions.empty()) throw InputError(dir, "no model conditions to write");
   std::error_code ec;
@@ -25,11 +25,13 @@ DatasetManifest WriteDataset(FrameSource& source, const std::vector<FrameKey>& k
   auto write = [&](const std::string& relative, const cv::Mat& image) {
     const fs::path path = fs::path(dir) / relative;
     fs::create_directories(path.parent_path(), ec);
-    if (ec) throw InputError(path.parent_path().string(), "cannot create directory: " + ec.message());
+    if (ec)
+      throw InputError(path.parent_path().string(), "cannot create directory: " + ec.message());
     WriteImage(path.string(), image);
   };
   for (const auto& key : keys)
-    if (std::find(m.cloths.begin(), m.cloths.end(), key.cloth_id) == m.cloths.end()) m.cloths.push_back(key.cloth_id);
+    if (std::find(m.cloths.begin(), m.cloths.end(), key.cloth_id) == m.cloths.end())
+      m.cloths.push_back(key.cloth_id);
   for (const auto& cloth : m.cloths) {
     if (options.progress) std::fprintf(stderr, "  %s: model images\n", cloth.c_str());
     for (const auto& condition : options.model_conditions) {
@@ -43,7 +45,8 @@ DatasetManifest WriteDataset(FrameSource& source, const std::vector<FrameKey>& k
   }
   std::string last_cloth;
   for (const auto& key : keys) {
-    if (options.progress && key.cloth_id != last_cloth) std::fprintf(stderr, "  %s: frames\n", key.cloth_id.c_str());
+    if (options.progress && key.cloth_id != last_cloth)
+      std::fprintf(stderr, "  %s: frames\n", key.cloth_id.c_str());
     last_cloth = key.cloth_id;
     const StereoFrame frame = source.LoadFrame(key);
     FrameEntry f;

@@ -14,11 +14,11 @@ namespace photomodel {
 struct DatasetWriteOptions {
   std::string description;
   Json generator = Json::object();
-  std::vector<Condition> model_conditions;   // required: at least one
-  bool progress = false;                     // print a line per cloth to stderr
+  std::vector<Condition> model_conditions;  // required: at least one
+  bool progress = false;                    // print a line per cloth to stderr
 };
 
-DatasetManifest WriteDataset(FrameSource& source, const std::vector<FrameKey>& keys, const std::string& dir,
-                             const DatasetWriteOptions& options);
+DatasetManifest WriteDataset(FrameSource& source, const std::vector<FrameKey>& keys,
+                             const std::string& dir, const DatasetWriteOptions& options);
 
 }  // namespace photomodel

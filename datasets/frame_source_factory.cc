@@ -12,13 +12,16 @@ std::unique_ptr<FrameSource> OpenFrameSource(const JsonReader& spec, const std::
   spec.RejectUnknownKeys({"path", "simulate"});
   const bool has_path = spec.Has("path"), has_simulate = spec.Has("simulate");
   if (has_path == has_simulate)
-    spec.Fail("", "expected exactly one of \"path\" (a dataset directory) or \"simulate\" (simulation settings)");
+    spec.Fail("",
+              "expected exactly one of \"path\" (a dataset directory) or \"simulate\" (simulation "
+              "settings)");
   if (has_path) {
     std::filesystem::path dir = spec.String("path");
     if (dir.is_relative() && !base_dir.empty()) dir = std::filesystem::path(base_dir) / dir;
     return std::make_unique<DatasetFrameSource>(dir.string());
   }
-  return std::make_unique<SimulatedFrameSource>(SimulationSettingsFromJson(spec.Child("simulate"), base_dir));
+  return std::make_unique<SimulatedFrameSource>(
+      SimulationSettingsFromJson(spec.Child("simulate"), base_dir));
 }
 
 }  // namespace photomodel

@@ -12,6 +12,7 @@
 
 namespace photomodel {
 
-std::unique_ptr<FrameSource> OpenFrameSource(const JsonReader& dataset_spec, const std::string& base_dir);
+std::unique_ptr<FrameSource> OpenFrameSource(const JsonReader& dataset_spec,
+                                             const std::string& base_dir);
 
 }  // namespace photomodel

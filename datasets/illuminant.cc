@@ -20,7 +20,8 @@ const std::vector<BuiltinSource>& Sources() {
       {"cie_illuminants_FL1-FL12.csv",
        {"FL1", "FL2", "FL3", "FL4", "FL5", "FL6", "FL7", "FL8", "FL9", "FL10", "FL11", "FL12"}},
       {"cie_illuminants_LED.csv",
-       {"LED-B1", "LED-B2", "LED-B3", "LED-B4", "LED-B5", "LED-BH1", "LED-RGB1", "LED-V1", "LED-V2"}},
+       {"LED-B1", "LED-B2", "LED-B3", "LED-B4", "LED-B5", "LED-BH1", "LED-RGB1", "LED-V1",
+        "LED-V2"}},
   };
   return sources;
 }
@@ -43,14 +44,15 @@ Spectrum LoadIlluminant(const std::string& name_or_path, const std::string& wher
       return t.names.size() == 1 ? t.spectra[0] : t.Get(n);
     }
   }
-  const bool looks_like_file = name_or_path.find(".csv") != std::string::npos ||
-                               name_or_path.find('/') != std::string::npos;
+  const bool looks_like_file =
+      name_or_path.find(".csv") != std::string::npos || name_or_path.find('/') != std::string::npos;
   if (!looks_like_file) {
     std::string message = "unknown light spectrum \"" + name_or_path + "\"";
     if (auto near = NearestName(name_or_path, BuiltinIlluminantNames()))
       message += " (did you mean \"" + *near + "\"?)";
-    message += "; expected a built-in name (A, D65, FL1..FL12, LED-B1..B5, LED-BH1, LED-RGB1, LED-V1, "
-               "LED-V2) or a CSV path";
+    message +=
+        "; expected a built-in name (A, D65, FL1..FL12, LED-B1..B5, LED-BH1, LED-RGB1, LED-V1, "
+        "LED-V2) or a CSV path";
     throw InputError(where, message);
   }
   std::string path = name_or_path, column;

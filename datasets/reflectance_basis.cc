@@ -2,7 +2,6 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
-
 #include <algorithm>
 
 #include "datasets/colorimetry.h"

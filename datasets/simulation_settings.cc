@@ -44,11 +44,9 @@ Condition ConditionFromJson(const JsonReader& r) {
 
 void ValidateLux(double lux, const std::string& where) {
   if (!(lux > 0 && lux <= 200000))
-    throw InputError(where, "expected an illuminance in lux, > 0 and <= 200000, got " + std::to_string(lux));
+    throw InputError(
+        where, "expected an illuminance in lux, > 0 and <= 200000, got " + std::to_string(lux));
 }
-
-
-
 
 std::map<std::string, LightSpec> SimulationSettings::ResolvedLights() const {
   std::map<std::string, LightSpec> out = PredefinedLights();
@@ -78,15 +76,17 @@ std::vector<FrameKey> SimulationSettings::Keys() const {
 }
 
 SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::string& base_dir) {
-  r.RejectUnknownKeys({"seed", "cloths", "light_sources", "lux", "repeats", "model_conditions", "lights",
-                       "camera", "model_camera_settings", "rig", "model_camera", "background_rgb",
-                       "observation_pose", "pose_jitter", "wrinkles", "light_tilt_deg", "ground_truth"});
+  r.RejectUnknownKeys({"seed", "cloths", "light_sources", "lux", "repeats", "model_conditions",
+                       "lights", "camera", "model_camera_settings", "rig", "model_camera",
+                       "background_rgb", "observation_pose", "pose_jitter", "wrinkles",
+                       "light_tilt_deg", "ground_truth"});
   SimulationSettings s;
   s.base_dir = base_dir;
   s.observation_pose = ObservationPose();
   if (r.Has("seed")) {
     const Json& j = r.json()["seed"];
-    if (!j.is_number_integer() || j.get<int64_t>() < 0) r.Fail("seed", "expected a non-negative integer");
+    if (!j.is_number_integer() || j.get<int64_t>() < 0)
+      r.Fail("seed", "expected a non-negative integer");
     s.seed = j.get<uint64_t>();
   }
   if (r.Has("cloths")) {
@@ -100,12 +100,14 @@ SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::st
   if (r.Has("lux")) {
     s.lux = r.NumberArray("lux");
     if (s.lux.empty()) r.Fail("lux", "expected at least one illuminance");
-    for (size_t i = 0; i < s.lux.size(); ++i) ValidateLux(s.lux[i], r.Where("lux") + "[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < s.lux.size(); ++i)
+      ValidateLux(s.lux[i], r.Where("lux") + "[" + std::to_string(i) + "]");
   }
   s.repeats = r.IntegerIn("repeats", 1, 10000, s.repeats);
   if (r.Has("model_conditions")) {
     const JsonReader a = internal::ArrayMember(r, "model_conditions");
-    for (size_t i = 0; i < a.ArraySize(); ++i) s.model_conditions.push_back(ConditionFromJson(a.Element(i)));
+    for (size_t i = 0; i < a.ArraySize(); ++i)
+      s.model_conditions.push_back(ConditionFromJson(a.Element(i)));
   }
   if (r.Has("lights")) {
     const JsonReader lights = r.Child("lights");
@@ -121,7 +123,8 @@ SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::st
         const JsonReader f = l.Child("flicker");
         f.RejectUnknownKeys({"enabled", "frequency_hz", "depth"});
         spec.flicker.enabled = f.Bool("enabled", true);
-        spec.flicker.frequency_hz = f.NumberIn("frequency_hz", 1, 100000, spec.flicker.frequency_hz);
+        spec.flicker.frequency_hz =
+            f.NumberIn("frequency_hz", 1, 100000, spec.flicker.frequency_hz);
         spec.flicker.depth = f.NumberIn("depth", 0, 1, spec.flicker.depth);
       }
       s.lights[item.key()] = spec;
@@ -135,7 +138,8 @@ SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::st
     for (const auto& [n, spec] : resolved) names.push_back(n);
     std::string message = "unknown light source \"" + name + "\"";
     if (auto near = NearestName(name, names)) message += " (did you mean \"" + *near + "\"?)";
-    throw InputError(where, message + "; define it under \"lights\": {\"" + name + "\": {\"spd\": ...}}");
+    throw InputError(where,
+                     message + "; define it under \"lights\": {\"" + name + "\": {\"spd\": ...}}");
   };
   for (const auto& l : s.light_sources) check_light(l, r.Where("light_sources"));
   for (const auto& c : s.model_conditions) check_light(c.light_source, r.Where("model_conditions"));
@@ -185,21 +189,24 @@ Json SimulationSettingsToJson(const SimulationSettings& s) {
   Json model_conditions = Json::array();
   for (const auto& c : s.ResolvedModelConditions())
     model_conditions.push_back({{"light_source", c.light_source}, {"lux", c.lux}});
-  Json out = {{"seed", s.seed},
-              {"cloths", s.cloths.empty() ? CatalogClothIds() : s.cloths},
-              {"light_sources", s.light_sources},
-              {"lux", s.lux},
-              {"repeats", s.repeats},
-              {"model_conditions", model_conditions},
-              {"lights", lights},
-              {"camera", SimCameraSettingsToJson(s.camera)},
-              {"model_camera_settings", SimCameraSettingsToJson(s.model_camera_settings)},
-              {"background_rgb", {s.background_rgb[0], s.background_rgb[1], s.background_rgb[2]}},
-              {"observation_pose", PoseToJson(s.observation_pose)},
-              {"pose_jitter", {{"translation_mm", s.jitter_translation_mm}, {"rotation_deg", s.jitter_rotation_deg}}},
-              {"wrinkles", {{"amplitude_mm", s.wrinkle_amplitude_mm}, {"wavelength_mm", s.wrinkle_wavelength_mm}}},
-              {"light_tilt_deg", s.light_tilt_deg},
-              {"ground_truth", s.ground_truth}};
+  Json out = {
+      {"seed", s.seed},
+      {"cloths", s.cloths.empty() ? CatalogClothIds() : s.cloths},
+      {"light_sources", s.light_sources},
+      {"lux", s.lux},
+      {"repeats", s.repeats},
+      {"model_conditions", model_conditions},
+      {"lights", lights},
+      {"camera", SimCameraSettingsToJson(s.camera)},
+      {"model_camera_settings", SimCameraSettingsToJson(s.model_camera_settings)},
+      {"background_rgb", {s.background_rgb[0], s.background_rgb[1], s.background_rgb[2]}},
+      {"observation_pose", PoseToJson(s.observation_pose)},
+      {"pose_jitter",
+       {{"translation_mm", s.jitter_translation_mm}, {"rotation_deg", s.jitter_rotation_deg}}},
+      {"wrinkles",
+       {{"amplitude_mm", s.wrinkle_amplitude_mm}, {"wavelength_mm", s.wrinkle_wavelength_mm}}},
+      {"light_tilt_deg", s.light_tilt_deg},
+      {"ground_truth", s.ground_truth}};
   if (!s.rig_path.empty()) out["rig"] = s.rig_path;
   if (!s.model_camera_path.empty()) out["model_camera"] = s.model_camera_path;
   return out;

@@ -5,10 +5,9 @@
 // Format documented in datasets/README.md ("Simulation spec").
 #pragma once
 
-#include <opencv2/core.hpp>
-
 #include <cstdint>
 #include <map>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -25,13 +24,13 @@ struct FlickerSpec {
 };
 
 struct LightSpec {
-  std::string spd;     // built-in SPD name or CSV path (see datasets/illuminant.h)
+  std::string spd;  // built-in SPD name or CSV path (see datasets/illuminant.h)
   FlickerSpec flicker;
 };
 
 struct SimulationSettings {
   uint64_t seed = 1;
-  std::vector<std::string> cloths;          // catalog ids or cloth JSON paths; default No.1..No.12
+  std::vector<std::string> cloths;  // catalog ids or cloth JSON paths; default No.1..No.12
   std::vector<std::string> light_sources{"fluorescent", "led"};
   std::vector<double> lux{100, 400, 700, 1000, 1300};
   int repeats = 1;
@@ -42,19 +41,19 @@ struct SimulationSettings {
   // Light-source name -> spectrum and flicker. "fluorescent" (FL11, flicker on, 120 Hz, 20 %) and
   // "led" (LED-B3, no flicker) are predefined; entries here override or add names.
   std::map<std::string, LightSpec> lights;
-  SimCameraSettings camera;                    // both stereo cameras
-  SimCameraSettings model_camera_settings;     // the model camera (default: the same as `camera`)
-  std::string rig_path;                     // stereo rig JSON; empty: DefaultRig()
-  std::string model_camera_path;            // model camera JSON; empty: DefaultModelCamera()
-  cv::Vec3b background_rgb{70, 140, 80};    // the sheet, sRGB (turned into a reflectance)
+  SimCameraSettings camera;                     // both stereo cameras
+  SimCameraSettings model_camera_settings;      // the model camera (default: the same as `camera`)
+  std::string rig_path;                         // stereo rig JSON; empty: DefaultRig()
+  std::string model_camera_path;                // model camera JSON; empty: DefaultModelCamera()
+  cv::Vec3b background_rgb{70, 140, 80};        // the sheet, sRGB (turned into a reflectance)
   Pose observation_pose{0, 0, 685.0, 0, 0, 0};  // hand_from_cloth (engine ObservationPose())
-  double jitter_translation_mm = 0.0;       // per (cloth, repeat): uniform in +-value on x, y, z
-  double jitter_rotation_deg = 0.0;         // per (cloth, repeat): uniform in-plane rotation +-value
-  double wrinkle_amplitude_mm = 1.0;        // height of the mild wrinkles (0: perfectly flat)
-  double wrinkle_wavelength_mm = 60.0;      // their typical wavelength
-  double light_tilt_deg = 30.0;             // lamp direction from the table normal
-  bool ground_truth = true;                 // record the true pose with each frame
-  std::string base_dir;                     // for relative paths in the spec
+  double jitter_translation_mm = 0.0;   // per (cloth, repeat): uniform in +-value on x, y, z
+  double jitter_rotation_deg = 0.0;     // per (cloth, repeat): uniform in-plane rotation +-value
+  double wrinkle_amplitude_mm = 1.0;    // height of the mild wrinkles (0: perfectly flat)
+  double wrinkle_wavelength_mm = 60.0;  // their typical wavelength
+  double light_tilt_deg = 30.0;         // lamp direction from the table normal
+  bool ground_truth = true;             // record the true pose with each frame
+  std::string base_dir;                 // for relative paths in the spec
 
   std::map<std::string, LightSpec> ResolvedLights() const;
   std::vector<Condition> ResolvedModelConditions() const;
@@ -62,7 +61,8 @@ struct SimulationSettings {
 };
 
 // `reader` is the settings object. `base_dir` resolves relative paths.
-SimulationSettings SimulationSettingsFromJson(const JsonReader& reader, const std::string& base_dir);
+SimulationSettings SimulationSettingsFromJson(const JsonReader& reader,
+                                              const std::string& base_dir);
 Json SimulationSettingsToJson(const SimulationSettings& settings);
 
 // Checks a lux value: positive and at most 200000 (bright sunlight), naming `where`.

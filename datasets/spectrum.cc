@@ -109,7 +109,8 @@ SpectralTable ReadSpectralCsv(const std::string& path) {
     if (!wavelengths.empty() && wl <= wavelengths.back())
       throw InputError(where, "wavelengths must increase");
     wavelengths.push_back(wl);
-    for (size_t c = 0; c < columns.size(); ++c) columns[c].push_back(ParseNumber(cells[c + 1], where));
+    for (size_t c = 0; c < columns.size(); ++c)
+      columns[c].push_back(ParseNumber(cells[c + 1], where));
   }
   if (wavelengths.size() < 2) throw InputError(path, "expected at least two data lines");
   for (const auto& column : columns) {
@@ -117,7 +118,8 @@ SpectralTable ReadSpectralCsv(const std::string& path) {
     for (int i = 0; i < kSpectrumSamples; ++i) {
       const double wl = WavelengthNm(i);
       if (wl < wavelengths.front() || wl > wavelengths.back()) continue;
-      const size_t j = std::upper_bound(wavelengths.begin(), wavelengths.end(), wl) - wavelengths.begin();
+      const size_t j =
+          std::upper_bound(wavelengths.begin(), wavelengths.end(), wl) - wavelengths.begin();
       if (j >= wavelengths.size()) {
         s[i] = column.back();
         continue;
@@ -135,7 +137,8 @@ const SpectralTable& BuiltinTable(const std::string& file) {
   static std::map<std::string, SpectralTable> cache;
   std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find(file);
-  if (it == cache.end()) it = cache.emplace(file, ReadSpectralCsv(DataPath("datasets/spectra/" + file))).first;
+  if (it == cache.end())
+    it = cache.emplace(file, ReadSpectralCsv(DataPath("datasets/spectra/" + file))).first;
   return it->second;
 }
 

@@ -36,8 +36,8 @@ double Integrate(const Spectrum& a, const Spectrum& b, const Spectrum& c);
 // values are 0). Throws InputError naming the file and line on malformed content.
 struct SpectralTable {
   std::string source;
-  std::vector<std::string> names;      // column names after the wavelength column
-  std::vector<Spectrum> spectra;       // one per name
+  std::vector<std::string> names;  // column names after the wavelength column
+  std::vector<Spectrum> spectra;   // one per name
   // Throws InputError listing the available names if `name` is not a column.
   const Spectrum& Get(const std::string& name) const;
 };

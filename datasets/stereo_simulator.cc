@@ -1,7 +1,6 @@
 #include "datasets/stereo_simulator.h"
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <unordered_map>
 
@@ -48,9 +47,12 @@ std::string LuxText(double lux) {
 StereoSimulator::StereoSimulator(SimulationSettings settings) : settings_(std::move(settings)) {
   lights_ = settings_.ResolvedLights();
   rig_ = settings_.rig_path.empty() ? DefaultRig() : LoadRig(settings_.rig_path);
-  model_camera_ = settings_.model_camera_path.empty() ? DefaultModelCamera() : LoadModelCamera(settings_.model_camera_path);
+  model_camera_ = settings_.model_camera_path.empty()
+                      ? DefaultModelCamera()
+                      : LoadModelCamera(settings_.model_camera_path);
   stereo_camera_ = std::make_unique<CameraModel>(settings_.camera, settings_.base_dir);
-  model_camera_model_ = std::make_unique<CameraModel>(settings_.model_camera_settings, settings_.base_dir);
+  model_camera_model_ =
+      std::make_unique<CameraModel>(settings_.model_camera_settings, settings_.base_dir);
   const cv::Vec3b& bg = settings_.background_rgb;
   sheet_reflectance_ = ReflectanceBasis::Default().FromSrgb8(bg[0], bg[1], bg[2]);
   // Fail early on unknown SPDs and cloths.
@@ -72,21 +74,27 @@ const Spectrum& StereoSimulator::RelativeSpd(const std::string& light_source) {
     std::vector<std::string> names;
     for (const auto& [n, spec] : lights_) names.push_back(n);
     std::string message = "unknown light source \"" + light_source + "\"";
-    if (auto near = NearestName(light_source, names)) message += " (did you mean \"" + *near + "\"?)";
+    if (auto near = NearestName(light_source, names))
+      message += " (did you mean \"" + *near + "\"?)";
     throw InputError("simulation", message);
   }
-  const Spectrum spd = LoadIlluminant(light->second.spd, "lights." + light_source + ".spd", settings_.base_dir);
+  const Spectrum spd =
+      LoadIlluminant(light->second.spd, "lights." + light_source + ".spd", settings_.base_dir);
   return spds_.emplace(light_source, spd).first->second;
 }
 
 Spectrum StereoSimulator::Irradiance(const Condition& condition) const {
   auto light = lights_.find(condition.light_source);
-  if (light == lights_.end()) throw InputError("simulation", "unknown light source \"" + condition.light_source + "\"");
-  return ScaleToLux(LoadIlluminant(light->second.spd, "lights." + condition.light_source + ".spd", settings_.base_dir),
+  if (light == lights_.end())
+    throw InputError("simulation", "unknown light source \"" + condition.light_source + "\"");
+  return ScaleToLux(LoadIlluminant(light->second.spd, "lights." + condition.light_source + ".spd",
+                                   settings_.base_dir),
                     condition.lux);
 }
 
-const ClothSpec& StereoSimulator::Cloth(const std::string& cloth_id) { return Assets(cloth_id).spec; }
+const ClothSpec& StereoSimulator::Cloth(const std::string& cloth_id) {
+  return Assets(cloth_id).spec;
+}
 
 const StereoSimulator::ClothAssets& StereoSimulator::Assets(const std::string& cloth_id) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -103,8 +111,10 @@ const StereoSimulator::ClothAssets& StereoSimulator::Assets(const std::string& c
 }
 
 const StereoSimulator::Response& StereoSimulator::GetResponse(const std::string& cloth_id,
-                                                              const std::string& light_source, int camera_index) {
-  const std::string key = cloth_id + "|" + light_source + "|" + std::to_string(camera_index == 2 ? 2 : 0);
+                                                              const std::string& light_source,
+                                                              int camera_index) {
+  const std::string key =
+      cloth_id + "|" + light_source + "|" + std::to_string(camera_index == 2 ? 2 : 0);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = responses_.find(key);
@@ -144,8 +154,9 @@ const StereoSimulator::Response& StereoSimulator::GetResponse(const std::string&
 }
 
 cv::Vec3f StereoSimulator::SheetResponse(const std::string& light_source, int camera_index) {
-  const Eigen::Vector3d e = Camera(camera_index).ElectronsPerMs(ScaleToLux(RelativeSpd(light_source), 1.0),
-                                                               sheet_reflectance_);
+  const Eigen::Vector3d e =
+      Camera(camera_index)
+          .ElectronsPerMs(ScaleToLux(RelativeSpd(light_source), 1.0), sheet_reflectance_);
   return cv::Vec3f(static_cast<float>(e[0]), static_cast<float>(e[1]), static_cast<float>(e[2]));
 }
 
@@ -158,7 +169,8 @@ cv::Mat StereoSimulator::PlaneMap(int camera_index, const RigidTransform& camera
     auto it = plane_maps_.find(key);
     if (it != plane_maps_.end()) return it->second;
   }
-  const PinholeCamera& camera = camera_index == 2 ? model_camera_.camera : rig_[camera_index].camera;
+  const PinholeCamera& camera =
+      camera_index == 2 ? model_camera_.camera : rig_[camera_index].camera;
   cv::Mat map = ComputePlaneMap(camera, camera_from_table);
   std::lock_guard<std::mutex> lock(mutex_);
   if (plane_maps_.size() > 64) plane_maps_.clear();
@@ -166,12 +178,14 @@ cv::Mat StereoSimulator::PlaneMap(int camera_index, const RigidTransform& camera
   return map;
 }
 
-cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index, const RigidTransform& camera_from_table,
-                                                const std::string& cloth_id, const Condition& condition,
-                                                uint64_t scene_seed) {
+cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index,
+                                                const RigidTransform& camera_from_table,
+                                                const std::string& cloth_id,
+                                                const Condition& condition, uint64_t scene_seed) {
   ValidateLux(condition.lux, "condition " + condition.light_source);
   const cv::Mat map = PlaneMap(camera_index, camera_from_table);
-  const cv::Vec3f sheet = SheetResponse(condition.light_source, camera_index) * static_cast<float>(condition.lux);
+  const cv::Vec3f sheet =
+      SheetResponse(condition.light_source, camera_index) * static_cast<float>(condition.lux);
   cv::Mat out(map.size(), CV_32FC3, cv::Scalar::all(0));
   const Response* response = nullptr;
   const ClothAssets* assets = nullptr;
@@ -233,7 +247,8 @@ cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index, const RigidTra
       cv::Vec3f cloth(s[0], s[1], s[2]);
       cloth *= shade;
       if (assets->spec.specular > 0 && n_dot_l > 0) {
-        const Eigen::Vector3d to_camera = (camera_in_table - Eigen::Vector3d(x_mm, y_mm, 0)).normalized();
+        const Eigen::Vector3d to_camera =
+            (camera_in_table - Eigen::Vector3d(x_mm, y_mm, 0)).normalized();
         const Eigen::Vector3d half = (to_light + to_camera).normalized();
         const double n_dot_h = std::max(0.0, normal.dot(half));
         const double spec = assets->spec.specular * (assets->spec.shininess + 8) / 8 *
@@ -246,7 +261,8 @@ cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index, const RigidTra
   return out;
 }
 
-double StereoSimulator::FlickerFactor(const std::string& light_source, double exposure_ms, Rng& rng) const {
+double StereoSimulator::FlickerFactor(const std::string& light_source, double exposure_ms,
+                                      Rng& rng) const {
   const FlickerSpec& f = lights_.at(light_source).flicker;
   const double phase = rng.Uniform();  // where in the flicker cycle the exposure starts
   if (!f.enabled || f.depth <= 0) return 1.0;
@@ -255,8 +271,8 @@ double StereoSimulator::FlickerFactor(const std::string& light_source, double ex
   return 1.0 + f.depth * (std::cos(w * t0) - std::cos(w * (t0 + t))) / (w * t);
 }
 
-cv::Mat StereoSimulator::Shoot(int camera_index, const cv::Mat& electrons_per_ms, const std::string& light_source,
-                               Rng& rng, Json* meta) {
+cv::Mat StereoSimulator::Shoot(int camera_index, const cv::Mat& electrons_per_ms,
+                               const std::string& light_source, Rng& rng, Json* meta) {
   const CameraModel& camera = Camera(camera_index);
   const ExposureInfo info = camera.Meter(electrons_per_ms);
   const double flicker = FlickerFactor(light_source, info.exposure_ms, rng);
@@ -269,30 +285,38 @@ cv::Mat StereoSimulator::Shoot(int camera_index, const cv::Mat& electrons_per_ms
 }
 
 Pose StereoSimulator::TruePose(const std::string& cloth_id, int repeat) const {
-  if (settings_.jitter_translation_mm <= 0 && settings_.jitter_rotation_deg <= 0) return settings_.observation_pose;
+  if (settings_.jitter_translation_mm <= 0 && settings_.jitter_rotation_deg <= 0)
+    return settings_.observation_pose;
   Rng rng(DeriveSeed(settings_.seed, "pose/" + cloth_id + "/r" + std::to_string(repeat)));
-  const double t = settings_.jitter_translation_mm, r = settings_.jitter_rotation_deg * M_PI / 180.0;
+  const double t = settings_.jitter_translation_mm,
+               r = settings_.jitter_rotation_deg * M_PI / 180.0;
   RigidTransform hand_from_cloth = PoseToTransform(settings_.observation_pose);
   const Eigen::Vector3d d(rng.Uniform(-t, t), rng.Uniform(-t, t), rng.Uniform(-t, t));
   const double angle = rng.Uniform(-r, r);
   hand_from_cloth.translation() += d;
-  hand_from_cloth.linear() = hand_from_cloth.linear() * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  hand_from_cloth.linear() = hand_from_cloth.linear() *
+                             Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return TransformToPose(hand_from_cloth);
 }
 
 StereoFrame StereoSimulator::RenderFrame(const FrameKey& key) {
-  if (key.repeat < 0) throw InputError("simulation", "frame " + key.ToString() + ": repeat must be >= 0");
+  if (key.repeat < 0)
+    throw InputError("simulation", "frame " + key.ToString() + ": repeat must be >= 0");
   const Pose pose = TruePose(key.cloth_id, key.repeat);
-  const uint64_t scene_seed = DeriveSeed(settings_.seed, "scene/" + key.cloth_id + "/r" + std::to_string(key.repeat));
-  Rng rng(DeriveSeed(settings_.seed, "frame/" + key.cloth_id + "/" + key.condition.light_source + "/" +
-                                         LuxText(key.condition.lux) + "/r" + std::to_string(key.repeat)));
+  const uint64_t scene_seed =
+      DeriveSeed(settings_.seed, "scene/" + key.cloth_id + "/r" + std::to_string(key.repeat));
+  Rng rng(DeriveSeed(settings_.seed, "frame/" + key.cloth_id + "/" + key.condition.light_source +
+                                         "/" + LuxText(key.condition.lux) + "/r" +
+                                         std::to_string(key.repeat)));
   StereoFrame frame;
   frame.meta.key = key;
   Json sides[2];
   for (int side = 0; side < 2; ++side) {
     const RigidTransform camera_from_table = rig_[side].camera_from_hand * PoseToTransform(pose);
-    const cv::Mat expected = ExpectedElectronsPerMs(side, camera_from_table, key.cloth_id, key.condition, scene_seed);
-    (side == 0 ? frame.left_rgb : frame.right_rgb) = Shoot(side, expected, key.condition.light_source, rng, &sides[side]);
+    const cv::Mat expected =
+        ExpectedElectronsPerMs(side, camera_from_table, key.cloth_id, key.condition, scene_seed);
+    (side == 0 ? frame.left_rgb : frame.right_rgb) =
+        Shoot(side, expected, key.condition.light_source, rng, &sides[side]);
   }
   if (settings_.ground_truth) frame.meta.ground_truth = pose;
   // A lux meter (the paper's MW700: +-5 % class) reading near the nominal value.
@@ -304,18 +328,22 @@ StereoFrame StereoSimulator::RenderFrame(const FrameKey& key) {
   return frame;
 }
 
-ModelImagePair StereoSimulator::RenderModelImages(const std::string& cloth_id, const Condition& condition) {
+ModelImagePair StereoSimulator::RenderModelImages(const std::string& cloth_id,
+                                                  const Condition& condition) {
   RigidTransform camera_from_table = RigidTransform::Identity();
   camera_from_table.translation() = Eigen::Vector3d(0, 0, model_camera_.distance_to_table_mm);
-  const std::string base = "model/" + cloth_id + "/" + condition.light_source + "/" + LuxText(condition.lux);
+  const std::string base =
+      "model/" + cloth_id + "/" + condition.light_source + "/" + LuxText(condition.lux);
   const uint64_t scene_seed = DeriveSeed(settings_.seed, "model-scene/" + cloth_id);
   ModelImagePair images;
   Rng background_rng(DeriveSeed(settings_.seed, base + "/background"));
-  images.background_rgb = Shoot(2, ExpectedElectronsPerMs(2, camera_from_table, "", condition, scene_seed),
-                                condition.light_source, background_rng, nullptr);
+  images.background_rgb =
+      Shoot(2, ExpectedElectronsPerMs(2, camera_from_table, "", condition, scene_seed),
+            condition.light_source, background_rng, nullptr);
   Rng cloth_rng(DeriveSeed(settings_.seed, base + "/cloth"));
-  images.cloth_rgb = Shoot(2, ExpectedElectronsPerMs(2, camera_from_table, cloth_id, condition, scene_seed),
-                           condition.light_source, cloth_rng, nullptr);
+  images.cloth_rgb =
+      Shoot(2, ExpectedElectronsPerMs(2, camera_from_table, cloth_id, condition, scene_seed),
+            condition.light_source, cloth_rng, nullptr);
   return images;
 }
 
@@ -331,7 +359,8 @@ cv::Mat StereoSimulator::ModelCameraClothMask(const std::string& cloth_id) {
       if (std::isnan(p[0])) continue;
       const int x = static_cast<int>(std::floor(p[0] / a.texture.mm_per_texel + a.origin_texel.x));
       const int y = static_cast<int>(std::floor(p[1] / a.texture.mm_per_texel + a.origin_texel.y));
-      if (x >= 0 && y >= 0 && x < a.alpha.cols && y < a.alpha.rows && a.alpha.at<float>(y, x) > 0.5f)
+      if (x >= 0 && y >= 0 && x < a.alpha.cols && y < a.alpha.rows &&
+          a.alpha.at<float>(y, x) > 0.5f)
         mask.at<uint8_t>(v, u) = 255;
     }
   return mask;

@@ -11,8 +11,9 @@
 // plane maps of the fixed cameras are cached per pose.
 //
 // Determinism: a frame depends only on the settings and its key: the noise seed is
-// DeriveSeed(seed, "frame/" + key), the wrinkles and pose jitter DeriveSeed(seed, "scene/<cloth>/r<repeat>")
-// (the cloth lies still while the light changes), model images DeriveSeed(seed, "model/<cloth>/<condition>").
+// DeriveSeed(seed, "frame/" + key), the wrinkles and pose jitter DeriveSeed(seed,
+// "scene/<cloth>/r<repeat>") (the cloth lies still while the light changes), model images
+// DeriveSeed(seed, "model/<cloth>/<condition>").
 #pragma once
 
 #include <map>
@@ -64,18 +65,19 @@ class StereoSimulator {
     cv::Point2d origin_texel;
     cv::Mat alpha;  // CV_32F 0-1
   };
-  struct Response {   // per (cloth, light, camera)
+  struct Response {     // per (cloth, light, camera)
     cv::Mat electrons;  // CV_32FC3: alpha-premultiplied electrons per ms at 1 lx
     cv::Vec3f white;    // a perfect white at 1 lx (for highlights)
   };
   const ClothAssets& Assets(const std::string& cloth_id);
-  const Response& GetResponse(const std::string& cloth_id, const std::string& light_source, int camera_index);
+  const Response& GetResponse(const std::string& cloth_id, const std::string& light_source,
+                              int camera_index);
   cv::Vec3f SheetResponse(const std::string& light_source, int camera_index);
   const Spectrum& RelativeSpd(const std::string& light_source);
   cv::Mat PlaneMap(int camera_index, const RigidTransform& camera_from_table);
   double FlickerFactor(const std::string& light_source, double exposure_ms, Rng& rng) const;
-  cv::Mat Shoot(int camera_index, const cv::Mat& electrons_per_ms, const std::string& light_source, Rng& rng,
-                Json* meta);
+  cv::Mat Shoot(int camera_index, const cv::Mat& electrons_per_ms, const std::string& light_source,
+                Rng& rng, Json* meta);
 
   SimulationSettings settings_;
   std::map<std::string, LightSpec> lights_;

@@ -17,20 +17,24 @@ namespace photomodel::cli {
 
 int RunSimulate(int argc, char** argv) {
   Args args("simulate",
-            "Render a dataset (datasets/README.md) with the spectral stereo simulator: every frame of SPEC.json's\n"
+            "Render a dataset (datasets/README.md) with the spectral stereo simulator: every frame "
+            "of SPEC.json's\n"
             "cloths x light_sources x lux x repeats, and model images under its model_conditions.\n"
-            "The same SPEC (and seed) gives the same bytes. usage: photomodel simulate SPEC.json --out DIR",
+            "The same SPEC (and seed) gives the same bytes. usage: photomodel simulate SPEC.json "
+            "--out DIR",
             {{"out", "DIR", "output dataset directory (created)"},
              {"seed", "N", "override the spec's seed"},
-             {"contact-sheet", "PNG", "instead of a dataset: write a contact sheet of every cloth under every "
-                                      "(light source, lux) of the spec (left images, repeat 0)"},
+             {"contact-sheet", "PNG",
+              "instead of a dataset: write a contact sheet of every cloth under every "
+              "(light source, lux) of the spec (left images, repeat 0)"},
              {"quiet", "", "no progress lines"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
     return 0;
   }
-  if (args.Positional().size() != 1 || (!args.Has("out") && !args.Has("contact-sheet"))) throw InputError("simulate", "expected SPEC.json and --out DIR (or --contact-sheet PNG)");
+  if (args.Positional().size() != 1 || (!args.Has("out") && !args.Has("contact-sheet")))
+    throw InputError("simulate", "expected SPEC.json and --out DIR (or --contact-sheet PNG)");
   const std::string spec_path = args.Positional()[0];
   const Json json = ReadJsonFile(spec_path);
   const std::string base_dir = std::filesystem::path(spec_path).parent_path().string();
@@ -45,17 +49,19 @@ int RunSimulate(int argc, char** argv) {
   if (args.Has("contact-sheet")) {
     std::vector<std::string> cloths;
     for (const auto& key : source.Keys())
-      if (std::find(cloths.begin(), cloths.end(), key.cloth_id) == cloths.end()) cloths.push_back(key.cloth_id);
+      if (std::find(cloths.begin(), cloths.end(), key.cloth_id) == cloths.end())
+        cloths.push_back(key.cloth_id);
     std::vector<Condition> conditions;
     for (const auto& light : settings.light_sources)
       for (double lux : settings.lux) conditions.push_back(Condition{light, lux});
     WriteImage(args.Get("contact-sheet"), MakeContactSheet(source, cloths, conditions));
-    std::cout << "wrote " << args.Get("contact-sheet") << ": " << cloths.size() << " cloths x " << conditions.size()
-              << " conditions\n";
+    std::cout << "wrote " << args.Get("contact-sheet") << ": " << cloths.size() << " cloths x "
+              << conditions.size() << " conditions\n";
     return 0;
   }
   DatasetWriteOptions options;
-  options.description = "simulated by photomodel simulate from " + std::filesystem::path(spec_path).filename().string();
+  options.description = "simulated by photomodel simulate from " +
+                        std::filesystem::path(spec_path).filename().string();
   options.generator = Json{{"program", "photomodel simulate"},
                            {"version", build_info::kVersion},
                            {"simulation", SimulationSettingsToJson(settings)}};
@@ -63,9 +69,11 @@ int RunSimulate(int argc, char** argv) {
   options.progress = !args.Has("quiet");
   const std::vector<FrameKey> keys = source.Keys();
   const DatasetManifest m = WriteDataset(source, keys, args.Get("out"), options);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "wrote " << args.Get("out") << ": " << m.cloths.size() << " cloths, " << m.frames.size()
-            << " stereo frames, " << m.model_images.size() << " model image pairs in " << seconds << " s\n";
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "wrote " << args.Get("out") << ": " << m.cloths.size() << " cloths, "
+            << m.frames.size() << " stereo frames, " << m.model_images.size()
+            << " model image pairs in " << seconds << " s\n";
   return 0;
 }
 

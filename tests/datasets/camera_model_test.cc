@@ -11,8 +11,8 @@
 namespace photomodel {
 namespace {
 
-cv::Mat UniformElectrons(const CameraModel& camera, const std::string& spd, double lux, double reflectance,
-                         int size = 64) {
+cv::Mat UniformElectrons(const CameraModel& camera, const std::string& spd, double lux,
+                         double reflectance, int size = 64) {
   const Eigen::Vector3d e = camera.ElectronsPerMs(ScaleToLux(LoadIlluminant(spd, "test"), lux),
                                                   Spectrum::Constant(reflectance));
   return cv::Mat(size, size, CV_32FC3, cv::Scalar(e[0], e[1], e[2]));
@@ -30,8 +30,9 @@ SimCameraSettings FixedNoiseless() {
 TEST(CameraModelTest, ElectronCountsArePlausibleForASmallCcd) {
   const CameraModel camera(SimCameraSettings{});
   // A white sheet at 700 lx, 1/60 s, f/2, 5.6 um pixels: of the order of 10^4 electrons in green.
-  const Eigen::Vector3d e =
-      camera.ElectronsPerMs(ScaleToLux(LoadIlluminant("FL11", "test"), 700), Spectrum::Constant(1.0)) * 16.7;
+  const Eigen::Vector3d e = camera.ElectronsPerMs(ScaleToLux(LoadIlluminant("FL11", "test"), 700),
+                                                  Spectrum::Constant(1.0)) *
+                            16.7;
   EXPECT_GT(e[1], 5e3);
   EXPECT_LT(e[1], 2e5);
 }
@@ -75,7 +76,8 @@ TEST(CameraModelTest, NoiseVarianceFollowsTheShotNoiseLaw) {
     const cv::Mat raw = camera.Expose(electrons, info, 1.0, rng);
     cv::Scalar mean, sd;
     cv::meanStdDev(raw.reshape(1), mean, sd);
-    const double mean_count = mean[0] * s.full_well_e, var_count = sd[0] * sd[0] * s.full_well_e * s.full_well_e;
+    const double mean_count = mean[0] * s.full_well_e,
+                 var_count = sd[0] * sd[0] * s.full_well_e * s.full_well_e;
     EXPECT_NEAR(mean_count / mean_e, 1.0, 0.01) << mean_e;
     EXPECT_NEAR(var_count / mean_e, 1.0, 0.05) << mean_e;  // Poisson: variance = mean
   }
@@ -114,7 +116,8 @@ TEST(CameraModelTest, AutoExposureHoldsTheMeanLevelWhileNoiseGrowsAtLowLux) {
 }
 
 TEST(CameraModelTest, SettingsRejectUnknownKeysWithSuggestion) {
-  const Json j = ParseJsonText(R"({"exposure": {"mode": "auto", "max_exposure_msec": 10}})", "spec.json");
+  const Json j =
+      ParseJsonText(R"({"exposure": {"mode": "auto", "max_exposure_msec": 10}})", "spec.json");
   try {
     SimCameraSettingsFromJson(JsonReader(j, "spec.json", "camera"));
     FAIL();
@@ -131,7 +134,8 @@ TEST(CameraModelTest, CalibratedWhiteBalanceMakesWhiteNeutralUnderTheReference) 
   const CameraModel camera(s);
   const ExposureInfo info = camera.Meter(UniformElectrons(camera, "LED-B3", 300, 0.6));
   Rng rng(1);
-  const cv::Mat out = camera.Develop(camera.Expose(UniformElectrons(camera, "LED-B3", 300, 0.6), info, 1.0, rng), info);
+  const cv::Mat out = camera.Develop(
+      camera.Expose(UniformElectrons(camera, "LED-B3", 300, 0.6), info, 1.0, rng), info);
   const cv::Vec3b p = out.at<cv::Vec3b>(5, 5);
   EXPECT_LE(std::abs(p[0] - p[1]), 1);
   EXPECT_LE(std::abs(p[2] - p[1]), 1);

@@ -60,8 +60,9 @@ TEST(ColorimetryTest, DefaultLightSourceSpectra) {
 TEST(ReflectanceBasisTest, TextureColoursRoundTripThroughReflectance) {
   const ReflectanceBasis& basis = ReflectanceBasis::Default();
   // Moderate colours (inside what a 3-function smooth reflectance can make) come back exactly.
-  for (const Eigen::Vector3d& rgb : {Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(0.4, 0.2, 0.1),
-                                    Eigen::Vector3d(0.1, 0.3, 0.15), Eigen::Vector3d(0.15, 0.2, 0.45)}) {
+  for (const Eigen::Vector3d& rgb :
+       {Eigen::Vector3d(0.5, 0.5, 0.5), Eigen::Vector3d(0.4, 0.2, 0.1),
+        Eigen::Vector3d(0.1, 0.3, 0.15), Eigen::Vector3d(0.15, 0.2, 0.45)}) {
     const Spectrum r = basis.FromLinearSrgb(rgb);
     EXPECT_LT((basis.ToLinearSrgb(r) - rgb).norm(), 0.01) << rgb.transpose();
     for (int i = 0; i < kSpectrumSamples; ++i) {

@@ -1,11 +1,10 @@
-#include "datasets/dataset_manifest.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "datasets/dataset_frame_source.h"
+#include "datasets/dataset_manifest.h"
 #include "datasets/dataset_writer.h"
 #include "datasets/frame_source_factory.h"
 #include "datasets/simulated_frame_source.h"
@@ -57,7 +56,8 @@ TEST(DatasetTest, WriteReadCheckRoundTrip) {
     EXPECT_NEAR(*a.meta.measured_lux, *b.meta.measured_lux, 1e-9);
   }
   const ModelImagePair m = disk.LoadModelImages("No.2", Condition{"fluorescent", 700});
-  EXPECT_EQ(cv::norm(m.cloth_rgb, simulated.LoadModelImages("No.2", Condition{"fluorescent", 700}).cloth_rgb,
+  EXPECT_EQ(cv::norm(m.cloth_rgb,
+                     simulated.LoadModelImages("No.2", Condition{"fluorescent", 700}).cloth_rgb,
                      cv::NORM_INF),
             0);
   EXPECT_THROW(disk.LoadModelImages("No.2", Condition{"led", 700}), InputError);
@@ -70,16 +70,19 @@ TEST(DatasetTest, SameSeedGivesTheSameBytes) {
   for (const auto& entry : fs::recursive_directory_iterator(a)) {
     if (!entry.is_regular_file()) continue;
     const fs::path relative = fs::relative(entry.path(), a);
-    EXPECT_EQ(ReadAll(entry.path().string()), ReadAll((fs::path(b) / relative).string())) << relative;
+    EXPECT_EQ(ReadAll(entry.path().string()), ReadAll((fs::path(b) / relative).string()))
+        << relative;
   }
 }
 
 TEST(DatasetTest, DamagedManifestAndMissingImageAreReportedWithTheirFiles) {
   const std::string dir = WriteTiny("damaged");
   // A missing image and a truncated one.
-  const std::string missing = (fs::path(dir) / FrameImagePath(FrameKey{"No.8", Condition{"led", 100}, 0}, "left")).string();
+  const std::string missing =
+      (fs::path(dir) / FrameImagePath(FrameKey{"No.8", Condition{"led", 100}, 0}, "left")).string();
   fs::remove(missing);
-  const std::string truncated = (fs::path(dir) / ModelImagePath("No.2", Condition{"fluorescent", 700}, "cloth")).string();
+  const std::string truncated =
+      (fs::path(dir) / ModelImagePath("No.2", Condition{"fluorescent", 700}, "cloth")).string();
   const std::string bytes = ReadAll(truncated);
   std::ofstream(truncated, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
   std::vector<std::string> problems = CheckDataset(dir, true);
@@ -122,9 +125,11 @@ TEST(DatasetTest, DamagedManifestAndMissingImageAreReportedWithTheirFiles) {
 TEST(FrameSourceFactoryTest, OpensDatasetsAndSimulations) {
   const std::string dir = WriteTiny("factory");
   const Json by_path = {{"path", fs::path(dir).filename().string()}};
-  auto disk = OpenFrameSource(JsonReader(by_path, "exp.json", "dataset"), fs::path(dir).parent_path().string());
+  auto disk = OpenFrameSource(JsonReader(by_path, "exp.json", "dataset"),
+                              fs::path(dir).parent_path().string());
   EXPECT_EQ(disk->Keys().size(), 4u);
-  const Json sim = ParseJsonText(R"({"simulate": {"cloths": ["No.3"], "lux": [100, 1300], "seed": 5}})", "exp.json");
+  const Json sim = ParseJsonText(
+      R"({"simulate": {"cloths": ["No.3"], "lux": [100, 1300], "seed": 5}})", "exp.json");
   auto simulated = OpenFrameSource(JsonReader(sim, "exp.json", "dataset"), "");
   EXPECT_EQ(simulated->Keys().size(), 4u);  // 1 cloth x 2 lights x 2 lux
   const StereoFrame frame = simulated->LoadFrame(simulated->Keys()[0]);
@@ -143,13 +148,17 @@ TEST(FrameSourceFactoryTest, ErrorsNameTheFieldAndSuggest) {
     return std::string();
   };
   EXPECT_NE(error_of(R"({"simulat": {}})").find("did you mean \"simulate\""), std::string::npos);
-  EXPECT_NE(error_of(R"({"simulate": {"luxx": [100]}})").find("did you mean \"lux\""), std::string::npos);
+  EXPECT_NE(error_of(R"({"simulate": {"luxx": [100]}})").find("did you mean \"lux\""),
+            std::string::npos);
   EXPECT_NE(error_of(R"({"simulate": {"lux": [0]}})").find("lux"), std::string::npos);
-  EXPECT_NE(error_of(R"({"simulate": {"light_sources": ["flourescent"]}})").find("did you mean \"fluorescent\""),
+  EXPECT_NE(error_of(R"({"simulate": {"light_sources": ["flourescent"]}})")
+                .find("did you mean \"fluorescent\""),
             std::string::npos);
   EXPECT_NE(error_of(R"({"simulate": {"cloths": ["No.13"]}})").find("No.1"), std::string::npos);
-  EXPECT_NE(error_of(R"({"simulate": {"lights": {"led": {"spd": "LED-B9"}}}})").find("LED-B"), std::string::npos);
-  EXPECT_NE(error_of(R"({"path": "/nonexistent/dataset"})").find("/nonexistent/dataset"), std::string::npos);
+  EXPECT_NE(error_of(R"({"simulate": {"lights": {"led": {"spd": "LED-B9"}}}})").find("LED-B"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"path": "/nonexistent/dataset"})").find("/nonexistent/dataset"),
+            std::string::npos);
   EXPECT_NE(error_of(R"({})").find("exactly one"), std::string::npos);
 }
 

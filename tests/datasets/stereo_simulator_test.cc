@@ -1,6 +1,7 @@
 #include "datasets/stereo_simulator.h"
 
 #include <gtest/gtest.h>
+
 #include <opencv2/imgproc.hpp>
 
 #include "datasets/cloth_spec.h"
@@ -33,7 +34,8 @@ TEST(ClothCatalogTest, AllTwelveClothsLoadAndAreAsymmetricExceptPlainNo11) {
     int compared = 0, different = 0;
     for (int y = 0; y < t.rows; y += 2)
       for (int x = 0; x < t.cols; x += 2) {
-        const int xr = static_cast<int>(std::lround(2 * o.x - x - 1)), yr = static_cast<int>(std::lround(2 * o.y - y - 1));
+        const int xr = static_cast<int>(std::lround(2 * o.x - x - 1)),
+                  yr = static_cast<int>(std::lround(2 * o.y - y - 1));
         const cv::Vec4b a = t.at<cv::Vec4b>(y, x);
         if (a[3] < 255) continue;
         ++compared;
@@ -42,7 +44,8 @@ TEST(ClothCatalogTest, AllTwelveClothsLoadAndAreAsymmetricExceptPlainNo11) {
           continue;
         }
         const cv::Vec4b b = t.at<cv::Vec4b>(yr, xr);
-        if (b[3] < 128 || cv::norm(cv::Vec3i(a[0], a[1], a[2]) - cv::Vec3i(b[0], b[1], b[2])) > 40) ++different;
+        if (b[3] < 128 || cv::norm(cv::Vec3i(a[0], a[1], a[2]) - cv::Vec3i(b[0], b[1], b[2])) > 40)
+          ++different;
       }
     const double fraction = static_cast<double>(different) / compared;
     if (spec.symmetric) {
@@ -81,8 +84,8 @@ TEST(StereoSimulatorTest, ModelFromSimulatedImagesHasItsPointsOnTheCloth) {
     const ModelImagePair images = sim.RenderModelImages(id, Condition{"fluorescent", 700});
     const cv::Mat mask = sim.ModelCameraClothMask(id);
     ModelImages model_images;
-    const PhotoModel model =
-        BuildPhotoModel(images.background_rgb, images.cloth_rgb, sim.GetModelCamera(), ModelOptions{}, &model_images);
+    const PhotoModel model = BuildPhotoModel(images.background_rgb, images.cloth_rgb,
+                                             sim.GetModelCamera(), ModelOptions{}, &model_images);
     cv::Mat near_mask, far_from_mask;
     cv::dilate(mask, near_mask, cv::Mat(), cv::Point(-1, -1), 2);
     const double sx = sim.GetModelCamera().MmPerPixelX(), sy = sim.GetModelCamera().MmPerPixelY();
@@ -101,7 +104,8 @@ TEST(StereoSimulatorTest, ModelFromSimulatedImagesHasItsPointsOnTheCloth) {
     }
     EXPECT_GT(inner, 300) << id;
     EXPECT_GT(static_cast<double>(inner_on) / inner, 0.99) << id;
-    if (id == "No.3") continue;  // its print has green blobs like the sheet: holes in S_in are right
+    if (id == "No.3")
+      continue;  // its print has green blobs like the sheet: holes in S_in are right
     EXPECT_GT(static_cast<double>(outer_off) / outer, 0.97) << id;
     // And S_in covers most of the cloth.
     EXPECT_GT(cv::countNonZero(model_images.mask_in & mask), 0.85 * cv::countNonZero(mask)) << id;
