@@ -47,6 +47,8 @@ add_executable(hw_tests
 target_link_libraries(hw_tests PRIVATE photomodel_hw photomodel_warnings GTest::gtest_main)
 target_compile_definitions(hw_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(hw_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME hw_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hw/hw_cli_test.sh $<TARGET_FILE:photomodel>
+         ${CMAKE_SOURCE_DIR})
 
 # The batch runner (engine/batch): spec validation, expansion, results store, determinism, resume.
 add_executable(batch_tests

@@ -49,7 +49,8 @@ int RunCaptureTest(int argc, char** argv) {
   options.right_settings = LoadSettings(args, "right-settings");
   options.warmup_frames = static_cast<int>(args.GetInt("warmup", 0));
   const long frames = args.GetInt("frames", 5);
-  if (frames < 1 || options.warmup_frames < 0) throw InputError("--frames/--warmup", "expected --frames >= 1, --warmup >= 0");
+  if (frames < 1 || options.warmup_frames < 0)
+    throw InputError("--frames/--warmup", "expected --frames >= 1, --warmup >= 0");
   const bool json_out = args.Has("json");
   std::string save_dir;
   if (args.Has("save")) {

@@ -15,11 +15,13 @@ std::pair<std::string, std::string> SplitLiveSpec(const std::string& text) {
   if (double_comma == std::string::npos) {
     at = text.find(',');
     width = 1;
-    if (at != std::string::npos && text.find(',', at + 1) != std::string::npos) at = std::string::npos;
+    if (at != std::string::npos && text.find(',', at + 1) != std::string::npos)
+      at = std::string::npos;
   }
   if (at == std::string::npos || at == 0 || at + width >= text.size()) {
-    throw InputError("--live", "\"" + text + "\": expected LEFT,RIGHT (or LEFT,,RIGHT when a "
-                                             "pipeline contains commas)");
+    throw InputError("--live", "\"" + text +
+                                   "\": expected LEFT,RIGHT (or LEFT,,RIGHT when a "
+                                   "pipeline contains commas)");
   }
   return {text.substr(0, at), text.substr(at + width)};
 }

@@ -1,9 +1,8 @@
 #include "hw/calibration/chessboard.h"
 
+#include <cstdio>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <cstdio>
 
 #include "engine/error.h"
 
@@ -22,7 +21,8 @@ std::vector<cv::Point3f> ChessboardPattern::ObjectPoints() const {
   points.reserve(static_cast<size_t>(rows) * columns);
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < columns; ++c) {
-      points.emplace_back(static_cast<float>(c * square_mm), static_cast<float>(r * square_mm), 0.f);
+      points.emplace_back(static_cast<float>(c * square_mm), static_cast<float>(r * square_mm),
+                          0.f);
     }
   }
   return points;

@@ -58,8 +58,10 @@ std::vector<StereoImagePaths> PairsFromImageList(const std::string& path) {
     names.push_back(static_cast<std::string>(node));
   }
   if (names.empty() || names.size() % 2 != 0) {
-    throw InputError(path, "imagelist: expected an even, non-zero number of names (left, right "
-                           "alternating), found " + std::to_string(names.size()));
+    throw InputError(path,
+                     "imagelist: expected an even, non-zero number of names (left, right "
+                     "alternating), found " +
+                         std::to_string(names.size()));
   }
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   auto resolve = [&](const std::string& name) {

@@ -24,7 +24,8 @@ PinholeCamera CameraFrom(const cv::Mat& k, const cv::Mat& d, cv::Size size) {
   camera.fy = k.at<double>(1, 1);
   camera.cx = k.at<double>(0, 2);
   camera.cy = k.at<double>(1, 2);
-  for (int i = 0; i < 5 && i < static_cast<int>(d.total()); ++i) camera.distortion[i] = d.at<double>(i);
+  for (int i = 0; i < 5 && i < static_cast<int>(d.total()); ++i)
+    camera.distortion[i] = d.at<double>(i);
   return camera;
 }
 
@@ -55,15 +56,16 @@ StereoCalibrationResult CalibrateStereo(const std::vector<StereoImagePaths>& pai
     if (size.empty()) size = left.size();
     if (left.size() != size) {
       throw InputError(paths.left, "image size differs from the first pair's " +
-                                       std::to_string(size.width) + "x" + std::to_string(size.height));
+                                       std::to_string(size.width) + "x" +
+                                       std::to_string(size.height));
     }
     const auto left_corners = FindChessboard(left, options.pattern);
     const auto right_corners = FindChessboard(right, options.pattern);
     if (!left_corners || !right_corners) {
-      detection.reason = std::string("board not found in the ") +
-                         (!left_corners && !right_corners ? "left and right images"
-                          : !left_corners                 ? "left image"
-                                                          : "right image");
+      detection.reason = std::string("board not found in the ") + (!left_corners && !right_corners
+                                                                       ? "left and right images"
+                                                                   : !left_corners ? "left image"
+                                                                                   : "right image");
     } else {
       detection.used = true;
       object_points.push_back(board);
@@ -74,13 +76,13 @@ StereoCalibrationResult CalibrateStereo(const std::vector<StereoImagePaths>& pai
   }
   result.pairs_used = static_cast<int>(object_points.size());
   if (result.pairs_used < options.min_pairs) {
-    throw InputError("calibration images", "the " + std::to_string(options.pattern.columns) + "x" +
-                                               std::to_string(options.pattern.rows) +
-                                               " board was found in both images of " +
-                                               std::to_string(result.pairs_used) + " of " +
-                                               std::to_string(pairs.size()) + " pairs, expected at least " +
-                                               std::to_string(options.min_pairs) +
-                                               " (is --pattern the number of inner corners?)");
+    throw InputError("calibration images",
+                     "the " + std::to_string(options.pattern.columns) + "x" +
+                         std::to_string(options.pattern.rows) +
+                         " board was found in both images of " + std::to_string(result.pairs_used) +
+                         " of " + std::to_string(pairs.size()) + " pairs, expected at least " +
+                         std::to_string(options.min_pairs) +
+                         " (is --pattern the number of inner corners?)");
   }
   int flags = 0;
   if (options.fix_k3) flags |= cv::CALIB_FIX_K3;

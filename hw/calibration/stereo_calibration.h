@@ -14,25 +14,25 @@ namespace photomodel {
 
 struct StereoCalibrationOptions {
   ChessboardPattern pattern;
-  int min_pairs = 4;               // pairs with the board found in both images, at least
-  double warn_rms_px = 1.0;        // RMS reprojection error above which the result is called poor
-  bool fix_k3 = true;              // k3 = 0: well-conditioned for few views (OpenCV's advice)
-  bool zero_tangential = false;    // p1 = p2 = 0
+  int min_pairs = 4;             // pairs with the board found in both images, at least
+  double warn_rms_px = 1.0;      // RMS reprojection error above which the result is called poor
+  bool fix_k3 = true;            // k3 = 0: well-conditioned for few views (OpenCV's advice)
+  bool zero_tangential = false;  // p1 = p2 = 0
   void Validate(const std::string& where) const;
 };
 
 struct PairDetection {
   StereoImagePaths paths;
-  bool used = false;               // board found in both images
-  std::string reason;              // why not, if not used
+  bool used = false;   // board found in both images
+  std::string reason;  // why not, if not used
 };
 
 struct StereoCalibrationResult {
   StereoRig rig;
-  double left_rms_px = 0;          // cv::calibrateCamera, each camera alone
+  double left_rms_px = 0;  // cv::calibrateCamera, each camera alone
   double right_rms_px = 0;
-  double stereo_rms_px = 0;        // cv::stereoCalibrate, both cameras together
-  double baseline_mm = 0;          // |T|
+  double stereo_rms_px = 0;  // cv::stereoCalibrate, both cameras together
+  double baseline_mm = 0;    // |T|
   int pairs_used = 0;
   std::vector<PairDetection> pairs;
   bool Poor(double warn_rms_px) const { return stereo_rms_px > warn_rms_px; }

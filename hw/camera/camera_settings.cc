@@ -34,20 +34,21 @@ void Set(cv::VideoCapture* capture, const char* name, int property, double value
 }  // namespace
 
 bool CameraSettings::Empty() const {
-  return !auto_exposure && !exposure && !gain && !auto_white_balance && !white_balance_k && !width &&
-         !height;
+  return !auto_exposure && !exposure && !gain && !auto_white_balance && !white_balance_k &&
+         !width && !height;
 }
 
 CameraSettings CameraSettingsFromJson(const JsonReader& reader) {
   reader.RequireObject();
-  reader.RejectUnknownKeys(
-      {"auto_exposure", "exposure", "gain", "auto_white_balance", "white_balance_k", "width", "height"});
+  reader.RejectUnknownKeys({"auto_exposure", "exposure", "gain", "auto_white_balance",
+                            "white_balance_k", "width", "height"});
   CameraSettings s;
   if (reader.Has("auto_exposure")) s.auto_exposure = reader.Bool("auto_exposure");
   if (reader.Has("exposure")) s.exposure = reader.NumberIn("exposure", 0, NAN);
   if (reader.Has("gain")) s.gain = reader.NumberIn("gain", 0, NAN);
   if (reader.Has("auto_white_balance")) s.auto_white_balance = reader.Bool("auto_white_balance");
-  if (reader.Has("white_balance_k")) s.white_balance_k = reader.NumberIn("white_balance_k", 1000, 20000);
+  if (reader.Has("white_balance_k"))
+    s.white_balance_k = reader.NumberIn("white_balance_k", 1000, 20000);
   if (reader.Has("width")) s.width = reader.IntegerIn("width", 1, 100000);
   if (reader.Has("height")) s.height = reader.IntegerIn("height", 1, 100000);
   return s;
@@ -82,7 +83,8 @@ AppliedSettings ApplyCameraSettings(const CameraSettings& s, cv::VideoCapture* c
   if (s.exposure) Set(capture, "exposure", cv::CAP_PROP_EXPOSURE, *s.exposure, &applied);
   if (s.gain) Set(capture, "gain", cv::CAP_PROP_GAIN, *s.gain, &applied);
   if (s.auto_white_balance) {
-    Set(capture, "auto_white_balance", cv::CAP_PROP_AUTO_WB, *s.auto_white_balance ? 1 : 0, &applied);
+    Set(capture, "auto_white_balance", cv::CAP_PROP_AUTO_WB, *s.auto_white_balance ? 1 : 0,
+        &applied);
   }
   if (s.white_balance_k) {
     Set(capture, "white_balance_k", cv::CAP_PROP_WB_TEMPERATURE, *s.white_balance_k, &applied);
@@ -101,8 +103,10 @@ AppliedSettings ApplyCameraSettings(const CameraSettings& s, cv::VideoCapture* c
 Json AppliedSettingsToJson(const AppliedSettings& a) {
   Json requested = Json::array();
   for (const auto& p : a.properties) {
-    requested.push_back(
-        {{"name", p.name}, {"requested", p.requested}, {"accepted", p.accepted}, {"read_back", p.read_back}});
+    requested.push_back({{"name", p.name},
+                         {"requested", p.requested},
+                         {"accepted", p.accepted},
+                         {"read_back", p.read_back}});
   }
   return {{"backend", a.backend},
           {"requested", requested},

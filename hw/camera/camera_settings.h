@@ -4,7 +4,6 @@
 #pragma once
 
 #include <opencv2/videoio.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,9 +13,9 @@
 namespace photomodel {
 
 struct CameraSettings {
-  std::optional<bool> auto_exposure;       // CAP_PROP_AUTO_EXPOSURE
-  std::optional<double> exposure;          // CAP_PROP_EXPOSURE, in the backend's unit (V4L2: 100 us)
-  std::optional<double> gain;              // CAP_PROP_GAIN, backend units
+  std::optional<bool> auto_exposure;  // CAP_PROP_AUTO_EXPOSURE
+  std::optional<double> exposure;     // CAP_PROP_EXPOSURE, in the backend's unit (V4L2: 100 us)
+  std::optional<double> gain;         // CAP_PROP_GAIN, backend units
   std::optional<bool> auto_white_balance;  // CAP_PROP_AUTO_WB
   std::optional<double> white_balance_k;   // CAP_PROP_WB_TEMPERATURE, kelvin
   std::optional<int> width, height;        // CAP_PROP_FRAME_WIDTH / HEIGHT
@@ -30,15 +29,15 @@ CameraSettings CameraSettingsFromJson(const JsonReader& reader);
 Json CameraSettingsToJson(const CameraSettings& settings);
 
 struct AppliedProperty {
-  std::string name;        // "exposure"
+  std::string name;  // "exposure"
   double requested = 0;
-  bool accepted = false;   // VideoCapture::set returned true
-  double read_back = 0;    // VideoCapture::get afterwards (0 when the backend has no such property)
+  bool accepted = false;  // VideoCapture::set returned true
+  double read_back = 0;   // VideoCapture::get afterwards (0 when the backend has no such property)
 };
 
 struct AppliedSettings {
   std::vector<AppliedProperty> properties;
-  std::string backend;     // VideoCapture::getBackendName()
+  std::string backend;  // VideoCapture::getBackendName()
   // The properties every capture records even when nothing was requested.
   double exposure = 0, gain = 0, white_balance_k = 0, auto_exposure = 0, auto_white_balance = 0;
   double width = 0, height = 0, fps = 0;

@@ -25,7 +25,8 @@ std::string LiveFrameSource::Describe() const { return capture_->Describe(); }
 
 StereoFrame LiveFrameSource::LoadFrame(const FrameKey& key) {
   if (std::find(keys_.begin(), keys_.end(), key) == keys_.end()) {
-    throw InputError(Describe(), "frame " + key.ToString() + " is not one this live source captures");
+    throw InputError(Describe(),
+                     "frame " + key.ToString() + " is not one this live source captures");
   }
   StereoGrab grab = capture_->Grab();
   for (int side = 0; side < 2; ++side) {
@@ -42,11 +43,13 @@ StereoFrame LiveFrameSource::LoadFrame(const FrameKey& key) {
   frame.left_rgb = std::move(grab.left_rgb);
   frame.right_rgb = std::move(grab.right_rgb);
   frame.meta.key = key;
-  frame.meta.extra = {{"capture", StereoGrabMetaToJson(grab)}, {"cameras", capture_->SettingsJson()}};
+  frame.meta.extra = {{"capture", StereoGrabMetaToJson(grab)},
+                      {"cameras", capture_->SettingsJson()}};
   return frame;
 }
 
-ModelImagePair LiveFrameSource::LoadModelImages(const std::string& cloth_id, const Condition& condition) {
+ModelImagePair LiveFrameSource::LoadModelImages(const std::string& cloth_id,
+                                                const Condition& condition) {
   return model_images_.LoadModelImages(cloth_id, condition);
 }
 

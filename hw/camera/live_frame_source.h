@@ -21,7 +21,8 @@ class LiveFrameSource : public FrameSource {
                   std::vector<FrameKey> keys = {});
 
   // Model images come from files or a previous capture, not from the stereo pair.
-  void SetModelImages(const std::string& cloth_id, const Condition& condition, ModelImagePair images);
+  void SetModelImages(const std::string& cloth_id, const Condition& condition,
+                      ModelImagePair images);
 
   std::string Describe() const override;
   const StereoRig& Rig() const override { return rig_; }

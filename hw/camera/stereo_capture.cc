@@ -29,10 +29,17 @@ cv::Mat ToRgb8(const cv::Mat& frame) {
   if (frame.depth() == CV_16U) frame.convertTo(eight, CV_8U, 1.0 / 257.0);
   cv::Mat rgb;
   switch (eight.channels()) {
-    case 1: cv::cvtColor(eight, rgb, cv::COLOR_GRAY2RGB); break;
-    case 3: cv::cvtColor(eight, rgb, cv::COLOR_BGR2RGB); break;
-    case 4: cv::cvtColor(eight, rgb, cv::COLOR_BGRA2RGB); break;
-    default: CV_Error(cv::Error::StsBadArg, "unsupported channel count");
+    case 1:
+      cv::cvtColor(eight, rgb, cv::COLOR_GRAY2RGB);
+      break;
+    case 3:
+      cv::cvtColor(eight, rgb, cv::COLOR_BGR2RGB);
+      break;
+    case 4:
+      cv::cvtColor(eight, rgb, cv::COLOR_BGRA2RGB);
+      break;
+    default:
+      CV_Error(cv::Error::StsBadArg, "unsupported channel count");
   }
   return rgb;
 }
@@ -93,14 +100,17 @@ StereoGrab StereoCapture::Grab() {
 }
 
 std::string StereoCapture::Describe() const {
-  return "live stereo: left " + options_.left.ToString() + " (" + left_applied_.backend + "), right " +
-         options_.right.ToString() + " (" + right_applied_.backend + ")";
+  return "live stereo: left " + options_.left.ToString() + " (" + left_applied_.backend +
+         "), right " + options_.right.ToString() + " (" + right_applied_.backend + ")";
 }
 
 Json StereoCapture::SettingsJson() const {
-  return {{"left", {{"source", options_.left.ToString()}, {"settings", AppliedSettingsToJson(left_applied_)}}},
-          {"right",
-           {{"source", options_.right.ToString()}, {"settings", AppliedSettingsToJson(right_applied_)}}}};
+  return {
+      {"left",
+       {{"source", options_.left.ToString()}, {"settings", AppliedSettingsToJson(left_applied_)}}},
+      {"right",
+       {{"source", options_.right.ToString()},
+        {"settings", AppliedSettingsToJson(right_applied_)}}}};
 }
 
 }  // namespace photomodel

@@ -3,9 +3,8 @@
 // is only the time between the two grab() calls. Every pair carries its timestamps and skew.
 #pragma once
 
-#include <opencv2/videoio.hpp>
-
 #include <cstdint>
+#include <opencv2/videoio.hpp>
 #include <string>
 
 #include "engine/json_reader.h"
@@ -21,8 +20,8 @@ struct StereoCaptureOptions {
 };
 
 struct StereoGrab {
-  cv::Mat left_rgb, right_rgb;     // CV_8UC3, RGB order
-  int64_t index = 0;               // pair number since opening (0-based, after warm-up)
+  cv::Mat left_rgb, right_rgb;  // CV_8UC3, RGB order
+  int64_t index = 0;            // pair number since opening (0-based, after warm-up)
   // Host steady-clock time (microseconds since the capture was opened) when each grab() returned.
   int64_t left_grab_us = 0, right_grab_us = 0;
   // |right_grab_us - left_grab_us|: an upper bound on the skew between the two frames' latching.

@@ -38,10 +38,14 @@ VideoSourceSpec Device(const std::string& target, const std::string& where) {
 
 std::string ToString(VideoSourceKind kind) {
   switch (kind) {
-    case VideoSourceKind::kV4l2Device: return "v4l2";
-    case VideoSourceKind::kGStreamer: return "gst";
-    case VideoSourceKind::kImageSequence: return "images";
-    case VideoSourceKind::kVideoFile: return "file";
+    case VideoSourceKind::kV4l2Device:
+      return "v4l2";
+    case VideoSourceKind::kGStreamer:
+      return "gst";
+    case VideoSourceKind::kImageSequence:
+      return "images";
+    case VideoSourceKind::kVideoFile:
+      return "file";
   }
   return "?";
 }
@@ -50,22 +54,29 @@ std::string VideoSourceSpec::ToString() const { return photomodel::ToString(kind
 
 int VideoSourceSpec::ApiPreference() const {
   switch (kind) {
-    case VideoSourceKind::kV4l2Device: return cv::CAP_V4L2;
-    case VideoSourceKind::kGStreamer: return cv::CAP_GSTREAMER;
-    case VideoSourceKind::kImageSequence: return cv::CAP_IMAGES;
-    case VideoSourceKind::kVideoFile: return cv::CAP_ANY;
+    case VideoSourceKind::kV4l2Device:
+      return cv::CAP_V4L2;
+    case VideoSourceKind::kGStreamer:
+      return cv::CAP_GSTREAMER;
+    case VideoSourceKind::kImageSequence:
+      return cv::CAP_IMAGES;
+    case VideoSourceKind::kVideoFile:
+      return cv::CAP_ANY;
   }
   return cv::CAP_ANY;
 }
 
 VideoSourceSpec ParseVideoSourceSpec(const std::string& text, const std::string& where) {
-  if (text.empty()) throw InputError(where, "empty video source: expected e.g. v4l2:0, gst:PIPELINE, "
-                                            "images:left_%02d.png or file:NAME");
+  if (text.empty())
+    throw InputError(where,
+                     "empty video source: expected e.g. v4l2:0, gst:PIPELINE, "
+                     "images:left_%02d.png or file:NAME");
   const auto colon = text.find(':');
   if (colon != std::string::npos && colon > 1) {  // "C:..." is not a prefix
     const std::string prefix = text.substr(0, colon);
     const std::string rest = text.substr(colon + 1);
-    if (rest.empty()) throw InputError(where, "\"" + text + "\": nothing after \"" + prefix + ":\"");
+    if (rest.empty())
+      throw InputError(where, "\"" + text + "\": nothing after \"" + prefix + ":\"");
     if (prefix == "v4l2") return Device(rest, where);
     if (prefix == "gst") return {VideoSourceKind::kGStreamer, rest, -1};
     if (prefix == "images") return {VideoSourceKind::kImageSequence, rest, -1};
@@ -82,7 +93,8 @@ VideoSourceSpec ParseVideoSourceSpec(const std::string& text, const std::string&
   return {VideoSourceKind::kVideoFile, text, -1};
 }
 
-void OpenVideoCapture(const VideoSourceSpec& spec, const std::string& where, cv::VideoCapture* capture) {
+void OpenVideoCapture(const VideoSourceSpec& spec, const std::string& where,
+                      cv::VideoCapture* capture) {
   bool opened = false;
   try {
     if (spec.kind == VideoSourceKind::kV4l2Device && spec.device_index >= 0) {

@@ -9,8 +9,10 @@ namespace {
 template <typename Int>
 Int Saturate(double value) {
   const double r = std::round(value);
-  if (!(r > static_cast<double>(std::numeric_limits<Int>::min()))) return std::numeric_limits<Int>::min();
-  if (!(r < static_cast<double>(std::numeric_limits<Int>::max()))) return std::numeric_limits<Int>::max();
+  if (!(r > static_cast<double>(std::numeric_limits<Int>::min())))
+    return std::numeric_limits<Int>::min();
+  if (!(r < static_cast<double>(std::numeric_limits<Int>::max())))
+    return std::numeric_limits<Int>::max();
   return static_cast<Int>(r);
 }
 
@@ -35,13 +37,20 @@ std::string ToString(Pa10MessageType type) {
   const auto code = static_cast<uint8_t>(type);
   const std::string reply = (code & 0x80) ? " reply" : "";
   switch (static_cast<Pa10MessageType>(code & 0x7f)) {
-    case Pa10MessageType::kStartControl: return "start control" + reply;
-    case Pa10MessageType::kBrakeRelease: return "brake release" + reply;
-    case Pa10MessageType::kMotionCommand: return "motion command" + reply;
-    case Pa10MessageType::kStop: return "stop" + reply;
-    case Pa10MessageType::kClearAlarm: return "clear alarm" + reply;
-    case Pa10MessageType::kStatusRequest: return "status request" + reply;
-    default: return "type 0x" + std::to_string(code);
+    case Pa10MessageType::kStartControl:
+      return "start control" + reply;
+    case Pa10MessageType::kBrakeRelease:
+      return "brake release" + reply;
+    case Pa10MessageType::kMotionCommand:
+      return "motion command" + reply;
+    case Pa10MessageType::kStop:
+      return "stop" + reply;
+    case Pa10MessageType::kClearAlarm:
+      return "clear alarm" + reply;
+    case Pa10MessageType::kStatusRequest:
+      return "status request" + reply;
+    default:
+      return "type 0x" + std::to_string(code);
   }
 }
 

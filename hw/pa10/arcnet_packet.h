@@ -31,7 +31,7 @@ enum class Pa10MessageType : uint8_t {
   kStop = 0x04,           // zero speed, brakes on, servo off
   kClearAlarm = 0x05,
   kStatusRequest = 0x06,
-  kReplyFlag = 0x80,      // a controller reply carries the request's type | 0x80
+  kReplyFlag = 0x80,  // a controller reply carries the request's type | 0x80
 };
 std::string ToString(Pa10MessageType type);
 

@@ -40,7 +40,7 @@ struct MoveResult {
   MoveOutcome outcome = MoveOutcome::kReached;
   std::string message;  // human-readable detail (axis, values, limits)
   ArmState final_state;
-  int cycles = 0;       // control cycles sent
+  int cycles = 0;  // control cycles sent
   double duration_s = 0;
   bool Ok() const { return outcome == MoveOutcome::kReached; }
 };
@@ -62,6 +62,7 @@ class Arm {
 };
 
 // Checks a target against the limits; returns an empty string when fine, else the reason.
-std::string CheckTarget(const Pa10Config& config, const JointVector& target_rad, double speed_fraction);
+std::string CheckTarget(const Pa10Config& config, const JointVector& target_rad,
+                        double speed_fraction);
 
 }  // namespace photomodel

@@ -12,7 +12,8 @@ int64_t SteadyClock::NowUs() const {
 }
 
 void SteadyClock::SleepUntilUs(int64_t time_us) {
-  std::this_thread::sleep_until(std::chrono::steady_clock::time_point(std::chrono::microseconds(time_us)));
+  std::this_thread::sleep_until(
+      std::chrono::steady_clock::time_point(std::chrono::microseconds(time_us)));
 }
 
 void FakeClock::SleepUntilUs(int64_t time_us) {

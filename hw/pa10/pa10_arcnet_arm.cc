@@ -25,14 +25,19 @@ std::string AxisAlarmText(int axis, uint16_t status) {
 
 void Pa10DriverOptions::Validate() const {
   if (cycle_us <= 0) throw InputError("PA10 driver options", "cycle_us: expected > 0");
-  if (reply_timeout_ms <= 0) throw InputError("PA10 driver options", "reply_timeout_ms: expected > 0");
+  if (reply_timeout_ms <= 0)
+    throw InputError("PA10 driver options", "reply_timeout_ms: expected > 0");
   if (!(speed_margin >= 1)) throw InputError("PA10 driver options", "speed_margin: expected >= 1");
-  if (node_id == controller_id) throw InputError("PA10 driver options", "node_id equals controller_id");
+  if (node_id == controller_id)
+    throw InputError("PA10 driver options", "node_id equals controller_id");
 }
 
 Pa10ArcnetArm::Pa10ArcnetArm(std::unique_ptr<Transport> transport, Pa10Config config, Clock* clock,
                              Pa10DriverOptions options)
-    : transport_(std::move(transport)), config_(std::move(config)), clock_(clock), options_(options) {
+    : transport_(std::move(transport)),
+      config_(std::move(config)),
+      clock_(clock),
+      options_(options) {
   config_.Validate("PA10 config");
   options_.Validate();
 }
@@ -53,8 +58,9 @@ std::optional<ArcnetPacket> Pa10ArcnetArm::Transact(Pa10MessageType type,
   ArcnetBytes bytes;
   try {
     if (!transport_->Receive(&bytes, options_.reply_timeout_ms)) {
-      *error = "no reply to " + ToString(type) + " (frame " + std::to_string(request.frame_counter) +
-               ") within " + std::to_string(options_.reply_timeout_ms) + " ms";
+      *error = "no reply to " + ToString(type) + " (frame " +
+               std::to_string(request.frame_counter) + ") within " +
+               std::to_string(options_.reply_timeout_ms) + " ms";
       return std::nullopt;
     }
     const ArcnetPacket reply = DecodePacket(bytes.data(), bytes.size());
@@ -64,8 +70,8 @@ std::optional<ArcnetPacket> Pa10ArcnetArm::Transact(Pa10MessageType type,
       *protocol = true;
       *error = "unexpected reply (from node " + std::to_string(reply.sender) + ", frame " +
                std::to_string(reply.frame_counter) + ", " +
-               ToString(static_cast<Pa10MessageType>(reply.type)) + ") to " + ToString(type) + " frame " +
-               std::to_string(request.frame_counter);
+               ToString(static_cast<Pa10MessageType>(reply.type)) + ") to " + ToString(type) +
+               " frame " + std::to_string(request.frame_counter);
       return std::nullopt;
     }
     last_state_ = StateFrom(reply);
@@ -142,13 +148,15 @@ std::string Pa10ArcnetArm::CheckReported(const ArmState& s) const {
     char text[200];
     if (s.angles_rad[j] < config_.MinRad(j) - options_.angle_margin_rad ||
         s.angles_rad[j] > config_.MaxRad(j) + options_.angle_margin_rad) {
-      std::snprintf(text, sizeof(text), "joint %d reported at %.3f deg, outside [%.1f, %.1f] deg", j + 1,
-                    RadToDeg(s.angles_rad[j]), config_.limits[j].min_deg, config_.limits[j].max_deg);
+      std::snprintf(text, sizeof(text), "joint %d reported at %.3f deg, outside [%.1f, %.1f] deg",
+                    j + 1, RadToDeg(s.angles_rad[j]), config_.limits[j].min_deg,
+                    config_.limits[j].max_deg);
       return text;
     }
     if (std::abs(s.speeds_rad_s[j]) > config_.MaxSpeedRadS(j) * options_.speed_margin) {
-      std::snprintf(text, sizeof(text), "joint %d reported at %.2f deg/s, above its limit %.1f deg/s",
-                    j + 1, RadToDeg(s.speeds_rad_s[j]), config_.limits[j].max_speed_deg_s);
+      std::snprintf(text, sizeof(text),
+                    "joint %d reported at %.2f deg/s, above its limit %.1f deg/s", j + 1,
+                    RadToDeg(s.speeds_rad_s[j]), config_.limits[j].max_speed_deg_s);
       return text;
     }
   }

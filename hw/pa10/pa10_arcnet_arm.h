@@ -8,20 +8,20 @@
 #include <memory>
 #include <optional>
 
-#include "hw/pa10/arm.h"
 #include "hw/pa10/arcnet_packet.h"
+#include "hw/pa10/arm.h"
 #include "hw/pa10/clock.h"
 #include "hw/pa10/transport.h"
 
 namespace photomodel {
 
 struct Pa10DriverOptions {
-  uint8_t node_id = 1;              // our ARCNET node
-  uint8_t controller_id = 2;        // the controller's node
-  int64_t cycle_us = 2000;          // the controller's 2 ms cycle
-  int reply_timeout_ms = 20;        // no reply within this: stop and report
-  double speed_margin = 1.02;       // a reported speed above limit * margin is a breach
-  double angle_margin_rad = 1e-3;   // a reported angle beyond a limit by more than this is a breach
+  uint8_t node_id = 1;             // our ARCNET node
+  uint8_t controller_id = 2;       // the controller's node
+  int64_t cycle_us = 2000;         // the controller's 2 ms cycle
+  int reply_timeout_ms = 20;       // no reply within this: stop and report
+  double speed_margin = 1.02;      // a reported speed above limit * margin is a breach
+  double angle_margin_rad = 1e-3;  // a reported angle beyond a limit by more than this is a breach
   double arrival_tolerance_rad = 1e-4;
   void Validate() const;
 };
@@ -42,7 +42,8 @@ class Pa10ArcnetArm : public Arm {
  private:
   // Sends one request and waits for its reply; nullopt with `error` set on timeout or a bad reply
   // (`*protocol` tells which).
-  std::optional<ArcnetPacket> Transact(Pa10MessageType type, const std::array<AxisWords, kPa10Joints>& axes,
+  std::optional<ArcnetPacket> Transact(Pa10MessageType type,
+                                       const std::array<AxisWords, kPa10Joints>& axes,
                                        std::string* error, bool* protocol);
   ArmState StateFrom(const ArcnetPacket& reply) const;
   // Stops (best effort) and fills `result`.

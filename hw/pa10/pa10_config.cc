@@ -14,9 +14,8 @@ Pa10Config Pa10Config::Default7C() {
   Pa10Config c;
   // S1, S2, S3, E1, E2, W1, W2: a spherical shoulder (S1-S3), elbow E1, spherical wrist (E2-W2).
   // Straight up at zero angles: 317 + 450 + 480 + 70 = 1317 mm from the base to the flange.
-  c.dh = {DhLink{0, -90, 317, 0}, DhLink{0, 90, 0, 0},   DhLink{0, -90, 450, 0},
-          DhLink{0, 90, 0, 0},    DhLink{0, -90, 480, 0}, DhLink{0, 90, 0, 0},
-          DhLink{0, 0, 70, 0}};
+  c.dh = {DhLink{0, -90, 317, 0}, DhLink{0, 90, 0, 0}, DhLink{0, -90, 450, 0}, DhLink{0, 90, 0, 0},
+          DhLink{0, -90, 480, 0}, DhLink{0, 90, 0, 0}, DhLink{0, 0, 70, 0}};
   // To be verified against the controller's manual: ranges and rated speeds as commonly quoted.
   c.limits = {JointLimit{-177, 177, 57},  JointLimit{-94, 94, 57},    JointLimit{-174, 174, 114},
               JointLimit{-137, 137, 114}, JointLimit{-255, 255, 360}, JointLimit{-165, 165, 360},
@@ -61,7 +60,10 @@ Json Pa10ConfigToJson(const Pa10Config& c) {
                       {"max_deg", c.limits[j].max_deg},
                       {"max_speed_deg_s", c.limits[j].max_speed_deg_s}});
   }
-  return {{"format", "photomodel.pa10"}, {"version", 1}, {"dh", dh}, {"joint_limits", limits},
+  return {{"format", "photomodel.pa10"},
+          {"version", 1},
+          {"dh", dh},
+          {"joint_limits", limits},
           {"flange_from_hand", TransformToJson(c.flange_from_hand)}};
 }
 
@@ -76,7 +78,8 @@ Pa10Config Pa10ConfigFromJson(const Json& json, const std::string& source) {
   Pa10Config c = Pa10Config::Default7C();
   if (r.Has("dh")) {
     const JsonReader dh(r.json().at("dh"), source, "dh");
-    if (dh.ArraySize() != kPa10Joints) r.Fail("dh", "expected 7 links (S1, S2, S3, E1, E2, W1, W2)");
+    if (dh.ArraySize() != kPa10Joints)
+      r.Fail("dh", "expected 7 links (S1, S2, S3, E1, E2, W1, W2)");
     for (int j = 0; j < kPa10Joints; ++j) {
       const JsonReader l = dh.Element(j);
       l.RejectUnknownKeys({"a_mm", "alpha_deg", "d_mm", "theta_offset_deg"});
@@ -97,7 +100,8 @@ Pa10Config Pa10ConfigFromJson(const Json& json, const std::string& source) {
       }
     }
   }
-  if (r.Has("flange_from_hand")) c.flange_from_hand = TransformFromJson(r.Child("flange_from_hand"));
+  if (r.Has("flange_from_hand"))
+    c.flange_from_hand = TransformFromJson(r.Child("flange_from_hand"));
   c.Validate(source);
   return c;
 }

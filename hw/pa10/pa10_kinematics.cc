@@ -4,7 +4,8 @@ namespace photomodel {
 
 RigidTransform DhTransform(const DhLink& link, double theta_rad) {
   RigidTransform t = RigidTransform::Identity();
-  t.rotate(Eigen::AngleAxisd(theta_rad + DegToRad(link.theta_offset_deg), Eigen::Vector3d::UnitZ()));
+  t.rotate(
+      Eigen::AngleAxisd(theta_rad + DegToRad(link.theta_offset_deg), Eigen::Vector3d::UnitZ()));
   t.translate(Eigen::Vector3d(link.a_mm, 0, link.d_mm));
   t.rotate(Eigen::AngleAxisd(DegToRad(link.alpha_deg), Eigen::Vector3d::UnitX()));
   return t;

@@ -11,18 +11,21 @@ int MoveCycles(const Pa10Config& config, const JointVector& from, const JointVec
                double speed_fraction, double cycle_s) {
   double duration_s = 0;
   for (int j = 0; j < kPa10Joints; ++j) {
-    duration_s = std::max(duration_s, std::abs(to[j] - from[j]) / (config.MaxSpeedRadS(j) * speed_fraction));
+    duration_s =
+        std::max(duration_s, std::abs(to[j] - from[j]) / (config.MaxSpeedRadS(j) * speed_fraction));
   }
   return static_cast<int>(std::ceil(duration_s / cycle_s - 1e-9));
 }
 
-SimulatedArm::SimulatedArm(Pa10Config config, JointVector initial_rad) : config_(std::move(config)) {
+SimulatedArm::SimulatedArm(Pa10Config config, JointVector initial_rad)
+    : config_(std::move(config)) {
   config_.Validate("simulated arm");
   state_.angles_rad = initial_rad;
 }
 
 void SimulatedArm::Start() {
-  if (state_.alarm) throw ArmError("simulated PA10: alarm active (" + state_.alarm_text + "), clear it first");
+  if (state_.alarm)
+    throw ArmError("simulated PA10: alarm active (" + state_.alarm_text + "), clear it first");
   state_.servo_on = true;
   state_.brakes_released = true;
 }

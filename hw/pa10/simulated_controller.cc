@@ -4,9 +4,13 @@
 
 namespace photomodel {
 
-SimulatedPa10Controller::SimulatedPa10Controller(std::unique_ptr<Transport> transport, Pa10Config config,
-                                                 Clock* clock, SimulatedControllerOptions options)
-    : transport_(std::move(transport)), config_(std::move(config)), clock_(clock), options_(options) {}
+SimulatedPa10Controller::SimulatedPa10Controller(std::unique_ptr<Transport> transport,
+                                                 Pa10Config config, Clock* clock,
+                                                 SimulatedControllerOptions options)
+    : transport_(std::move(transport)),
+      config_(std::move(config)),
+      clock_(clock),
+      options_(options) {}
 
 SimulatedPa10Controller::~SimulatedPa10Controller() { Shutdown(); }
 
@@ -91,7 +95,8 @@ void SimulatedPa10Controller::Handle(const ArcnetPacket& request) {
   if (request.receiver != options_.node_id) return;  // not for us
   const int64_t now = clock_->NowUs();
   if (watchdog_armed_ && now - last_motion_us_ > options_.watchdog_us) {
-    for (int j = 0; j < kPa10Joints; ++j) RaiseAlarm(j, axis_status::kWatchdog, alarm_code::kWatchdog);
+    for (int j = 0; j < kPa10Joints; ++j)
+      RaiseAlarm(j, axis_status::kWatchdog, alarm_code::kWatchdog);
   }
   if (injected_axis_ >= 0 && injected_countdown_-- <= 0) {
     RaiseAlarm(injected_axis_, 0, injected_code_);
@@ -157,7 +162,8 @@ void SimulatedPa10Controller::Handle(const ArcnetPacket& request) {
   reply.frame_counter = request.frame_counter;
   reply.type = request.type | static_cast<uint8_t>(Pa10MessageType::kReplyFlag);
   for (int j = 0; j < kPa10Joints; ++j) {
-    uint16_t status = alarm_bits_[j] | static_cast<uint16_t>(alarm_codes_[j] << axis_status::kAlarmCodeShift);
+    uint16_t status =
+        alarm_bits_[j] | static_cast<uint16_t>(alarm_codes_[j] << axis_status::kAlarmCodeShift);
     if (servo_on_) status |= axis_status::kServoOn;
     if (brakes_released_) status |= axis_status::kBrakeReleased;
     reply.axes[j].status = status;

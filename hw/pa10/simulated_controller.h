@@ -18,10 +18,10 @@
 namespace photomodel {
 
 struct SimulatedControllerOptions {
-  uint8_t node_id = 2;          // our ARCNET node id
-  int64_t cycle_us = 2000;      // each motion command moves the axes by speed * cycle
-  int64_t watchdog_us = 20000;  // a moving arm stops if no motion command for this long
-  double limit_tolerance = 1e-6;  // rad, rad/s: slack on the limits for rounding of the words
+  uint8_t node_id = 2;              // our ARCNET node id
+  int64_t cycle_us = 2000;          // each motion command moves the axes by speed * cycle
+  int64_t watchdog_us = 20000;      // a moving arm stops if no motion command for this long
+  double limit_tolerance = 1e-6;    // rad, rad/s: slack on the limits for rounding of the words
   double speed_error_factor = 1.0;  // fault injection: axes run at this times the commanded speed
 };
 

@@ -23,7 +23,8 @@ std::string Errno(const std::string& what) { return what + ": " + std::strerror(
 
 }  // namespace
 
-FdTransport::FdTransport(int fd, std::string description) : fd_(fd), description_(std::move(description)) {}
+FdTransport::FdTransport(int fd, std::string description)
+    : fd_(fd), description_(std::move(description)) {}
 
 FdTransport::~FdTransport() {
   if (fd_ >= 0) ::close(fd_);
@@ -31,7 +32,8 @@ FdTransport::~FdTransport() {
 
 void FdTransport::Send(const ArcnetBytes& packet) {
   const ssize_t n = ::send(fd_, packet.data(), packet.size(), MSG_NOSIGNAL);
-  if (n != static_cast<ssize_t>(packet.size())) throw std::runtime_error(Errno(description_ + ": send"));
+  if (n != static_cast<ssize_t>(packet.size()))
+    throw std::runtime_error(Errno(description_ + ": send"));
 }
 
 bool FdTransport::Receive(ArcnetBytes* packet, int timeout_ms) {
@@ -55,14 +57,16 @@ bool FdTransport::Receive(ArcnetBytes* packet, int timeout_ms) {
 
 std::pair<std::unique_ptr<Transport>, std::unique_ptr<Transport>> MakeSocketPairTransports() {
   int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) != 0) throw std::runtime_error(Errno("socketpair"));
+  if (::socketpair(AF_UNIX, SOCK_SEQPACKET, 0, fds) != 0)
+    throw std::runtime_error(Errno("socketpair"));
   return {std::make_unique<FdTransport>(fds[0], "socket pair (driver end)"),
           std::make_unique<FdTransport>(fds[1], "socket pair (controller end)")};
 }
 
 std::unique_ptr<Transport> OpenArcnetRawSocket(const std::string& interface_name) {
   const unsigned index = ::if_nametoindex(interface_name.c_str());
-  if (index == 0) throw InputError("ARCNET interface \"" + interface_name + "\"", "no such network interface");
+  if (index == 0)
+    throw InputError("ARCNET interface \"" + interface_name + "\"", "no such network interface");
   const int fd = ::socket(AF_PACKET, SOCK_RAW, htons(kEthPArcnet));
   if (fd < 0) throw std::runtime_error(Errno("ARCNET raw socket (needs CAP_NET_RAW)"));
   sockaddr_ll address{};

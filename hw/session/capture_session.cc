@@ -59,20 +59,23 @@ class SingleCamera {
   AppliedSettings applied_;
 };
 
-void Prompt(const CaptureSessionSpec& spec, const std::string& text, std::istream& in, std::ostream& out) {
+void Prompt(const CaptureSessionSpec& spec, const std::string& text, std::istream& in,
+            std::ostream& out) {
   if (!spec.prompt) {
     out << text << "\n";
     return;
   }
   out << text << " [Enter] " << std::flush;
   std::string line;
-  if (!std::getline(in, line)) throw InputError("capture session", "input ended at a prompt (interrupted)");
+  if (!std::getline(in, line))
+    throw InputError("capture session", "input ended at a prompt (interrupted)");
 }
 
-std::optional<double> AskLux(const SessionCondition& c, bool prompt, std::istream& in, std::ostream& out) {
+std::optional<double> AskLux(const SessionCondition& c, bool prompt, std::istream& in,
+                             std::ostream& out) {
   if (!prompt) return c.measured_lux;
-  out << "  lux-meter reading" << (c.measured_lux ? " [" + std::to_string(*c.measured_lux) + "]" : "") << ": "
-      << std::flush;
+  out << "  lux-meter reading"
+      << (c.measured_lux ? " [" + std::to_string(*c.measured_lux) + "]" : "") << ": " << std::flush;
   std::string line;
   if (!std::getline(in, line)) throw InputError("capture session", "input ended at the lux prompt");
   if (line.empty()) return c.measured_lux;
@@ -91,8 +94,9 @@ CaptureSessionSpec LoadCaptureSession(const std::string& path) {
   const Json json = ReadJsonFile(path);
   const JsonReader r(json, path);
   r.RequireObject();
-  r.RejectUnknownKeys({"format", "version", "description", "cameras", "rig", "model_camera", "cloths",
-                       "model_condition", "conditions", "repeats", "warmup_frames", "prompt", "arm"});
+  r.RejectUnknownKeys({"format", "version", "description", "cameras", "rig", "model_camera",
+                       "cloths", "model_condition", "conditions", "repeats", "warmup_frames",
+                       "prompt", "arm"});
   if (r.String("format") != "photomodel.capture_session") {
     r.Fail("format", "expected \"photomodel.capture_session\"");
   }
@@ -156,8 +160,8 @@ CaptureSessionSpec LoadCaptureSession(const std::string& path) {
   return s;
 }
 
-CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::string& out_dir, std::istream& in,
-                                 std::ostream& out) {
+CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::string& out_dir,
+                                 std::istream& in, std::ostream& out) {
   const fs::path dir(out_dir);
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -188,7 +192,8 @@ CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::stri
   };
 
   // The arm: moved to the observation pose once; its hand pose is recorded with every frame.
-  const Pa10Config pa10 = spec.pa10_config_path.empty() ? Pa10Config::Default7C() : LoadPa10Config(spec.pa10_config_path);
+  const Pa10Config pa10 = spec.pa10_config_path.empty() ? Pa10Config::Default7C()
+                                                        : LoadPa10Config(spec.pa10_config_path);
   SteadyClock clock;
   std::unique_ptr<Arm> arm;
   if (spec.arm == "simulated") {
@@ -200,7 +205,9 @@ CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::stri
     arm->Start();
     if (spec.arm_joints_rad) {
       const MoveResult r = arm->MoveTo(*spec.arm_joints_rad, spec.arm_speed_fraction);
-      if (!r.Ok()) throw ArmError(arm->Describe() + ": move to the observation pose: " + ToString(r.outcome) + ": " + r.message);
+      if (!r.Ok())
+        throw ArmError(arm->Describe() + ": move to the observation pose: " + ToString(r.outcome) +
+                       ": " + r.message);
     }
   }
 
@@ -209,21 +216,28 @@ CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::stri
   std::unique_ptr<StereoCapture> stereo;
   const auto fail = [&](const std::exception& e) {
     save_manifest();
-    throw InputError(out_dir, std::string(e.what()) + "; the partial dataset (" + std::to_string(m.frames.size()) +
+    throw InputError(out_dir, std::string(e.what()) + "; the partial dataset (" +
+                                  std::to_string(m.frames.size()) +
                                   " frames) is valid: run the session again to continue");
   };
   for (const std::string& cloth : spec.cloths) {
-    const bool have_model = std::any_of(m.model_images.begin(), m.model_images.end(), [&](const ModelImageEntry& e) {
-      return e.cloth_id == cloth && e.condition == spec.model_condition;
-    });
+    const bool have_model =
+        std::any_of(m.model_images.begin(), m.model_images.end(), [&](const ModelImageEntry& e) {
+          return e.cloth_id == cloth && e.condition == spec.model_condition;
+        });
     if (!have_model) {
       try {
-        if (!model_source) model_source = std::make_unique<SingleCamera>(spec.model, spec.model_settings);
-        Prompt(spec, cloth + ": model camera, background only (" + spec.model_condition.light_source + ")", in, out);
+        if (!model_source)
+          model_source = std::make_unique<SingleCamera>(spec.model, spec.model_settings);
+        Prompt(
+            spec,
+            cloth + ": model camera, background only (" + spec.model_condition.light_source + ")",
+            in, out);
         const cv::Mat background = model_source->Grab();
         Prompt(spec, cloth + ": model camera, now lay the cloth on the background", in, out);
         const cv::Mat cloth_image = model_source->Grab();
-        ModelImageEntry e{cloth, spec.model_condition, ModelImagePath(cloth, spec.model_condition, "background"),
+        ModelImageEntry e{cloth, spec.model_condition,
+                          ModelImagePath(cloth, spec.model_condition, "background"),
                           ModelImagePath(cloth, spec.model_condition, "cloth")};
         write_image(e.background, background);
         write_image(e.cloth, cloth_image);
@@ -233,14 +247,16 @@ CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::stri
       }
       ++summary.model_images_written;
     }
-    if (std::find(m.cloths.begin(), m.cloths.end(), cloth) == m.cloths.end()) m.cloths.push_back(cloth);
+    if (std::find(m.cloths.begin(), m.cloths.end(), cloth) == m.cloths.end())
+      m.cloths.push_back(cloth);
     save_manifest();
 
     for (const SessionCondition& c : spec.conditions) {
       std::vector<int> missing;
       for (int r = 0; r < spec.repeats; ++r) {
         const FrameKey key{cloth, c.condition, r};
-        const bool present = std::any_of(m.frames.begin(), m.frames.end(), [&](const FrameEntry& f) { return f.key == key; });
+        const bool present = std::any_of(m.frames.begin(), m.frames.end(),
+                                         [&](const FrameEntry& f) { return f.key == key; });
         ++summary.frames_total;
         if (present) {
           ++summary.frames_already_present;
@@ -251,10 +267,13 @@ CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::stri
       if (missing.empty()) continue;
       try {
         if (!stereo) {
-          StereoCaptureOptions options{spec.left, spec.right, spec.left_settings, spec.right_settings, spec.warmup_frames};
+          StereoCaptureOptions options{spec.left, spec.right, spec.left_settings,
+                                       spec.right_settings, spec.warmup_frames};
           stereo = std::make_unique<StereoCapture>(options);
         }
-        Prompt(spec, cloth + ": stereo pair, light " + c.condition.light_source + " at " + LuxLabel(c.condition.lux) + " lx",
+        Prompt(spec,
+               cloth + ": stereo pair, light " + c.condition.light_source + " at " +
+                   LuxLabel(c.condition.lux) + " lx",
                in, out);
         const std::optional<double> lux = AskLux(c, spec.prompt, in, out);
         for (int r : missing) {
@@ -269,8 +288,9 @@ CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::stri
             const ArmState state = arm->State();
             Json joints = Json::array();
             for (double q : state.angles_rad) joints.push_back(RadToDeg(q));
-            f.meta["hand"] = {{"joints_deg", joints},
-                              {"world_from_hand", TransformToJson(WorldFromHand(pa10, state.angles_rad))}};
+            f.meta["hand"] = {
+                {"joints_deg", joints},
+                {"world_from_hand", TransformToJson(WorldFromHand(pa10, state.angles_rad))}};
           }
           write_image(f.left, grab.left_rgb);
           write_image(f.right, grab.right_rgb);

@@ -25,18 +25,18 @@ struct SessionCondition {
 
 struct CaptureSessionSpec {
   std::string description;
-  VideoSourceSpec left, right, model;   // stereo pair and the model camera
+  VideoSourceSpec left, right, model;  // stereo pair and the model camera
   CameraSettings left_settings, right_settings, model_settings;
   std::string rig_path, model_camera_path;  // calibrations, copied into the dataset
   std::vector<std::string> cloths;
-  Condition model_condition;            // the lighting the model images are taken under
+  Condition model_condition;  // the lighting the model images are taken under
   std::vector<SessionCondition> conditions;
   int repeats = 1;
-  int warmup_frames = 0;                // pairs dropped after opening the stereo pair
-  bool prompt = true;                   // wait for Enter (and ask for lux) between steps
-  std::string arm = "none";             // "none", "simulated" or "arcnet:IFACE"
+  int warmup_frames = 0;                      // pairs dropped after opening the stereo pair
+  bool prompt = true;                         // wait for Enter (and ask for lux) between steps
+  std::string arm = "none";                   // "none", "simulated" or "arcnet:IFACE"
   std::optional<JointVector> arm_joints_rad;  // observation pose to move to before capturing
-  std::string pa10_config_path;         // optional PA10 JSON
+  std::string pa10_config_path;               // optional PA10 JSON
   double arm_speed_fraction = 0.2;
 };
 
@@ -53,7 +53,7 @@ struct CaptureSummary {
 
 // Runs the session into `out_dir`, prompting on `out` and reading answers from `in`. Throws
 // InputError (after saving what was captured) when a camera or the arm fails.
-CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::string& out_dir, std::istream& in,
-                                 std::ostream& out);
+CaptureSummary RunCaptureSession(const CaptureSessionSpec& spec, const std::string& out_dir,
+                                 std::istream& in, std::ostream& out);
 
 }  // namespace photomodel

@@ -14,8 +14,8 @@ ArcnetPacket Sample() {
   p.frame_counter = 0xBEEF;
   p.type = static_cast<uint8_t>(Pa10MessageType::kMotionCommand);
   for (int j = 0; j < kPa10Joints; ++j) {
-    p.axes[j] = {static_cast<uint16_t>(0x0100 * j + 3), AngleToWord(-1.5 + 0.5 * j), SpeedToWord(0.25 * j - 0.5),
-                 TorqueToWord(-12.34 + j)};
+    p.axes[j] = {static_cast<uint16_t>(0x0100 * j + 3), AngleToWord(-1.5 + 0.5 * j),
+                 SpeedToWord(0.25 * j - 0.5), TorqueToWord(-12.34 + j)};
   }
   return p;
 }

@@ -22,8 +22,9 @@ namespace fs = std::filesystem;
 class CaptureSessionTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("photomodel_hw_session_" +
-                                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = fs::temp_directory_path() /
+           ("photomodel_hw_session_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "cams");
     SaveRig(DefaultRig(), (dir_ / "rig.json").string());
@@ -35,29 +36,32 @@ class CaptureSessionTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   void WriteFrames(const std::string& name, int count) {
-    for (int i = 0; i < 10; ++i) fs::remove(dir_ / "cams" / (name + "_0" + std::to_string(i) + ".png"));
+    for (int i = 0; i < 10; ++i)
+      fs::remove(dir_ / "cams" / (name + "_0" + std::to_string(i) + ".png"));
     for (int i = 0; i < count; ++i) {
-      WriteImage((dir_ / "cams" / (name + "_0" + std::to_string(i) + ".png")).string(),
-                 cv::Mat(480, 640, CV_8UC3, cv::Scalar(20 * i + (name == "left" ? 1 : 2), 100, 50)));
+      WriteImage(
+          (dir_ / "cams" / (name + "_0" + std::to_string(i) + ".png")).string(),
+          cv::Mat(480, 640, CV_8UC3, cv::Scalar(20 * i + (name == "left" ? 1 : 2), 100, 50)));
     }
   }
 
   std::string WriteSession(bool prompt, bool arm) {
-    Json session = {{"format", "photomodel.capture_session"},
-                    {"version", 1},
-                    {"description", "test session"},
-                    {"cameras",
-                     {{"left", {{"source", "images:cams/left_%02d.png"}, {"settings", {{"exposure", 100}}}}},
-                      {"right", {{"source", "cams/right_%02d.png"}}},
-                      {"model", {{"source", "cams/model_%02d.png"}}}}},
-                    {"rig", "rig.json"},
-                    {"model_camera", "model_camera.json"},
-                    {"cloths", {"No.1", "No.2"}},
-                    {"model_condition", {{"light_source", "fluorescent"}, {"lux", 700}}},
-                    {"conditions",
-                     {{{"light_source", "fluorescent"}, {"lux", 700}, {"measured_lux", 712}},
-                      {{"light_source", "led"}, {"lux", 300}}}},
-                    {"prompt", prompt}};
+    Json session = {
+        {"format", "photomodel.capture_session"},
+        {"version", 1},
+        {"description", "test session"},
+        {"cameras",
+         {{"left", {{"source", "images:cams/left_%02d.png"}, {"settings", {{"exposure", 100}}}}},
+          {"right", {{"source", "cams/right_%02d.png"}}},
+          {"model", {{"source", "cams/model_%02d.png"}}}}},
+        {"rig", "rig.json"},
+        {"model_camera", "model_camera.json"},
+        {"cloths", {"No.1", "No.2"}},
+        {"model_condition", {{"light_source", "fluorescent"}, {"lux", 700}}},
+        {"conditions",
+         {{{"light_source", "fluorescent"}, {"lux", 700}, {"measured_lux", 712}},
+          {{"light_source", "led"}, {"lux", 300}}}},
+        {"prompt", prompt}};
     if (arm) session["arm"] = {{"kind", "simulated"}, {"joints_deg", {0, 30, 0, 60, 0, 90, 0}}};
     const std::string path = (dir_ / "session.json").string();
     WriteJsonFile(path, session);
@@ -86,9 +90,9 @@ TEST_F(CaptureSessionTest, WritesADatasetTheReaderAccepts) {
   EXPECT_EQ(frame.left_rgb.size(), cv::Size(640, 480));
   EXPECT_EQ(frame.left_rgb.at<cv::Vec3b>(0, 0), cv::Vec3b(21, 100, 50));  // the second left frame
   const FrameEntry& first = source.manifest().frames[0];
-  EXPECT_EQ(first.measured_lux, 712.0);                                  // Enter: the session's value
-  EXPECT_EQ(source.manifest().frames[1].measured_lux, 705.0);            // typed at the prompt
-  EXPECT_FALSE(source.manifest().frames[3].measured_lux.has_value());    // neither
+  EXPECT_EQ(first.measured_lux, 712.0);                                // Enter: the session's value
+  EXPECT_EQ(source.manifest().frames[1].measured_lux, 705.0);          // typed at the prompt
+  EXPECT_FALSE(source.manifest().frames[3].measured_lux.has_value());  // neither
   EXPECT_TRUE(first.meta["capture"].contains("skew_us"));
   EXPECT_EQ(first.meta["cameras"]["left"]["settings"]["requested"][0]["name"], "exposure");
   EXPECT_DOUBLE_EQ(first.meta["hand"]["joints_deg"][1].get<double>(), 30.0);

@@ -1,13 +1,12 @@
 // The real PA10 driver against the simulated controller over a socket pair: packet round trips,
 // bounded moves, the controller's watchdog, alarms, limit breaches and a silent controller.
 // Time is a FakeClock: the 2 ms cycle and the watchdog do not depend on this machine's load.
-#include "hw/pa10/pa10_arcnet_arm.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <optional>
 
+#include "hw/pa10/pa10_arcnet_arm.h"
 #include "hw/pa10/simulated_arm.h"
 #include "hw/pa10/simulated_controller.h"
 
@@ -17,14 +16,17 @@ namespace {
 // Advances the fake clock by `stall_us` before the Nth packet: a driver that stalled.
 class StallingTransport : public Transport {
  public:
-  StallingTransport(std::unique_ptr<Transport> inner, FakeClock* clock, int stall_before, int64_t stall_us)
+  StallingTransport(std::unique_ptr<Transport> inner, FakeClock* clock, int stall_before,
+                    int64_t stall_us)
       : inner_(std::move(inner)), clock_(clock), stall_before_(stall_before), stall_us_(stall_us) {}
   std::string Describe() const override { return inner_->Describe(); }
   void Send(const ArcnetBytes& packet) override {
     if (++sent_ == stall_before_) clock_->AdvanceUs(stall_us_);
     inner_->Send(packet);
   }
-  bool Receive(ArcnetBytes* packet, int timeout_ms) override { return inner_->Receive(packet, timeout_ms); }
+  bool Receive(ArcnetBytes* packet, int timeout_ms) override {
+    return inner_->Receive(packet, timeout_ms);
+  }
 
  private:
   std::unique_ptr<Transport> inner_;
@@ -39,17 +41,18 @@ class Pa10ArmTest : public ::testing::Test {
   // Generous reply timeout for replies that do come (a loaded machine must not fail the test).
   void Connect(int stall_before = -1, int64_t stall_us = 0, int reply_timeout_ms = 10000) {
     auto [driver_end, controller_end] = MakeSocketPairTransports();
-    controller_ = std::make_unique<SimulatedPa10Controller>(std::move(controller_end), config_, &clock_,
-                                                            controller_options_);
+    controller_ = std::make_unique<SimulatedPa10Controller>(std::move(controller_end), config_,
+                                                            &clock_, controller_options_);
     controller_->Run();
     std::unique_ptr<Transport> transport = std::move(driver_end);
     if (stall_before > 0) {
-      transport = std::make_unique<StallingTransport>(std::move(transport), &clock_, stall_before, stall_us);
+      transport = std::make_unique<StallingTransport>(std::move(transport), &clock_, stall_before,
+                                                      stall_us);
     }
     Pa10DriverOptions options;
     options.reply_timeout_ms = reply_timeout_ms;
-    arm_ = std::make_unique<Pa10ArcnetArm>(std::move(transport), driver_config_ ? *driver_config_ : config_,
-                                           &clock_, options);
+    arm_ = std::make_unique<Pa10ArcnetArm>(
+        std::move(transport), driver_config_ ? *driver_config_ : config_, &clock_, options);
   }
   void TearDown() override {
     if (controller_) controller_->Shutdown();

@@ -58,8 +58,9 @@ TEST(Pa10KinematicsTest, CamerasInTheWorldFollowTheHandEyeTransforms) {
   const StereoRig rig = DefaultRig();
   const JointVector q = Deg({10, 30, 0, 60, 0, 90, 0});
   const RigidTransform world_from_hand = WorldFromHand(c, q);
-  EXPECT_NEAR((world_from_hand.translation() -
-               WorldFromFlange(c, q) * Eigen::Vector3d(0, 0, 100)).norm(), 0, 1e-9);
+  EXPECT_NEAR(
+      (world_from_hand.translation() - WorldFromFlange(c, q) * Eigen::Vector3d(0, 0, 100)).norm(),
+      0, 1e-9);
   for (int side = 0; side < 2; ++side) {
     const RigidTransform world_from_camera = WorldFromCamera(world_from_hand, rig[side]);
     // A point on the camera's optical axis maps back to (0, 0, z) in the camera frame.
@@ -70,7 +71,8 @@ TEST(Pa10KinematicsTest, CamerasInTheWorldFollowTheHandEyeTransforms) {
   }
   // The two cameras are a baseline apart in the world too.
   const double baseline = (WorldFromCamera(world_from_hand, rig.left).translation() -
-                           WorldFromCamera(world_from_hand, rig.right).translation()).norm();
+                           WorldFromCamera(world_from_hand, rig.right).translation())
+                              .norm();
   EXPECT_NEAR(baseline, 120, 1e-6);
 }
 

@@ -20,9 +20,10 @@ namespace fs = std::filesystem;
 class ImageSequenceTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("photomodel_hw_seq_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("photomodel_hw_seq_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     // Pair i: left is uniformly (10 i, 0, 200) in RGB, right (0, 10 i, 100), 640x480.
@@ -109,8 +110,8 @@ TEST_F(ImageSequenceTest, SettingsAreRecordedAsReadBack) {
 
 TEST_F(ImageSequenceTest, LiveFrameSourceGivesFramesWithCaptureMetadata) {
   const FrameKey key{"No.1", {"led", 700}, 0};
-  LiveFrameSource source(std::make_unique<StereoCapture>(Options()), DefaultRig(), DefaultModelCamera(),
-                         {key});
+  LiveFrameSource source(std::make_unique<StereoCapture>(Options()), DefaultRig(),
+                         DefaultModelCamera(), {key});
   ASSERT_EQ(source.Keys().size(), 1u);
   const StereoFrame first = source.LoadFrame(key);
   const StereoFrame second = source.LoadFrame(key);

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The hw commands end to end: exit codes and key lines of output. Usage: hw_cli_test.sh PHOTOMODEL SOURCE_DIR
+set -u
+bin=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+expect() {  # expect CODE PATTERN -- command...
+  local code=$1 pattern=$2
+  shift 3
+  local out
+  out=$("$@" 2>&1)
+  local rc=$?
+  if [ "$rc" -ne "$code" ] || ! grep -qE "$pattern" <<<"$out"; then
+    echo "FAIL (exit $rc, expected $code; pattern '$pattern'): $*"
+    echo "$out" | tail -5
+    fail=1
+  fi
+}
+data=$src/tests/data/opencv-stereo-calib
+expect 0 'stereo RMS +0\.[0-9]+ px' -- "$bin" calibrate --list "$data/stereo_calib.xml" --pattern 9x6 --square-mm 25 --out "$tmp/rig.json"
+expect 0 'pairs used +13 of 13' -- "$bin" calibrate --left "$data/left*.jpg" --right "$data/right*.jpg" --out "$tmp/rig2.json"
+expect 2 'expected COLUMNSxROWS' -- "$bin" calibrate --list "$data/stereo_calib.xml" --pattern 9by6 --out "$tmp/x.json"
+expect 2 'matches no file' -- "$bin" calibrate --left "$tmp/none*.png" --right "$data/right*.jpg" --out "$tmp/x.json"
+expect 0 'flange in world +position \(0\.00, 0\.00, 1317\.00\)' -- "$bin" arm fk --joints-deg 0,0,0,0,0,0,0
+expect 0 'left camera' -- "$bin" arm fk --joints-deg 0,30,0,60,0,90,0 --rig "$tmp/rig.json"
+expect 0 'reached after 351 cycles' -- "$bin" arm move --simulate --joints-deg 0,20,0,0,0,0,0 --speed 0.5
+expect 1 'rejected: joint 4' -- "$bin" arm move --simulate --joints-deg 0,0,0,150,0,0,0
+expect 2 'expected 7 comma-separated' -- "$bin" arm fk --joints-deg 1,2
+expect 2 'cannot open' -- "$bin" capture-test --live "images:$tmp/l_%02d.png,images:$tmp/r_%02d.png"
+exit $fail
