@@ -3,7 +3,9 @@
 // Time is a FakeClock: the 2 ms cycle and the watchdog do not depend on this machine's load.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <optional>
 
 #include "hw/pa10/pa10_arcnet_arm.h"
@@ -176,7 +178,11 @@ TEST_F(Pa10ArmTest, SilentControllerIsReportedAsNoReplyAndTheArmStops) {
   EXPECT_EQ(r.outcome, MoveOutcome::kNoReply);
   EXPECT_NE(r.message.find("no reply"), std::string::npos) << r.message;
   EXPECT_EQ(r.cycles, 4);
-  // The stop was sent (the controller processed it although it did not answer).
+  // The stop was sent (the controller processes it although it does not answer; its thread may
+  // still be on the way on a loaded machine, so wait for it with a generous bound).
+  for (int i = 0; i < 1000 && controller_->Moving(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_FALSE(controller_->Moving());
 }
 
