@@ -58,10 +58,12 @@ std::string BopIdsCsv(const std::vector<TrialRecord>& all) {
   std::ostringstream out;
   out << "kind,id,name\n";
   const auto cloths = Cloths(all);
-  for (size_t i = 0; i < cloths.size(); ++i) out << "obj_id," << i + 1 << "," << CsvField(cloths[i]) << "\n";
+  for (size_t i = 0; i < cloths.size(); ++i)
+    out << "obj_id," << i + 1 << "," << CsvField(cloths[i]) << "\n";
   const auto conditions = Conditions(all);
   for (size_t i = 0; i < conditions.size(); ++i)
-    out << "scene_id," << i + 1 << "," << CsvField(conditions[i].light + " " + LuxText(conditions[i].lux) + " lx") << "\n";
+    out << "scene_id," << i + 1 << ","
+        << CsvField(conditions[i].light + " " + LuxText(conditions[i].lux) + " lx") << "\n";
   return out.str();
 }
 

@@ -51,8 +51,9 @@ ClaimResult EvaluateC5(const ReportContext& c, const std::vector<const TrialReco
       positions[{d.light_source, d.cloth}].push_back({d.lux, d.PeakX(), d.PeakY(), d.PeakValue()});
   if (!testable(positions)) {
     positions.clear();
-    basis = "median best positions of the recognised trials (the x-y distributions do not cover "
-            "two lux levels of one cloth)";
+    basis =
+        "median best positions of the recognised trials (the x-y distributions do not cover "
+        "two lux levels of one cloth)";
     std::vector<TrialRecord> copies;
     for (const auto* t : trials) copies.push_back(*t);
     for (const auto& light : LightSources(copies))
@@ -66,7 +67,8 @@ ClaimResult EvaluateC5(const ReportContext& c, const std::vector<const TrialReco
               ys.push_back(t->best_pose.y_mm);
               fs.push_back(t->fitness);
             }
-          if (!xs.empty()) positions[{light, cloth}].push_back({lux, Median(xs), Median(ys), Max(fs)});
+          if (!xs.empty())
+            positions[{light, cloth}].push_back({lux, Median(xs), Median(ys), Max(fs)});
         }
   }
   double worst = 0;
@@ -130,18 +132,19 @@ ClaimResult EvaluateC6(const ReportContext& c) {
       ++expected_tested;
       expected_off += off;
     }
-    detail << d->light_source << " " << LuxText(d->lux) << " lx: peak at " << Fmt(peak, 1)
-           << " deg" << (expected ? " (paper: off 0)" : " (paper: at 0)") << "; ";
+    detail << d->light_source << " " << LuxText(d->lux) << " lx: peak at " << Fmt(peak, 1) << " deg"
+           << (expected ? " (paper: off 0)" : " (paper: at 0)") << "; ";
   }
   if (expected_tested == 0) {
-    r.numbers = "no angle distribution of No.11 at the conditions the paper names (" +
-                detail.str() + ")";
+    r.numbers =
+        "no angle distribution of No.11 at the conditions the paper names (" + detail.str() + ")";
     return r;
   }
   r.verdict = expected_off > 0 ? Verdict::kHolds : Verdict::kDoesNotHold;
   r.numbers = std::to_string(expected_off) + " of " + std::to_string(expected_tested) +
               " conditions the paper names have the No.11 peak off 0 (more than half a grid "
-              "step). " + detail.str();
+              "step). " +
+              detail.str();
   return r;
 }
 
@@ -149,9 +152,12 @@ ClaimResult EvaluateC6(const ReportContext& c) {
 
 std::string ToString(Verdict verdict) {
   switch (verdict) {
-    case Verdict::kHolds: return "holds";
-    case Verdict::kDoesNotHold: return "does not hold";
-    case Verdict::kNotTestable: break;
+    case Verdict::kHolds:
+      return "holds";
+    case Verdict::kDoesNotHold:
+      return "does not hold";
+    case Verdict::kNotTestable:
+      break;
   }
   return "not testable on this run";
 }
@@ -193,8 +199,8 @@ ClaimResult EvaluateC2(const FitnessGrid& grid) {
     r.numbers = "needs the same cloth x lux cells under both fluorescent and LED light";
     return r;
   }
-  const size_t higher = std::count_if(differences.begin(), differences.end(),
-                                      [](double d) { return d > 0; });
+  const size_t higher =
+      std::count_if(differences.begin(), differences.end(), [](double d) { return d > 0; });
   const TestResult t = WelchTTest(led, fluorescent);
   r.verdict = Mean(differences) > 0 ? Verdict::kHolds : Verdict::kDoesNotHold;
   r.numbers = "over " + std::to_string(differences.size()) + " matched cells: mean " +
@@ -223,8 +229,10 @@ ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const 
       continue;
     }
     ++tested;
-    if (!std::isnan(rho) && rho * sign > 0) ++following;
-    else against.push_back(text);
+    if (!std::isnan(rho) && rho * sign > 0)
+      ++following;
+    else
+      against.push_back(text);
   }
   if (tested == 0) {
     r.numbers = "needs a non-excepted cloth under " + light + " light at two or more lux levels";
@@ -248,9 +256,12 @@ std::vector<ClaimResult> EvaluateClaims(const ReportContext& c, const std::strin
   const auto cells = FitnessCells(trials, c.recognition_threshold);
   const FitnessGrid means = GridOfMeans(cells), best = GridOfBest(cells);
   std::vector<ClaimResult> claims = {
-      EvaluateC1(best, c.recognition_threshold), EvaluateC2(means),
+      EvaluateC1(best, c.recognition_threshold),
+      EvaluateC2(means),
       EvaluateTrend(means, "C3", "fluorescent", -1, {"No.2", "No.6"}),
-      EvaluateTrend(means, "C4", "led", +1, {"No.11"}), EvaluateC5(c, trials), EvaluateC6(c)};
+      EvaluateTrend(means, "C4", "led", +1, {"No.11"}),
+      EvaluateC5(c, trials),
+      EvaluateC6(c)};
   if (c.paper) {
     const FitnessGrid paper = GridOfPaper(*c.paper);
     const std::vector<ClaimResult> on_paper = {
@@ -286,8 +297,9 @@ Section BuildClaimsSection(const ReportContext& c) {
     Table t;
     t.id = "claims" + (Settings(c.run->trials).size() > 1 ? "_" + FileStem(setting) : "");
     t.title = "Claims (setting " + setting + ")";
-    t.columns = {"claim", "statement", "verdict on this run", "numbers", "on the paper's tables",
-                 "paper numbers"};
+    t.columns = {
+        "claim",        "statement", "verdict on this run", "numbers", "on the paper's tables",
+        "paper numbers"};
     for (const auto& claim : EvaluateClaims(c, setting))
       t.AddRow({claim.id, claim.text, ToString(claim.verdict), claim.numbers,
                 claim.id == "C5" || claim.id == "C6" || !c.paper ? std::string("-")

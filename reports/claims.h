@@ -15,10 +15,10 @@ enum class Verdict { kHolds, kDoesNotHold, kNotTestable };
 std::string ToString(Verdict verdict);  // "holds", "does not hold", "not testable on this run"
 
 struct ClaimResult {
-  std::string id;      // "C1"
-  std::string text;    // the claim as the paper states it
+  std::string id;    // "C1"
+  std::string text;  // the claim as the paper states it
   Verdict verdict = Verdict::kNotTestable;
-  std::string numbers; // the evidence
+  std::string numbers;                            // the evidence
   Verdict paper_verdict = Verdict::kNotTestable;  // on the paper's own tables (C1-C4)
   std::string paper_numbers;
 };

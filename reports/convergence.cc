@@ -39,7 +39,8 @@ std::vector<Curve> Curves(const std::vector<TrialRecord>& all) {
 Figure GenerationsFigure(const std::vector<Curve>& curves) {
   int max_generation = 0;
   for (const auto& c : curves)
-    for (const auto* t : c.trials) max_generation = std::max(max_generation, t->history.back().generation);
+    for (const auto* t : c.trials)
+      max_generation = std::max(max_generation, t->history.back().generation);
   std::ostringstream data, gp;
   data << "# generation, then per curve: mean best fitness over trials (a finished trial keeps "
           "its last value), sd\n";
@@ -53,7 +54,8 @@ Figure GenerationsFigure(const std::vector<Curve>& curves) {
           if (h.generation <= g) best = h.best_fitness;
         if (!std::isnan(best)) values.push_back(best);
       }
-      data << " " << DatNumber(Mean(values)) << " " << DatNumber(values.size() > 1 ? SampleSd(values) : 0);
+      data << " " << DatNumber(Mean(values)) << " "
+           << DatNumber(values.size() > 1 ? SampleSd(values) : 0);
     }
     data << "\n";
   }
@@ -62,8 +64,8 @@ Figure GenerationsFigure(const std::vector<Curve>& curves) {
      << "set key bottom right\nset style fill transparent solid 0.15 noborder\nplot \\\n";
   for (size_t k = 0; k < curves.size(); ++k) {
     const size_t m = 2 + 2 * k;
-    gp << "  'convergence_generations.dat' using 1:($" << m << "-$" << m + 1 << "):($" << m
-       << "+$" << m + 1 << ") with filledcurves lc " << k + 1 << " notitle, \\\n"
+    gp << "  'convergence_generations.dat' using 1:($" << m << "-$" << m + 1 << "):($" << m << "+$"
+       << m + 1 << ") with filledcurves lc " << k + 1 << " notitle, \\\n"
        << "  'convergence_generations.dat' using 1:" << m << " with lines lw 2 lc " << k + 1
        << " title " << GnuplotQuote(curves[k].name) << (k + 1 < curves.size() ? ", \\\n" : "\n");
   }
@@ -72,7 +74,8 @@ Figure GenerationsFigure(const std::vector<Curve>& curves) {
   f.title = "GA convergence: best fitness against generations";
   f.caption = "Mean over trials of the best fitness found so far, per setting and light source.";
   f.data = data.str();
-  f.script = curves.empty() ? "set label 'no history' at graph 0.5,0.5\nplot 2 notitle\n" : gp.str();
+  f.script =
+      curves.empty() ? "set label 'no history' at graph 0.5,0.5\nplot 2 notitle\n" : gp.str();
   return f;
 }
 
@@ -80,7 +83,8 @@ Figure EvaluationsFigure(const std::vector<Curve>& curves) {
   double max_evaluations = 0;
   for (const auto& c : curves)
     for (const auto* t : c.trials)
-      max_evaluations = std::max(max_evaluations, static_cast<double>(t->history.back().evaluations));
+      max_evaluations =
+          std::max(max_evaluations, static_cast<double>(t->history.back().evaluations));
   std::ostringstream data, gp;
   data << "# evaluations, then per curve: mean best fitness so far over trials\n";
   constexpr int kSteps = 100;
@@ -108,7 +112,8 @@ Figure EvaluationsFigure(const std::vector<Curve>& curves) {
   f.title = "GA convergence: best fitness against evaluations";
   f.caption = "Mean over trials of the best fitness found within a budget of evaluations.";
   f.data = data.str();
-  f.script = curves.empty() ? "set label 'no history' at graph 0.5,0.5\nplot 2 notitle\n" : gp.str();
+  f.script =
+      curves.empty() ? "set label 'no history' at graph 0.5,0.5\nplot 2 notitle\n" : gp.str();
   return f;
 }
 
@@ -128,8 +133,8 @@ Figure EcdfFigure(const std::vector<TrialRecord>& all, const std::vector<double>
       std::vector<double> r;
       for (const auto* t : trials)
         if (auto e = EvaluationsToTarget(*t, target)) r.push_back(*e);
-      names.push_back((settings.size() > 1 ? setting + ", " : std::string()) + "F >= " +
-                      FormatNumber(target, 2));
+      names.push_back((settings.size() > 1 ? setting + ", " : std::string()) +
+                      "F >= " + FormatNumber(target, 2));
       runtimes.push_back(r);
       sizes.push_back(trials.size());
     }
@@ -159,8 +164,9 @@ Figure EcdfFigure(const std::vector<TrialRecord>& all, const std::vector<double>
   Figure f;
   f.id = "convergence_ecdf";
   f.title = "Settings benchmark: success rate against evaluations";
-  f.caption = "Fraction of trials whose best fitness reached each target within a budget of "
-              "evaluations (COCO-style runtime ECDF); one colour per setting, one dash per target.";
+  f.caption =
+      "Fraction of trials whose best fitness reached each target within a budget of "
+      "evaluations (COCO-style runtime ECDF); one colour per setting, one dash per target.";
   f.data = data.str();
   f.script = gp.str();
   return f;
@@ -204,8 +210,14 @@ Section BuildConvergenceSection(const ReportContext& c) {
   Table effort;
   effort.id = "convergence";
   effort.title = "Search effort and termination";
-  effort.columns = {"setting", "light_source", "trials", "mean_generations", "mean_evaluations",
-                    "mean_initial_best", "mean_final_fitness", "terminations"};
+  effort.columns = {"setting",
+                    "light_source",
+                    "trials",
+                    "mean_generations",
+                    "mean_evaluations",
+                    "mean_initial_best",
+                    "mean_final_fitness",
+                    "terminations"};
   for (const auto& setting : Settings(all))
     for (const auto& light : LightSources(all)) {
       const auto trials = Select(all, [&](const TrialRecord& t) {
@@ -219,13 +231,15 @@ Section BuildConvergenceSection(const ReportContext& c) {
         if (!t->history.empty()) initial.push_back(t->history.front().best_fitness);
       }
       std::string term;
-      for (const auto& [name, n] : terminations) term += (term.empty() ? "" : " ") + name + ":" + std::to_string(n);
-      effort.AddRow({setting, light, Cell::Integer(static_cast<long long>(trials.size())),
-                     Cell::Number(Mean(Values(trials, [](const TrialRecord& t) { return double(t.generations); })), 1),
-                     Cell::Number(Mean(Values(trials, TotalEvaluations)), 0),
-                     Cell::Number(Mean(initial)),
-                     Cell::Number(Mean(Values(trials, [](const TrialRecord& t) { return t.fitness; }))),
-                     term});
+      for (const auto& [name, n] : terminations)
+        term += (term.empty() ? "" : " ") + name + ":" + std::to_string(n);
+      effort.AddRow(
+          {setting, light, Cell::Integer(static_cast<long long>(trials.size())),
+           Cell::Number(
+               Mean(Values(trials, [](const TrialRecord& t) { return double(t.generations); })), 1),
+           Cell::Number(Mean(Values(trials, TotalEvaluations)), 0), Cell::Number(Mean(initial)),
+           Cell::Number(Mean(Values(trials, [](const TrialRecord& t) { return t.fitness; }))),
+           term});
     }
   s.Add(effort);
   const auto curves = Curves(all);
@@ -275,17 +289,20 @@ Section BuildConvergenceSection(const ReportContext& c) {
                              : AverageRuntime(trials, targets.back());
     rows.push_back({setting, cells, std::isnan(key) ? 1e300 : key});
   }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.key < b.key; });
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Row& a, const Row& b) { return a.key < b.key; });
   for (size_t i = 0; i < rows.size(); ++i) {
     std::vector<Cell> cells = {Cell::Integer(static_cast<long long>(i + 1))};
     cells.insert(cells.end(), rows[i].cells.begin(), rows[i].cells.end());
     art.AddRow(cells);
   }
-  art.note = "Ranked by aRT to a correct pose (when trials have ground truth), else to the "
-             "highest fitness target; settings that never reach it come last. A fitness target is reached at the "
-             "first history entry whose best fitness >= target; an unsuccessful trial adds all "
-             "its evaluations. Pose targets use the final pose only (history has no poses): "
-             "aRT_correct_pose = all evaluations / correct trials.";
+  art.note =
+      "Ranked by aRT to a correct pose (when trials have ground truth), else to the "
+      "highest fitness target; settings that never reach it come last. A fitness target is reached "
+      "at the "
+      "first history entry whose best fitness >= target; an unsuccessful trial adds all "
+      "its evaluations. Pose targets use the final pose only (history has no poses): "
+      "aRT_correct_pose = all evaluations / correct trials.";
   s.Add(art);
   s.Add(EcdfFigure(all, targets));
   return s;

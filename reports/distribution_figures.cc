@@ -33,7 +33,8 @@ double TrueAngle(const Distribution& d, const Truth& truth) {
 
 Figure XyFigure(const ReportContext& c, const Distribution& d) {
   const Truth truth = TruePose(c, d);
-  const std::string id = "dist_" + FileStem(d.cloth + "_" + d.light_source + "_" + LuxText(d.lux)) + "lx_xy";
+  const std::string id =
+      "dist_" + FileStem(d.cloth + "_" + d.light_source + "_" + LuxText(d.lux)) + "lx_xy";
   std::ostringstream data, gp;
   data << "# x_mm y_mm fitness (index 0: grid; index 1: true pose; index 2: peak)\n";
   for (size_t iy = 0; iy < d.y_mm.size(); ++iy) {
@@ -42,9 +43,13 @@ Figure XyFigure(const ReportContext& c, const Distribution& d) {
            << DatNumber(d.fitness[iy][ix]) << "\n";
     data << "\n";
   }
-  data << "\n" << DatNumber(truth.pose.x_mm) << " " << DatNumber(truth.pose.y_mm) << "\n\n\n"
+  data << "\n"
+       << DatNumber(truth.pose.x_mm) << " " << DatNumber(truth.pose.y_mm) << "\n\n\n"
        << DatNumber(d.PeakX()) << " " << DatNumber(d.PeakY()) << "\n";
-  gp << "set title " << GnuplotQuote("Fitness in the x-y plane: " + d.cloth + ", " + d.light_source + ", " + LuxText(d.lux) + " lx") << "\n"
+  gp << "set title "
+     << GnuplotQuote("Fitness in the x-y plane: " + d.cloth + ", " + d.light_source + ", " +
+                     LuxText(d.lux) + " lx")
+     << "\n"
      << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset cblabel 'fitness'\n"
      << "set size ratio -1\nset palette rgb 33,13,10\nset key outside bottom center horizontal\n"
      << "plot '" << id << ".dat' index 0 using 1:2:3 with image notitle, \\\n"
@@ -67,18 +72,23 @@ Figure XyFigure(const ReportContext& c, const Distribution& d) {
 
 Figure AngleFigure(const ReportContext& c, const std::vector<const Distribution*>& scans) {
   const Distribution& first = *scans.front();
-  const std::string id = "dist_" + FileStem(first.cloth + "_" + first.light_source) + "_angle_" + first.axis;
+  const std::string id =
+      "dist_" + FileStem(first.cloth + "_" + first.light_source) + "_angle_" + first.axis;
   std::ostringstream data, gp;
   data << "# one block per lux (index k): angle_deg fitness\n";
   for (size_t k = 0; k < scans.size(); ++k) {
     data << "# " << LuxText(scans[k]->lux) << " lx\n";
     for (size_t i = 0; i < scans[k]->angle_deg.size(); ++i)
-      data << DatNumber(scans[k]->angle_deg[i]) << " " << DatNumber(scans[k]->fitness[0][i]) << "\n";
+      data << DatNumber(scans[k]->angle_deg[i]) << " " << DatNumber(scans[k]->fitness[0][i])
+           << "\n";
     data << "\n\n";
   }
   const Truth truth = TruePose(c, first);
   const double true_angle = TrueAngle(first, truth);
-  gp << "set title " << GnuplotQuote("Fitness against rotation about " + first.axis + ": " + first.cloth + ", " + first.light_source) << "\n"
+  gp << "set title "
+     << GnuplotQuote("Fitness against rotation about " + first.axis + ": " + first.cloth + ", " +
+                     first.light_source)
+     << "\n"
      << "set xlabel 'angle (deg)'\nset ylabel 'fitness'\nset grid\nset key outside right top\n"
      << "set arrow 1 from " << DatNumber(true_angle) << ", graph 0 to " << DatNumber(true_angle)
      << ", graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
@@ -87,10 +97,12 @@ Figure AngleFigure(const ReportContext& c, const std::vector<const Distribution*
      << "plot \\\n";
   for (size_t k = 0; k < scans.size(); ++k)
     gp << "  '" << id << ".dat' index " << k << " using 1:2 with lines lw 2 lc " << k + 1
-       << " title '" << LuxText(scans[k]->lux) << " lx'" << (k + 1 < scans.size() ? ", \\\n" : "\n");
+       << " title '" << LuxText(scans[k]->lux) << " lx'"
+       << (k + 1 < scans.size() ? ", \\\n" : "\n");
   Figure f;
   f.id = id;
-  f.title = "Fitness against angle (" + first.axis + "): " + first.cloth + ", " + first.light_source;
+  f.title =
+      "Fitness against angle (" + first.axis + "): " + first.cloth + ", " + first.light_source;
   f.caption = "One curve per lux; dashed line: the " +
               std::string(truth.from_ground_truth ? "true" : "base pose's") + " angle.";
   f.data = data.str();
@@ -112,20 +124,31 @@ Section BuildDistributionSection(const ReportContext& c) {
   Table peaks;
   peaks.id = "distribution_peaks";
   peaks.title = "Peaks of the fitness distributions";
-  peaks.columns = {"file", "cloth", "light_source", "lux", "kind", "peak_fitness", "peak_x_mm_or_deg",
-                   "peak_y_mm", "true_x_mm_or_deg", "true_y_mm", "peak_offset"};
+  peaks.columns = {"file",
+                   "cloth",
+                   "light_source",
+                   "lux",
+                   "kind",
+                   "peak_fitness",
+                   "peak_x_mm_or_deg",
+                   "peak_y_mm",
+                   "true_x_mm_or_deg",
+                   "true_y_mm",
+                   "peak_offset"};
   for (const auto& d : all) {
     const Truth truth = TruePose(c, d);
     const bool xy = d.kind == Distribution::Kind::kXy;
     const double tx = xy ? truth.pose.x_mm : TrueAngle(d, truth);
     const double ty = xy ? truth.pose.y_mm : NAN;
-    const double offset = xy ? std::hypot(d.PeakX() - tx, d.PeakY() - ty) : std::abs(d.PeakX() - tx);
+    const double offset =
+        xy ? std::hypot(d.PeakX() - tx, d.PeakY() - ty) : std::abs(d.PeakX() - tx);
     peaks.AddRow({d.file, d.cloth, d.light_source, LuxText(d.lux), xy ? "xy" : "angle_" + d.axis,
                   Cell::Number(d.PeakValue()), Cell::Number(d.PeakX(), 1),
                   Cell::Number(xy ? d.PeakY() : NAN, 1), Cell::Number(tx, 1), Cell::Number(ty, 1),
                   Cell::Number(offset, 1)});
   }
-  peaks.note = "peak_offset: distance of the peak from the true pose (mm for x-y, degrees for angle).";
+  peaks.note =
+      "peak_offset: distance of the peak from the true pose (mm for x-y, degrees for angle).";
   s.Add(peaks);
   // Group angle scans by cloth, light, axis; order by lux.
   std::map<std::string, std::vector<const Distribution*>> angle_groups;

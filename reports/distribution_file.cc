@@ -37,7 +37,8 @@ std::vector<std::vector<double>> ReadGrid(const JsonReader& r, const Json& json,
   if (!json.contains("fitness")) r.Fail("fitness", "missing required field");
   const Json& fitness = json["fitness"];
   if (!fitness.is_array() || fitness.size() != rows)
-    r.Fail("fitness", "expected an array of " + std::to_string(rows) + " rows (one per y_mm value)");
+    r.Fail("fitness",
+           "expected an array of " + std::to_string(rows) + " rows (one per y_mm value)");
   std::vector<std::vector<double>> grid;
   for (size_t iy = 0; iy < rows; ++iy) {
     const std::string key = "fitness[" + std::to_string(iy) + "]";
@@ -79,8 +80,9 @@ Distribution ReadDistributionFile(const std::string& path) {
   const std::string name = std::filesystem::path(path).filename().string();
   const auto parsed = ParseDistributionName(name);
   if (!parsed)
-    throw InputError(path, "file name does not match <cloth>_<light>_<lux>lx_xy.json or "
-                           "<cloth>_<light>_<lux>lx_angle_<z|x|y>.json");
+    throw InputError(path,
+                     "file name does not match <cloth>_<light>_<lux>lx_xy.json or "
+                     "<cloth>_<light>_<lux>lx_angle_<z|x|y>.json");
   const Json json = ReadJsonFile(path);
   const JsonReader r(json, path);
   r.RequireObject();
@@ -94,7 +96,8 @@ Distribution ReadDistributionFile(const std::string& path) {
   const std::string expected_kind = parsed->xy ? "xy" : "angle";
   const std::string kind = r.String("kind");
   if (kind != expected_kind)
-    r.Fail("kind", "\"" + kind + "\" contradicts the file name, expected \"" + expected_kind + "\"");
+    r.Fail("kind",
+           "\"" + kind + "\" contradicts the file name, expected \"" + expected_kind + "\"");
   if (r.Has("base_pose")) d.base_pose = PoseFromJson(r.Child("base_pose"));
   // The runner also writes the condition into the file (engine/batch/distributions.cc); it wins
   // over the file name, which is ambiguous for cloth ids with underscores.

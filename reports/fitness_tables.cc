@@ -12,7 +12,7 @@ namespace photomodel {
 namespace {
 
 std::optional<double> PaperValue(const ReportContext& c, const std::string& light, double lux,
-                                  const std::string& cloth) {
+                                 const std::string& cloth) {
   if (!c.paper) return std::nullopt;
   return c.paper->Fitness(light, lux, cloth);
 }
@@ -25,17 +25,21 @@ Table LongTable(const ReportContext& c, const std::string& setting,
   Table t;
   t.id = id;
   t.title = "Best fitness per light source, cloth and lux (setting " + setting + ")";
-  t.columns = {"setting", "light_source", "cloth", "lux", "trials", "mean_fitness", "sd_fitness",
-               "best_fitness", "paper_fitness", "best_minus_paper", "recognized_trials"};
+  t.columns = {
+      "setting",          "light_source", "cloth",        "lux",           "trials",
+      "mean_fitness",     "sd_fitness",   "best_fitness", "paper_fitness", "best_minus_paper",
+      "recognized_trials"};
   for (const auto& cell : cells) {
     const double paper = OrNan(PaperValue(c, cell.light_source, cell.lux, cell.cloth));
     t.AddRow({setting, cell.light_source, cell.cloth, LuxText(cell.lux),
               Cell::Integer(static_cast<long long>(cell.trials)), Cell::Number(cell.mean),
               Cell::Number(cell.sd), Cell::Number(cell.best), Cell::Number(paper),
-              Cell::Number(cell.best - paper), Cell::Integer(static_cast<long long>(cell.recognized))});
+              Cell::Number(cell.best - paper),
+              Cell::Integer(static_cast<long long>(cell.recognized))});
   }
-  t.note = "mean and sd over the trials of a cell (sd needs 2 trials); best = the best of trials, "
-           "comparable to the paper's single GA result per cell.";
+  t.note =
+      "mean and sd over the trials of a cell (sd needs 2 trials); best = the best of trials, "
+      "comparable to the paper's single GA result per cell.";
   return t;
 }
 
@@ -119,7 +123,8 @@ Figure FitnessFigure(const ReportContext& c, const std::string& setting, const s
 
   std::ostringstream gp;
   gp << "set datafile missing 'NaN'\n"
-     << "set title " << GnuplotQuote("Fitness of each cloth, " + light + " light (setting " + setting + ")") << "\n"
+     << "set title "
+     << GnuplotQuote("Fitness of each cloth, " + light + " light (setting " + setting + ")") << "\n"
      << "set xlabel 'cloth'\nset ylabel 'fitness of the best individual'\n"
      << "set key outside right top\nset grid ytics\n"
      << "set xrange [0.5:" << cloths.size() + 0.5 << "]\n"
@@ -129,8 +134,8 @@ Figure FitnessFigure(const ReportContext& c, const std::string& setting, const s
     const size_t base = 3 + 4 * k;  // mean column
     const std::string l = LuxText(luxes[k]);
     gp << "  '" << id << ".dat' using ($1+" << (static_cast<double>(k) - luxes.size() / 2.0) * 0.06
-       << "):" << base << ":" << base + 1 << (k == 0 ? ":xtic(2)" : "")
-       << " with yerrorlines lc " << k + 1 << " pt 7 title '" << l << " lx (ours, mean ± sd)', \\\n"
+       << "):" << base << ":" << base + 1 << (k == 0 ? ":xtic(2)" : "") << " with yerrorlines lc "
+       << k + 1 << " pt 7 title '" << l << " lx (ours, mean ± sd)', \\\n"
        << "  '" << id << ".dat' using 1:" << base + 3 << " with linespoints dt 2 lc " << k + 1
        << " pt 6 title '" << l << " lx (paper)', \\\n";
   }
@@ -139,10 +144,14 @@ Figure FitnessFigure(const ReportContext& c, const std::string& setting, const s
   Figure f;
   f.id = id;
   const int number = PaperTableNumber(light);
-  f.title = (number == 1 ? "Fig. 10" : number == 2 ? "Fig. 11" : "Figure") +
+  f.title = (number == 1   ? "Fig. 10"
+             : number == 2 ? "Fig. 11"
+                           : "Figure") +
             std::string(": fitness per cloth, ") + light + " light";
-  f.caption = "Mean ± sd over trials of the best fitness for each cloth, one colour per lux; "
-              "dashed open circles: the paper's values. Setting " + setting + ".";
+  f.caption =
+      "Mean ± sd over trials of the best fitness for each cloth, one colour per lux; "
+      "dashed open circles: the paper's values. Setting " +
+      setting + ".";
   f.data = text;
   f.script = gp.str();
   f.width = 1000;
@@ -168,7 +177,8 @@ Section BuildFitnessSection(const ReportContext& c) {
   }
   const auto settings = Settings(trials);
   for (const auto& setting : settings) {
-    const auto selected = Select(trials, [&](const TrialRecord& t) { return t.setting == setting; });
+    const auto selected =
+        Select(trials, [&](const TrialRecord& t) { return t.setting == setting; });
     const auto cells = FitnessCells(selected, c.recognition_threshold);
     const std::string suffix = settings.size() > 1 ? "_" + FileStem(setting) : "";
     std::vector<TrialRecord> copies;

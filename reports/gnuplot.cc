@@ -53,7 +53,8 @@ std::string FullGnuplotScript(const Figure& f) {
   s += "set output '" + f.id + ".png'\n";
   s += f.script;
   if (!f.script.empty() && f.script.back() != '\n') s += "\n";
-  s += "set terminal svg size " + size + " dynamic noenhanced font 'sans,10' background '#ffffff'\n";
+  s +=
+      "set terminal svg size " + size + " dynamic noenhanced font 'sans,10' background '#ffffff'\n";
   s += "set output '" + f.id + ".svg'\n";
   s += "replot\nunset output\n";
   return s;
@@ -77,8 +78,5 @@ void WriteFigure(const std::string& figures_dir, Figure& f, bool run_gnuplot) {
   if (f.drawn) fs::remove(dir / (f.id + ".log"));
 }
 
-}  // namespace photomodel
-
-namespace photomodel {
 std::string DatNumber(double value) { return std::isnan(value) ? "NaN" : ExactNumber(value); }
 }  // namespace photomodel

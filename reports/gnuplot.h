@@ -23,9 +23,7 @@ void WriteFigure(const std::string& figures_dir, Figure& figure, bool run_gnuplo
 // Quotes text for a gnuplot string literal ('...').
 std::string GnuplotQuote(const std::string& text);
 
-}  // namespace photomodel
-
-namespace photomodel {
 // A number for a gnuplot data file: shortest round-trip text, "NaN" (skipped) when missing.
 std::string DatNumber(double value);
+
 }  // namespace photomodel

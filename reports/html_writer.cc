@@ -58,8 +58,9 @@ struct BlockWriter {
           << HtmlEscape(f.title) << "\"></a>\n";
     else
       out << "<div class=\"missing\">Figure not drawn (gnuplot is not installed or failed). Its "
-             "data and script: <a href=\"figures/" << id << ".dat\">" << id
-          << ".dat</a>, <a href=\"figures/" << id << ".gp\">" << id << ".gp</a>.</div>\n";
+             "data and script: <a href=\"figures/"
+          << id << ".dat\">" << id << ".dat</a>, <a href=\"figures/" << id << ".gp\">" << id
+          << ".gp</a>.</div>\n";
     out << "<figcaption><strong>" << Inline(f.title) << ".</strong> " << Inline(f.caption)
         << " <a href=\"figures/" << id << ".svg\">SVG</a> · <a href=\"figures/" << id
         << ".dat\">data</a> · <a href=\"figures/" << id << ".gp\">gnuplot script</a></figcaption>\n"
@@ -73,11 +74,20 @@ std::string HtmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

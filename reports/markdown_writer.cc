@@ -8,9 +8,12 @@ namespace {
 std::string EscapeCell(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '|') out += "\\|";
-    else if (c == '\n') out += "<br>";
-    else out += c;
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += "<br>";
+    else
+      out += c;
   }
   return out;
 }
@@ -33,7 +36,8 @@ struct BlockWriter {
       out << "![" << f.title << "](figures/" << f.id << ".png)\n\n";
     else
       out << "> Figure not drawn (gnuplot is not installed or failed); its data and script are in "
-             "`figures/" << f.id << ".dat` and `figures/" << f.id << ".gp`.\n\n";
+             "`figures/"
+          << f.id << ".dat` and `figures/" << f.id << ".gp`.\n\n";
     out << f.caption << " Files: [SVG](figures/" << f.id << ".svg), [data](figures/" << f.id
         << ".dat), [gnuplot script](figures/" << f.id << ".gp).\n\n";
   }
@@ -59,7 +63,9 @@ std::string MarkdownTable(const Table& t) {
     for (const auto& cell : row) out << " " << EscapeCell(cell.text) << " |";
     out << "\n";
   }
-  if (t.rows.empty()) out << "| (no rows) |" << std::string(t.columns.size() > 1 ? t.columns.size() - 1 : 0, '|') << "\n";
+  if (t.rows.empty())
+    out << "| (no rows) |" << std::string(t.columns.size() > 1 ? t.columns.size() - 1 : 0, '|')
+        << "\n";
   return out.str();
 }
 

@@ -92,7 +92,8 @@ Figure RecallFigure(const std::string& id, const std::string& title, const std::
     if (g.light == "all" || groups.size() > 40) continue;
     const auto errors = Collect(g.trials, get);
     if (errors.empty()) continue;
-    names.push_back(g.light + " " + g.lux + " lx" + (g.setting == "default" ? "" : " " + g.setting));
+    names.push_back(g.light + " " + g.lux + " lx" +
+                    (g.setting == "default" ? "" : " " + g.setting));
     curves.push_back(RecallCurve(errors, thresholds));
     data << " " << FileStem(g.light + "_" + g.lux + "_" + g.setting);
   }
@@ -118,8 +119,9 @@ Figure RecallFigure(const std::string& id, const std::string& title, const std::
   Figure f;
   f.id = id;
   f.title = title;
-  f.caption = "Recall of the pose error over thresholds (BOP definition); the thick line is all "
-              "trials of the setting, thin lines per light source and lux.";
+  f.caption =
+      "Recall of the pose error over thresholds (BOP definition); the thick line is all "
+      "trials of the setting, thin lines per light source and lux.";
   f.data = data.str();
   f.script = gp.str();
   return f;
@@ -145,8 +147,8 @@ std::vector<double> RecallCurve(const std::vector<double>& errors,
   for (double threshold : thresholds) {
     size_t within = 0;
     for (double e : errors) within += e <= threshold;
-    recall.push_back(errors.empty() ? NAN
-                                    : static_cast<double>(within) / static_cast<double>(errors.size()));
+    recall.push_back(
+        errors.empty() ? NAN : static_cast<double>(within) / static_cast<double>(errors.size()));
   }
   return recall;
 }
@@ -156,7 +158,8 @@ Section BuildPoseAccuracySection(const ReportContext& c) {
   s.id = "pose_accuracy";
   s.title = "Pose accuracy (not reported by the paper)";
   const auto& all = c.run->trials;
-  const auto with_truth = Select(all, [](const TrialRecord& t) { return TranslationError(t).has_value(); });
+  const auto with_truth =
+      Select(all, [](const TrialRecord& t) { return TranslationError(t).has_value(); });
   if (with_truth.empty()) {
     s.Add(Paragraph{"Not testable on this run: no trial has a ground-truth pose or pose errors."});
     return s;
@@ -164,7 +167,8 @@ Section BuildPoseAccuracySection(const ReportContext& c) {
   s.Add(Paragraph{
       "te = ||t_est - t_gt|| in mm and re = arccos((tr(R_est R_gt^T) - 1) / 2) in degrees, as "
       "in the BOP toolkit; in-plane, depth and tilt errors as recorded by the runner (absolute "
-      "values). " + std::to_string(with_truth.size()) + " of " + std::to_string(all.size()) +
+      "values). " +
+      std::to_string(with_truth.size()) + " of " + std::to_string(all.size()) +
       " trials have a ground truth. ADD, MSSD and MSPD are **not computable** from this run "
       "directory: they need the cloth model's 3D points (and MSPD the camera intrinsics), which "
       "trial records do not carry (only `model.inner_count` / `outer_count`)."});
@@ -194,7 +198,8 @@ Section BuildPoseAccuracySection(const ReportContext& c) {
         ++known;
         correct += *t->correct;
       }
-    row.push_back(Cell::Number(known ? static_cast<double>(correct) / static_cast<double>(known) : NAN));
+    row.push_back(
+        Cell::Number(known ? static_cast<double>(correct) / static_cast<double>(known) : NAN));
     stats.AddRow(row);
   }
   s.Add(stats);
@@ -204,8 +209,8 @@ Section BuildPoseAccuracySection(const ReportContext& c) {
   recall.title = "Recall: fraction of trials with te <= X mm and re <= Y deg (pairs of thresholds)";
   recall.columns = {"setting", "light_source", "lux", "trials"};
   for (size_t i = 0; i < kTeThresholdsMm.size(); ++i)
-    recall.columns.push_back("te<=" + LuxText(kTeThresholdsMm[i]) + "mm,re<=" +
-                             LuxText(kReThresholdsDeg[i]) + "deg");
+    recall.columns.push_back("te<=" + LuxText(kTeThresholdsMm[i]) +
+                             "mm,re<=" + LuxText(kReThresholdsDeg[i]) + "deg");
   for (double te : kTeThresholdsMm) recall.columns.push_back("te<=" + LuxText(te) + "mm");
   for (double re : kReThresholdsDeg) recall.columns.push_back("re<=" + LuxText(re) + "deg");
   for (const auto& g : groups) {
@@ -217,18 +222,22 @@ Section BuildPoseAccuracySection(const ReportContext& c) {
     for (size_t i = 0; i < kTeThresholdsMm.size(); ++i) {
       size_t within = 0;
       for (const auto* t : usable)
-        within += *TranslationError(*t) <= kTeThresholdsMm[i] && *RotationError(*t) <= kReThresholdsDeg[i];
-      row.push_back(Cell::Number(usable.empty() ? NAN : static_cast<double>(within) / static_cast<double>(usable.size())));
+        within += *TranslationError(*t) <= kTeThresholdsMm[i] &&
+                  *RotationError(*t) <= kReThresholdsDeg[i];
+      row.push_back(Cell::Number(
+          usable.empty() ? NAN : static_cast<double>(within) / static_cast<double>(usable.size())));
     }
-    for (double v : RecallCurve(Collect(usable, TranslationError), kTeThresholdsMm)) row.push_back(Cell::Number(v));
-    for (double v : RecallCurve(Collect(usable, RotationError), kReThresholdsDeg)) row.push_back(Cell::Number(v));
+    for (double v : RecallCurve(Collect(usable, TranslationError), kTeThresholdsMm))
+      row.push_back(Cell::Number(v));
+    for (double v : RecallCurve(Collect(usable, RotationError), kReThresholdsDeg))
+      row.push_back(Cell::Number(v));
     recall.AddRow(row);
   }
   s.Add(recall);
   s.Add(RecallFigure("recall_te", "Recall over translation error te", "mm", groups,
                      TranslationError, 50));
-  s.Add(RecallFigure("recall_re", "Recall over rotation error re", "deg", groups, RotationError,
-                     30));
+  s.Add(
+      RecallFigure("recall_re", "Recall over rotation error re", "deg", groups, RotationError, 30));
   return s;
 }
 

@@ -21,10 +21,14 @@ RecognitionCounts CountRecognitions(const std::vector<const TrialRecord*>& trial
   for (const auto* t : trials) {
     if (!t->correct) continue;
     const bool recognized = t->fitness >= threshold;
-    if (recognized && *t->correct) ++c.true_recognitions;
-    else if (recognized) ++c.false_recognitions;
-    else if (*t->correct) ++c.missed;
-    else ++c.true_rejections;
+    if (recognized && *t->correct)
+      ++c.true_recognitions;
+    else if (recognized)
+      ++c.false_recognitions;
+    else if (*t->correct)
+      ++c.missed;
+    else
+      ++c.true_rejections;
   }
   return c;
 }
@@ -36,8 +40,9 @@ Section BuildRecognitionSection(const ReportContext& c) {
   const auto& all = c.run->trials;
   const auto known = Select(all, [](const TrialRecord& t) { return t.correct.has_value(); });
   if (known.empty()) {
-    s.Add(Paragraph{"Not testable on this run: no trial says whether its pose is correct "
-                    "(no ground truth)."});
+    s.Add(
+        Paragraph{"Not testable on this run: no trial says whether its pose is correct "
+                  "(no ground truth)."});
     return s;
   }
   s.Add(Paragraph{
@@ -54,26 +59,28 @@ Section BuildRecognitionSection(const ReportContext& c) {
                                [](double a, double b) { return std::abs(a - b) < 1e-9; }),
                    thresholds.end());
   for (const auto& setting : Settings(all)) {
-    const auto trials = Select(all, [&](const TrialRecord& t) {
-      return t.setting == setting && t.correct.has_value();
-    });
+    const auto trials = Select(
+        all, [&](const TrialRecord& t) { return t.setting == setting && t.correct.has_value(); });
     Table t;
     t.id = "recognition" + (Settings(all).size() > 1 ? "_" + FileStem(setting) : "");
     t.title = "Recognition vs correctness over thresholds (setting " + setting + ", " +
               std::to_string(trials.size()) + " trials with known correctness)";
-    t.columns = {"threshold", "recognized", "true_recognitions", "false_recognitions", "missed",
-                 "true_rejections", "false_recognition_rate", "precision", "recall"};
+    t.columns = {"threshold", "recognized",      "true_recognitions",      "false_recognitions",
+                 "missed",    "true_rejections", "false_recognition_rate", "precision",
+                 "recall"};
     for (double threshold : thresholds) {
       const auto n = CountRecognitions(trials, threshold);
       const size_t recognized = n.true_recognitions + n.false_recognitions;
-      std::vector<Cell> row = {Cell::Number(threshold, 2) , Cell::Integer(static_cast<long long>(recognized)),
-                               Cell::Integer(static_cast<long long>(n.true_recognitions)),
-                               Cell::Integer(static_cast<long long>(n.false_recognitions)),
-                               Cell::Integer(static_cast<long long>(n.missed)),
-                               Cell::Integer(static_cast<long long>(n.true_rejections)),
-                               Cell::Number(Ratio(n.false_recognitions, trials.size())),
-                               Cell::Number(Ratio(n.true_recognitions, recognized)),
-                               Cell::Number(Ratio(n.true_recognitions, n.true_recognitions + n.missed))};
+      std::vector<Cell> row = {
+          Cell::Number(threshold, 2),
+          Cell::Integer(static_cast<long long>(recognized)),
+          Cell::Integer(static_cast<long long>(n.true_recognitions)),
+          Cell::Integer(static_cast<long long>(n.false_recognitions)),
+          Cell::Integer(static_cast<long long>(n.missed)),
+          Cell::Integer(static_cast<long long>(n.true_rejections)),
+          Cell::Number(Ratio(n.false_recognitions, trials.size())),
+          Cell::Number(Ratio(n.true_recognitions, recognized)),
+          Cell::Number(Ratio(n.true_recognitions, n.true_recognitions + n.missed))};
       if (std::abs(threshold - c.recognition_threshold) < 1e-9) row[0].text += " (run)";
       t.AddRow(row);
     }

@@ -38,7 +38,8 @@ Section OverviewSection(const RunData& run, const ReportContext& c, bool gnuplot
   facts.items.push_back("Run directory: `" + run.dir + "`");
   facts.items.push_back("State: " + run.status.state + " (" + std::to_string(run.status.done) +
                         " of " + std::to_string(run.status.total) + " trials done" +
-                        (run.status.updated.empty() ? "" : ", updated " + run.status.updated) + ")");
+                        (run.status.updated.empty() ? "" : ", updated " + run.status.updated) +
+                        ")");
   facts.items.push_back("Trial records read: " + std::to_string(run.trials.size()) +
                         "; settings: " + std::to_string(Settings(run.trials).size()) +
                         "; light sources: " + std::to_string(LightSources(run.trials).size()) +
@@ -120,8 +121,10 @@ void WriteReport(const std::string& run_dir, const std::string& out_dir_arg) {
   // BOP results, one CSV per setting, and the id mapping.
   fs::create_directories(out / "bop", ec);
   for (const auto& setting : Settings(run.trials)) {
-    const auto trials = Select(run.trials, [&](const TrialRecord& t) { return t.setting == setting; });
-    WriteText(out / "bop" / ("results_" + FileStem(setting) + ".csv"), BopResultsCsv(trials, run.trials));
+    const auto trials =
+        Select(run.trials, [&](const TrialRecord& t) { return t.setting == setting; });
+    WriteText(out / "bop" / ("results_" + FileStem(setting) + ".csv"),
+              BopResultsCsv(trials, run.trials));
   }
   WriteText(out / "bop" / "ids.csv", BopIdsCsv(run.trials));
   WriteText(out / "report.md", RenderMarkdown(d));

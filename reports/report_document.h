@@ -12,13 +12,13 @@ namespace photomodel {
 
 // A figure drawn by gnuplot from its data file and script, all kept in figures/ under `id`.
 struct Figure {
-  std::string id;       // file stem: figures/<id>.{png,svg,dat,gp}
+  std::string id;  // file stem: figures/<id>.{png,svg,dat,gp}
   std::string title;
   std::string caption;
-  std::string data;     // contents of <id>.dat
-  std::string script;   // gnuplot commands after terminal and output are set; reads '<id>.dat'
+  std::string data;    // contents of <id>.dat
+  std::string script;  // gnuplot commands after terminal and output are set; reads '<id>.dat'
   int width = 900, height = 540;
-  bool drawn = false;   // set by DrawFigure once PNG and SVG exist
+  bool drawn = false;  // set by DrawFigure once PNG and SVG exist
 };
 
 struct Paragraph {

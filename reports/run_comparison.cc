@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "engine/error.h"
+#include "reports/markdown_writer.h"
 #include "reports/table.h"
 #include "reports/trial_groups.h"
-#include "reports/markdown_writer.h"
 
 namespace photomodel {
 namespace {
@@ -90,20 +90,25 @@ void ComparisonTolerances::Parse(const std::string& text, const std::string& whe
     if (item.empty()) continue;
     const size_t eq = item.find('=');
     if (eq == std::string::npos)
-      throw InputError(where, "\"" + item + "\": expected KEY=VALUE with KEY one of success, "
-                              "fitness, time, alpha");
+      throw InputError(where, "\"" + item +
+                                  "\": expected KEY=VALUE with KEY one of success, "
+                                  "fitness, time, alpha");
     const std::string key = item.substr(0, eq), value_text = item.substr(eq + 1);
     char* end = nullptr;
     const double value = std::strtod(value_text.c_str(), &end);
     if (end == value_text.c_str() || *end != '\0' || !std::isfinite(value))
       throw InputError(where, "\"" + item + "\": expected a number after '='");
-    if (key == "success") success_rate = value;
-    else if (key == "fitness") fitness = value;
-    else if (key == "time") time = value;
-    else if (key == "alpha") alpha = value;
+    if (key == "success")
+      success_rate = value;
+    else if (key == "fitness")
+      fitness = value;
+    else if (key == "time")
+      time = value;
+    else if (key == "alpha")
+      alpha = value;
     else
       throw InputError(where, "unknown tolerance \"" + key +
-                              "\", expected one of success, fitness, time, alpha");
+                                  "\", expected one of success, fitness, time, alpha");
   }
   Validate(where);
 }
@@ -132,8 +137,8 @@ RunComparison CompareRuns(const RunData& a, const RunData& b, const ComparisonTo
     for (const auto& s : settings_a) {
       if (std::find(settings_b.begin(), settings_b.end(), s) == settings_b.end()) continue;
       const auto keep = [&](const TrialRecord& t) { return t.setting == s; };
-      CompareScope("setting " + s, Select(a.trials, keep), Select(b.trials, keep), use_correct,
-                   tol, c.metrics);
+      CompareScope("setting " + s, Select(a.trials, keep), Select(b.trials, keep), use_correct, tol,
+                   c.metrics);
     }
   for (const auto& m : c.metrics) c.regression = c.regression || m.regression;
   return c;
@@ -150,8 +155,8 @@ std::string ComparisonMarkdown(const RunComparison& c) {
       << FormatNumber(c.tolerances.time * 100, 0) << "%) and significant (p < "
       << FormatNumber(c.tolerances.alpha) << ")\n\n";
   Table t;
-  t.columns = {"scope", "metric", "n A", "n B", "A", "B", "B - A", "test", "statistic", "p",
-               "verdict"};
+  t.columns = {"scope", "metric", "n A",       "n B", "A",      "B",
+               "B - A", "test",   "statistic", "p",   "verdict"};
   for (const auto& m : c.metrics) {
     const int digits = m.metric == "wall seconds" ? 4 : 3;
     t.AddRow({m.scope, m.metric, Cell::Integer(static_cast<long long>(m.n_a)),

@@ -23,8 +23,8 @@ struct ComparisonTolerances {
 };
 
 struct MetricComparison {
-  std::string scope;    // "all" or "setting <name>"
-  std::string metric;   // "success rate", "fitness", "wall seconds"
+  std::string scope;   // "all" or "setting <name>"
+  std::string metric;  // "success rate", "fitness", "wall seconds"
   size_t n_a = 0, n_b = 0;
   double a = 0, b = 0;  // the two runs' values (rates or means)
   std::string test;     // "two-proportion z", "Welch t", "Mann-Whitney U"

@@ -22,7 +22,7 @@ struct RunData {
   Json spec = Json::object();      // spec.resolved.json
   Json manifest = Json::object();  // manifest.json
   RunStatus status;
-  std::vector<TrialRecord> trials;  // in file order
+  std::vector<TrialRecord> trials;          // in file order
   std::vector<Distribution> distributions;  // sorted by file name
   // Things a reader of the report should know: torn last line dropped, missing optional files.
   std::vector<std::string> warnings;

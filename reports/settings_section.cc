@@ -1,4 +1,5 @@
 #include "reports/settings_section.h"
+
 #include <algorithm>
 
 namespace photomodel {
@@ -46,7 +47,8 @@ Section BuildSettingsSection(const ReportContext& c) {
       "Every option that shaped these numbers, as the run resolved them (spec.resolved.json: "
       "hue scale, fitness normalisation, model reference condition, camera, search space, GA "
       "operators and budget, pose tolerance), then the run's provenance (manifest.json). "
-      "Report-wide choices: recognition threshold " + FormatNumber(c.recognition_threshold) +
+      "Report-wide choices: recognition threshold " +
+      FormatNumber(c.recognition_threshold) +
       " (fitness >= threshold counts as recognised), position tolerance for claim C5 " +
       FormatNumber(c.position_tolerance_mm, 1) + " mm."});
   s.Add(KeyValueTable(c.run->spec, "settings", "Resolved experiment spec (spec.resolved.json)",

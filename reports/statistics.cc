@@ -97,8 +97,8 @@ double NormalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 double RegularizedIncompleteBeta(double a, double b, double x) {
   if (x <= 0) return 0;
   if (x >= 1) return 1;
-  const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                           a * std::log(x) + b * std::log1p(-x);
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(log_front);
   // The continued fraction converges fast for x < (a + 1) / (a + b + 2); use symmetry otherwise.
   if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaContinuedFraction(a, b, x) / a;
@@ -126,7 +126,7 @@ TestResult WelchTTest(const std::vector<double>& a, const std::vector<double>& b
   }
   r.statistic = diff / std::sqrt(va + vb);
   r.df = std::pow(va + vb, 2) / (va * va / static_cast<double>(a.size() - 1) +
-                                  vb * vb / static_cast<double>(b.size() - 1));
+                                 vb * vb / static_cast<double>(b.size() - 1));
   r.p_value = 2.0 * (1.0 - StudentTCdf(std::abs(r.statistic), r.df));
   r.valid = true;
   return r;

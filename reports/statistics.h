@@ -6,12 +6,12 @@
 
 namespace photomodel {
 
-double Mean(const std::vector<double>& v);            // NaN when empty
-double SampleSd(const std::vector<double>& v);        // n - 1 denominator; NaN when n < 2
-double Quantile(std::vector<double> v, double q);     // linear interpolation; NaN when empty
+double Mean(const std::vector<double>& v);         // NaN when empty
+double SampleSd(const std::vector<double>& v);     // n - 1 denominator; NaN when n < 2
+double Quantile(std::vector<double> v, double q);  // linear interpolation; NaN when empty
 double Median(const std::vector<double>& v);
-double Max(const std::vector<double>& v);             // NaN when empty
-double Min(const std::vector<double>& v);             // NaN when empty
+double Max(const std::vector<double>& v);  // NaN when empty
+double Min(const std::vector<double>& v);  // NaN when empty
 
 double NormalCdf(double z);
 // Regularized incomplete beta I_x(a, b).

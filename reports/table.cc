@@ -1,8 +1,8 @@
 #include "reports/table.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cctype>
 #include <cstdio>
 
 namespace photomodel {
@@ -62,9 +62,6 @@ std::string Table::ToCsv() const {
   return out;
 }
 
-}  // namespace photomodel
-
-namespace photomodel {
 std::string FileStem(const std::string& text) {
   std::string out;
   for (char c : text) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';

@@ -9,22 +9,22 @@ namespace photomodel {
 
 struct Cell {
   Cell() = default;
-  Cell(const char* text) : text(text) {}                 // NOLINT(google-explicit-constructor)
-  Cell(std::string text) : text(std::move(text)) {}      // NOLINT(google-explicit-constructor)
+  Cell(const char* text) : text(text) {}             // NOLINT(google-explicit-constructor)
+  Cell(std::string text) : text(std::move(text)) {}  // NOLINT(google-explicit-constructor)
   // A number shown with `digits` decimals; NaN shows as "-" and is empty in CSV.
   static Cell Number(double value, int digits = 3);
   static Cell Integer(long long value);
 
-  std::string text;               // for Markdown and HTML
-  std::optional<double> number;   // exact value for CSV, when the cell is a number
+  std::string text;              // for Markdown and HTML
+  std::optional<double> number;  // exact value for CSV, when the cell is a number
 };
 
 struct Table {
-  std::string id;       // file stem of its CSV in tables/, and the HTML anchor
+  std::string id;  // file stem of its CSV in tables/, and the HTML anchor
   std::string title;
   std::vector<std::string> columns;
   std::vector<std::vector<Cell>> rows;
-  std::string note;     // shown under the table
+  std::string note;  // shown under the table
 
   void AddRow(std::vector<Cell> row) { rows.push_back(std::move(row)); }
   std::string ToCsv() const;  // header line, then rows; numbers in shortest round-trip form
@@ -36,9 +36,7 @@ std::string ExactNumber(double value);
 std::string FormatNumber(double value, int digits = 3);
 std::string CsvField(const std::string& text);  // quoted when needed
 
-}  // namespace photomodel
-
-namespace photomodel {
 // A safe file stem: letters, digits, '-' kept; everything else becomes '_' ("No.3" -> "No_3").
 std::string FileStem(const std::string& text);
+
 }  // namespace photomodel

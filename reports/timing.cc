@@ -13,8 +13,8 @@ Section BuildTimingSection(const ReportContext& c) {
   Table t;
   t.id = "timing";
   t.title = "Wall and CPU time of the search per trial (seconds)";
-  t.columns = {"setting", "light_source", "trials", "wall_mean", "wall_median", "wall_p90",
-               "wall_max", "wall_total", "cpu_mean", "evaluations_per_second"};
+  t.columns = {"setting",  "light_source", "trials",     "wall_mean", "wall_median",
+               "wall_p90", "wall_max",     "wall_total", "cpu_mean",  "evaluations_per_second"};
   const auto add = [&](const std::string& setting, const std::string& light,
                        const std::vector<const TrialRecord*>& trials) {
     if (trials.empty()) return;

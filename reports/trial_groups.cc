@@ -81,7 +81,8 @@ std::vector<double> Values(const std::vector<const TrialRecord*>& trials,
 }
 
 std::string LuxText(double lux) {
-  if (std::abs(lux - std::round(lux)) < 1e-9) return std::to_string(static_cast<long long>(std::round(lux)));
+  if (std::abs(lux - std::round(lux)) < 1e-9)
+    return std::to_string(static_cast<long long>(std::round(lux)));
   return ExactNumber(lux);
 }
 
@@ -90,7 +91,8 @@ bool SameLux(double a, double b) { return std::abs(a - b) < 1e-6; }
 bool SameLight(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
   for (size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
       return false;
   return true;
 }

@@ -32,7 +32,8 @@ std::vector<HistoryPoint> History(const JsonReader& r) {
   std::vector<HistoryPoint> history;
   if (!r.Has("history")) return history;
   const Json& array = r.json()["history"];
-  if (!array.is_array()) r.Fail("history", "expected an array of [generation, evaluations, best, mean]");
+  if (!array.is_array())
+    r.Fail("history", "expected an array of [generation, evaluations, best, mean]");
   const size_t n = array.size();
   history.reserve(n);
   for (size_t i = 0; i < n; ++i) {

@@ -66,8 +66,7 @@ int RunReport(int argc, char** argv) {
   const std::string run_dir = args.Positional()[0];
   const std::string out_dir = args.Get("out", "");
   WriteReport(run_dir, out_dir);
-  std::printf("report written to %s\n",
-              (out_dir.empty() ? run_dir + "/report" : out_dir).c_str());
+  std::printf("report written to %s\n", (out_dir.empty() ? run_dir + "/report" : out_dir).c_str());
   return 0;
 }
 

@@ -79,19 +79,19 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
     EXPECT_NE(md.find(std::string("<a id=\"") + id + "\">"), std::string::npos) << id;
     EXPECT_NE(html.find(std::string("<section id=\"") + id + "\">"), std::string::npos) << id;
   }
-  for (const char* text : {"Table 1: fluorescent", "Table 2: led", "Fig. 10", "Fig. 11", "C1",
-                           "C2", "C3", "C4", "C5", "C6", "hue_scale", "git_commit",
-                           "false_recognitions", "aRT", "te<=5mm"})
+  for (const char* text :
+       {"Table 1: fluorescent", "Table 2: led", "Fig. 10", "Fig. 11", "C1", "C2", "C3", "C4", "C5",
+        "C6", "hue_scale", "git_commit", "false_recognitions", "aRT", "te<=5mm"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
-  for (const char* table : {"fitness", "fitness_wide_fluorescent", "fitness_wide_led", "claims",
-                            "distribution_peaks", "pose_errors", "pose_recall", "recognition",
-                            "convergence", "settings_benchmark", "timing", "settings",
-                            "provenance"})
+  for (const char* table :
+       {"fitness", "fitness_wide_fluorescent", "fitness_wide_led", "claims", "distribution_peaks",
+        "pose_errors", "pose_recall", "recognition", "convergence", "settings_benchmark", "timing",
+        "settings", "provenance"})
     EXPECT_TRUE(fs::exists(out / "tables" / (std::string(table) + ".csv"))) << table;
-  for (const char* figure : {"fitness_per_cloth_fluorescent", "fitness_per_cloth_led",
-                             "dist_No_11_led_100lx_xy", "dist_No_11_led_angle_z",
-                             "convergence_generations", "convergence_evaluations", "convergence_ecdf", "recall_te",
-                             "recall_re"}) {
+  for (const char* figure :
+       {"fitness_per_cloth_fluorescent", "fitness_per_cloth_led", "dist_No_11_led_100lx_xy",
+        "dist_No_11_led_angle_z", "convergence_generations", "convergence_evaluations",
+        "convergence_ecdf", "recall_te", "recall_re"}) {
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".dat"))) << figure;
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".gp"))) << figure;
   }
@@ -104,8 +104,8 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
 TEST_F(ReportTest, FitnessCsvEqualsTheTrialRecords) {
   WriteReport(dir_, dir_ + "/out");
   const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "fitness.csv");
-  ASSERT_EQ(rows.size(), 1 + options_.light_sources.size() * options_.cloths.size() *
-                                 options_.lux.size());
+  ASSERT_EQ(rows.size(),
+            1 + options_.light_sources.size() * options_.cloths.size() * options_.lux.size());
   const auto& h = rows[0];
   const size_t light = Column(h, "light_source"), cloth = Column(h, "cloth"),
                lux = Column(h, "lux"), trials = Column(h, "trials"),
@@ -136,7 +136,8 @@ TEST_F(ReportTest, FitnessCsvEqualsTheTrialRecords) {
 TEST_F(ReportTest, TimingAndRecognitionCsvEqualTheTrialRecords) {
   WriteReport(dir_, dir_ + "/out");
   const auto timing = ReadCsv(fs::path(dir_) / "out" / "tables" / "timing.csv");
-  const size_t wall_mean = Column(timing[0], "wall_mean"), light = Column(timing[0], "light_source");
+  const size_t wall_mean = Column(timing[0], "wall_mean"),
+               light = Column(timing[0], "light_source");
   std::vector<double> all;
   for (int t = 0; t < options_.trials; ++t) all.push_back(options_.seconds + 0.01 * t);
   for (size_t r = 1; r < timing.size(); ++r)

@@ -30,41 +30,50 @@ Json SyntheticTrial(const std::string& light, const std::string& cloth, size_t c
   const double half = re * std::numbers::pi / 360.0;
   Json history = Json::array();
   for (int g = 0; g <= 10; ++g)
-    history.push_back({g, 60 * (g + 1), fitness * (1 - std::exp(-(g + 1) / 3.0)) , 0.3});
+    history.push_back({g, 60 * (g + 1), fitness * (1 - std::exp(-(g + 1) / 3.0)), 0.3});
   history.back()[2] = fitness;
   const std::string lux_text = std::to_string(static_cast<int>(lux));
-  return Json{{"trial_id", cloth + "/" + light + "/" + lux_text + "lx/r0/t" + std::to_string(trial)},
-              {"cloth", cloth},
-              {"light_source", light},
-              {"lux", lux},
-              {"repeat", 0},
-              {"trial", trial},
-              {"setting", "default"},
-              {"setting_values", Json::object()},
-              {"seed", 12345678901ull + static_cast<unsigned long long>(trial)},
-              {"optimizer", "ga"},
-              {"best_pose", {{"x_mm", te}, {"y_mm", 0.0}, {"z_mm", 685.0}, {"e1", 0.0},
-                             {"e2", 0.0}, {"e3", std::sin(half)}}},
-              {"fitness", fitness},
-              {"f_left", fitness + 0.01},
-              {"f_right", fitness - 0.01},
-              {"recognized", fitness >= 0.3},
-              {"ground_truth", truth},
-              {"translation_error_mm", te},
-              {"rotation_error_deg", re},
-              {"in_plane_error_deg", re},
-              {"depth_error_mm", 0.0},
-              {"tilt_error_deg", 0.0},
-              {"correct", te <= 10 && re <= 5},
-              {"generations", 10},
-              {"evaluations", 660},
-              {"termination", "max_generations"},
-              {"wall_seconds", o.seconds + 0.01 * trial},
-              {"cpu_seconds", o.seconds},
-              {"history", history},
-              {"model", {{"reference_light_source", "fluorescent"}, {"reference_lux", 700},
-                         {"inner_count", 500}, {"outer_count", 200}}},
-              {"future_field", "ignored by readers"}};
+  return Json{
+      {"trial_id", cloth + "/" + light + "/" + lux_text + "lx/r0/t" + std::to_string(trial)},
+      {"cloth", cloth},
+      {"light_source", light},
+      {"lux", lux},
+      {"repeat", 0},
+      {"trial", trial},
+      {"setting", "default"},
+      {"setting_values", Json::object()},
+      {"seed", 12345678901ull + static_cast<unsigned long long>(trial)},
+      {"optimizer", "ga"},
+      {"best_pose",
+       {{"x_mm", te},
+        {"y_mm", 0.0},
+        {"z_mm", 685.0},
+        {"e1", 0.0},
+        {"e2", 0.0},
+        {"e3", std::sin(half)}}},
+      {"fitness", fitness},
+      {"f_left", fitness + 0.01},
+      {"f_right", fitness - 0.01},
+      {"recognized", fitness >= 0.3},
+      {"ground_truth", truth},
+      {"translation_error_mm", te},
+      {"rotation_error_deg", re},
+      {"in_plane_error_deg", re},
+      {"depth_error_mm", 0.0},
+      {"tilt_error_deg", 0.0},
+      {"correct", te <= 10 && re <= 5},
+      {"generations", 10},
+      {"evaluations", 660},
+      {"termination", "max_generations"},
+      {"wall_seconds", o.seconds + 0.01 * trial},
+      {"cpu_seconds", o.seconds},
+      {"history", history},
+      {"model",
+       {{"reference_light_source", "fluorescent"},
+        {"reference_lux", 700},
+        {"inner_count", 500},
+        {"outer_count", 200}}},
+      {"future_field", "ignored by readers"}};
 }
 
 void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& o) {
@@ -89,7 +98,9 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& o) {
         }
   if (o.torn_last_line) trials << R"({"trial_id": "No.2/led/100lx/r0/t9", "cloth": "No)";
   trials.close();
-  WriteJsonFile(dir + "/status.json", Json{{"state", "done"}, {"total", count}, {"done", count},
+  WriteJsonFile(dir + "/status.json", Json{{"state", "done"},
+                                           {"total", count},
+                                           {"done", count},
                                            {"updated", "2026-12-12T05:00:00Z"}});
   if (!o.distributions) return;
   const Json truth = {{"x_mm", 0.0}, {"y_mm", 0.0}, {"z_mm", 685.0},
@@ -103,11 +114,14 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& o) {
       for (int y = -10; y <= 10; y += 10) ys.push_back(y);
       for (int y = -10; y <= 10; y += 10) {
         Json row = Json::array();
-        for (int x = -20; x <= 20; x += 10) row.push_back(1.0 - (x * x + y * y) / 1000.0 - lux / 5000.0);
+        for (int x = -20; x <= 20; x += 10)
+          row.push_back(1.0 - (x * x + y * y) / 1000.0 - lux / 5000.0);
         grid.push_back(row);
       }
-      WriteJsonFile(stem + "xy.json", Json{{"kind", "xy"}, {"base_pose", truth}, {"x_mm", xs},
-                                           {"y_mm", ys}, {"fitness", grid}});
+      WriteJsonFile(
+          stem + "xy.json",
+          Json{
+              {"kind", "xy"}, {"base_pose", truth}, {"x_mm", xs}, {"y_mm", ys}, {"fitness", grid}});
       // Off 0 at 1300 lx fluorescent and at 100 and 1300 lx LED (as the paper's C6 says).
       const bool off = (light == "led" && lux != 700) || (light == "fluorescent" && lux == 1300);
       Json angles = Json::array(), values = Json::array();
@@ -115,8 +129,10 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& o) {
         angles.push_back(a);
         values.push_back(1.0 - std::abs(a - (off ? 10 : 0)) / 60.0);
       }
-      WriteJsonFile(stem + "angle_z.json", Json{{"kind", "angle"}, {"axis", "z"},
-                                                {"base_pose", truth}, {"angle_deg", angles},
+      WriteJsonFile(stem + "angle_z.json", Json{{"kind", "angle"},
+                                                {"axis", "z"},
+                                                {"base_pose", truth},
+                                                {"angle_deg", angles},
                                                 {"fitness", values}});
     }
 }
