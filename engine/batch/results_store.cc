@@ -38,31 +38,35 @@ TrialLog ReadTrialLog(const std::string& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
+  // The writer only ever leaves a torn last line (a crash mid-write). Should a bad line appear
+  // anywhere, everything from it on is treated as torn: those records are not counted as finished,
+  // and resuming truncates them away and runs their trials again (same results), so none is lost.
   size_t start = 0;
-  bool intact = true;  // no torn line seen yet
   while (start < text.size()) {
     const size_t end = text.find('\n', start);
-    if (end == std::string::npos) {  // the last line lacks its newline: torn
-      ++log.dropped_lines;
-      break;
-    }
-    const std::string line = text.substr(start, end - start);
     bool good = false;
-    try {
-      Json j = Json::parse(line);
-      if (j.is_object() && j.contains("trial_id") && j["trial_id"].is_string()) {
-        log.records.push_back(std::move(j));
-        log.lines.push_back(line);
-        good = true;
+    if (end != std::string::npos) {
+      const std::string line = text.substr(start, end - start);
+      try {
+        Json j = Json::parse(line);
+        if (j.is_object() && j.contains("trial_id") && j["trial_id"].is_string()) {
+          log.records.push_back(std::move(j));
+          log.lines.push_back(line);
+          good = true;
+        }
+      } catch (const Json::exception&) {
       }
-    } catch (const Json::exception&) {
     }
     if (!good) {
-      ++log.dropped_lines;
-      intact = false;
-    } else if (intact) {
-      log.good_bytes = end + 1;
+      for (size_t p = start; p < text.size();) {  // count the dropped lines
+        ++log.dropped_lines;
+        const size_t next = text.find('\n', p);
+        if (next == std::string::npos) break;
+        p = next + 1;
+      }
+      break;
     }
+    log.good_bytes = end + 1;
     start = end + 1;
   }
   return log;

@@ -19,8 +19,8 @@ struct TrialLog {
 };
 
 // Reads trials.jsonl. A missing file gives no records. A line without its newline or that does
-// not parse as a JSON object with a "trial_id" is a torn write: it is counted and skipped, and
-// `good_bytes` stops before the first such line.
+// not parse as a JSON object with a "trial_id" is a torn write: it and every line after it are
+// dropped (counted in `dropped_lines`), and `good_bytes` ends before it.
 TrialLog ReadTrialLog(const std::string& path);
 
 // Appends records to trials.jsonl: each as one line, written with a single write() (looping only

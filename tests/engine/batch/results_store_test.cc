@@ -43,10 +43,12 @@ TEST(ResultsStore, UnparseableLineIsDropped) {
   const std::string dir = testing::TempDir("store2");
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/trials.jsonl";
-  { std::ofstream(path) << "{\"trial_id\":\"a\"}\n{garbage\n"; }
+  { std::ofstream(path) << "{\"trial_id\":\"a\"}\n{garbage\n{\"trial_id\":\"b\"}\n"; }
   const TrialLog log = ReadTrialLog(path);
+  // Everything from the bad line on is dropped, so that truncating to good_bytes loses no record
+  // that is counted as finished.
   EXPECT_EQ(log.records.size(), 1u);
-  EXPECT_EQ(log.dropped_lines, 1u);
+  EXPECT_EQ(log.dropped_lines, 2u);
   EXPECT_EQ(log.good_bytes, std::string("{\"trial_id\":\"a\"}\n").size());
   EXPECT_TRUE(ReadTrialLog(dir + "/missing.jsonl").records.empty());
   std::filesystem::remove_all(dir);
