@@ -27,6 +27,17 @@ double Pose::operator[](int i) const {
   return v[i];
 }
 
+Pose CanonicalPose(const Pose& pose) {
+  const double n2 = pose.VectorNormSquared();
+  if (n2 <= 1.0) return pose;
+  Pose p = pose;
+  const double inv = 1.0 / std::sqrt(n2);
+  p.e1 *= inv;
+  p.e2 *= inv;
+  p.e3 *= inv;
+  return p;
+}
+
 void ValidatePose(const Pose& pose, const std::string& where) {
   for (int i = 0; i < Pose::kDimensions; ++i) {
     if (!std::isfinite(pose[i])) throw InputError(where, "pose has a non-finite component");

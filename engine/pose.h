@@ -27,6 +27,11 @@ enum class QuaternionOverflow {
   kReject,     // PoseToTransform throws InputError
 };
 
+// The valid pose of the same rotation: a vector part with |e| > 1 (a decoded gene, a sample of
+// the search box) is scaled to |e| = 1, the half-turn PoseToTransform gives it. Optimizers report
+// and evaluate only canonical poses, so every pose they return passes ValidatePose.
+Pose CanonicalPose(const Pose& pose);
+
 // Throws InputError (naming `where`) if any value is not finite or |e| > 1.
 void ValidatePose(const Pose& pose, const std::string& where);
 

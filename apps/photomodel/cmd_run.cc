@@ -15,6 +15,7 @@
 #include "engine/batch/synthetic_frame_source.h"
 #include "engine/batch/thread_pool.h"
 #include "engine/error.h"
+#include "reports/report.h"
 
 namespace photomodel::cli {
 namespace {
@@ -93,11 +94,8 @@ int RunRun(int argc, char** argv) {
       options.out_dir.c_str(), summary.total, summary.ran, summary.skipped, summary.distributions,
       summary.wall_seconds);
   if (want_report && options.shard.count == 1) {
-    std::string command = "report";
-    std::string dir = options.out_dir;
-    std::string program = argv[0];
-    char* report_argv[] = {program.data(), command.data(), dir.data(), nullptr};
-    return RunReport(3, report_argv);
+    WriteReport(options.out_dir, "");
+    std::printf("report written to %s/report (index.html, report.md)\n", options.out_dir.c_str());
   }
   return 0;
 }

@@ -266,10 +266,6 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         timing.cpu_seconds = ThreadCpuSeconds() - cpu_start;
         timing.wall_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-        // A gene with |e| > 1 is read as the normalized rotation (QuaternionOverflow::kNormalize);
-        // record that rotation as a valid pose (|e| <= 1, e0 >= 0), and F there.
-        if (result.summary.best_pose.VectorNormSquared() > 1.0)
-          result.summary.best_pose = TransformToPose(PoseToTransform(result.summary.best_pose));
         result.best = use.fitness->Evaluate(result.summary.best_pose);
         cache.Release(t->frame);
         const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth,

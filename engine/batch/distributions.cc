@@ -53,7 +53,6 @@ void ComputeDistribution(const ExperimentSpec& spec, const DistributionTask& tas
                ->Maximize(objective, spec.search,
                           DeriveSeed(spec.seed, "distribution/" + task.frame.ToString()))
                .best_pose;
-    if (base.VectorNormSquared() > 1.0) base = TransformToPose(PoseToTransform(base));
     base_kind = "best_found";
   }
   auto annotate = [&](Json j) {

@@ -36,7 +36,7 @@ OptimizerSummary CoarseToFineSearch::Maximize(const Objective& objective, const 
   summary.termination = TerminationReason::kMaxGenerations;
   auto clamp_to_space = [&](Pose p) {
     for (int g = 0; g < Pose::kDimensions; ++g) p[g] = std::clamp(p[g], space.lower[g], space.upper[g]);
-    return p;
+    return CanonicalPose(p);
   };
   double batch_sum = 0;
   int batch_count = 0;

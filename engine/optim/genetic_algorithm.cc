@@ -156,7 +156,7 @@ OptimizerSummary GeneticAlgorithm::Maximize(const Objective& objective, const Se
     Pose p;
     for (int g = 0; g < Pose::kDimensions; ++g)
       p[g] = DecodeGene(c[g], bits, o.gray_code, space.lower[g], space.upper[g]);
-    return p;
+    return CanonicalPose(p);
   };
   auto encode = [&](const Pose& p) {
     Chromosome c{};

@@ -46,7 +46,7 @@ struct GenerationRecord {
 
 struct OptimizerSummary {
   TerminationReason termination = TerminationReason::kMaxGenerations;
-  Pose best_pose;
+  Pose best_pose;  // always canonical (|e| <= 1): see CanonicalPose
   double best_fitness = -1e300;
   int generations = 0;
   int64_t evaluations = 0;

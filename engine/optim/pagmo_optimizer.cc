@@ -23,7 +23,7 @@ struct PoseProblem {
     Pose p;
     for (int g = 0; g < Pose::kDimensions; ++g)
       p[g] = space.lower[g] + (space.upper[g] - space.lower[g]) * u[g];
-    return {-(*objective)(p)};
+    return {-(*objective)(CanonicalPose(p))};
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {pagmo::vector_double(Pose::kDimensions, 0.0), pagmo::vector_double(Pose::kDimensions, 1.0)};
@@ -118,6 +118,7 @@ OptimizerSummary PagmoOptimizer::Maximize(const Objective& objective, const Sear
       const auto x = population.champion_x();
       for (int g = 0; g < Pose::kDimensions; ++g)
         summary.best_pose[g] = space.lower[g] + (space.upper[g] - space.lower[g]) * x[g];
+      summary.best_pose = CanonicalPose(summary.best_pose);
     }
     summary.evaluations = static_cast<int64_t>(population.get_problem().get_fevals());
     summary.generations = generation;

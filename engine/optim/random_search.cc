@@ -32,6 +32,7 @@ OptimizerSummary RandomSearch::Maximize(const Objective& objective, const Search
   while (summary.evaluations < options_.evaluations) {
     Pose p;
     for (int g = 0; g < Pose::kDimensions; ++g) p[g] = rng.Uniform(space.lower[g], space.upper[g]);
+    p = CanonicalPose(p);
     const double f = objective(p);
     summary.evaluations++;
     batch_sum += f;

@@ -113,3 +113,28 @@ TEST(RandomSearchTest, IsDeterministicAndHonoursTheBudget) {
 
 }  // namespace
 }  // namespace photomodel
+
+namespace photomodel {
+namespace {
+
+// Genes may decode to |e| > 1 (e3 spans [-1, 1] and e1, e2 add to it): every pose an optimizer
+// evaluates or returns must still be a valid pose.
+TEST(GeneticAlgorithmTest, EvaluatesAndReturnsOnlyValidPoses) {
+  SearchSpace space = SearchSpace::PaperDefault();
+  space.lower.e1 = space.lower.e2 = space.lower.e3 = -1;
+  space.upper.e1 = space.upper.e2 = space.upper.e3 = 1;
+  int invalid = 0;
+  GeneticAlgorithm ga;
+  const OptimizerSummary s = ga.Maximize(
+      [&](const Pose& p) {
+        invalid += p.VectorNormSquared() > 1.0 + 1e-12;
+        return p.e1 + p.e2 + p.e3;  // pulls the search to the corner |e| = sqrt(3)
+      },
+      space, 8);
+  EXPECT_EQ(invalid, 0);
+  EXPECT_NO_THROW(ValidatePose(s.best_pose, "best"));
+  EXPECT_NEAR(s.best_pose.VectorNormSquared(), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace photomodel
