@@ -359,11 +359,8 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     bool sweep_ok = true;
     for (const auto& item : json["sweep"].items()) {
       const std::string path = JoinPath("sweep", item.key());
-      if (item.key() == "kind") {
-        problems.Add(path, "the optimizer kind cannot be swept (write one spec per kind)");
-        sweep_ok = false;
-        continue;
-      }
+      // Sweeping "kind" compares optimizers; each point is then the base settings with that kind
+      // (checked below as a whole point, so settings foreign to a kind are reported).
       if (!ExpectType(problems, item.value(), path,
                       item.value().is_array() && !item.value().empty(),
                       "a non-empty array of values")) {
@@ -385,13 +382,18 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
           continue;
         }
         if (kind_ok) {
-          Json single{{"kind", optimizer_raw["kind"]}, {item.key(), v}};
+          Json single = item.key() == "kind" ? Json{{"kind", v}}
+                                             : Json{{"kind", optimizer_raw["kind"]}, {item.key(), v}};
           sweep_ok &= problems.Check([&] { MakeOptimizer(JsonReader(single, source, "sweep")); });
         }
         axis.values.push_back(v);
       }
       spec.sweep.push_back(std::move(axis));
     }
+    // A swept kind starts every point from the settings as written: the resolved defaults of the
+    // base kind would be foreign keys to the others.
+    for (const auto& axis : spec.sweep)
+      if (axis.name == "kind") spec.optimizer = optimizer_raw;
     // Combinations: every point of the product must be a valid optimizer (e.g. elite_count <
     // population). Report the first few failures.
     if (sweep_ok && optimizer_ok && !spec.sweep.empty()) {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/batch/trial_expansion.h"
 #include "engine/error.h"
+#include "engine/optim/optimizer_factory.h"
 #include "tests/engine/batch/batch_test_util.h"
 
 namespace photomodel {
@@ -73,6 +75,19 @@ TEST(ExperimentSpec, ImpossibleSweepCombination) {
       "sweep": {"population": [8, 20], "elite_count": [1, 10]}})");
   EXPECT_NE(m.find("the point elite_count=10,population=8"), std::string::npos) << m;
   EXPECT_EQ(m.find("elite_count=10,population=20"), std::string::npos) << m;
+}
+
+// Sweeping "kind" compares optimizers (bench/optimizers.json): every point must be a valid
+// optimizer of its own kind, and settings foreign to a swept kind are still reported.
+TEST(ExperimentSpec, OptimizerKindCanBeSwept) {
+  const ExperimentSpec s = ParseExperimentSpec(ParseJsonText(R"({"name": "x", "dataset": {"simulate": {}},
+      "optimizer": {"kind": "ga"}, "sweep": {"kind": ["ga", "cmaes", "grid"]}})", "a"), "a");
+  const std::vector<SweepPoint> points = ExpandSweep(s);
+  ASSERT_EQ(points.size(), 3u);
+  for (const auto& p : points) EXPECT_NO_THROW(MakeOptimizer(JsonReader(p.optimizer, "point")));
+  const std::string m = ProblemsOf(R"({"name": "x", "dataset": {"simulate": {}},
+      "optimizer": {"kind": "ga", "mutation_rate": 0.01}, "sweep": {"kind": ["ga", "cmaes"]}})");
+  EXPECT_NE(m.find("kind=\"cmaes\" is not a valid optimizer"), std::string::npos) << m;
 }
 
 TEST(ExperimentSpec, ResolveConditionsChecksTheDataset) {
