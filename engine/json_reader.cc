@@ -11,15 +11,6 @@
 namespace photomodel {
 namespace {
 
-std::string TypeName(const Json& j) {
-  if (j.is_null()) return "null";
-  if (j.is_boolean()) return "a boolean";
-  if (j.is_number()) return "a number";
-  if (j.is_string()) return "a string";
-  if (j.is_array()) return "an array";
-  return "an object";
-}
-
 size_t EditDistance(const std::string& a, const std::string& b) {
   std::vector<size_t> row(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
@@ -36,6 +27,15 @@ size_t EditDistance(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+std::string JsonTypeName(const Json& j) {
+  if (j.is_null()) return "null";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_array()) return "an array";
+  return "an object";
+}
 
 Json ParseJsonText(const std::string& text, const std::string& source) {
   try {
@@ -112,7 +112,7 @@ void JsonReader::Fail(const std::string& key, const std::string& what) const {
 }
 
 void JsonReader::RequireObject() const {
-  if (!json_->is_object()) Fail("", "expected an object, got " + TypeName(*json_));
+  if (!json_->is_object()) Fail("", "expected an object, got " + JsonTypeName(*json_));
 }
 
 bool JsonReader::Has(const std::string& key) const {
@@ -140,7 +140,7 @@ JsonReader JsonReader::Element(size_t index) const {
 }
 
 size_t JsonReader::ArraySize() const {
-  if (!json_->is_array()) Fail("", "expected an array, got " + TypeName(*json_));
+  if (!json_->is_array()) Fail("", "expected an array, got " + JsonTypeName(*json_));
   return json_->size();
 }
 
@@ -159,7 +159,7 @@ void JsonReader::RejectUnknownKeys(std::initializer_list<const char*> allowed) c
 
 double JsonReader::Number(const std::string& key) const {
   const Json& j = Get(key);
-  if (!j.is_number()) Fail(key, "expected a number, got " + TypeName(j));
+  if (!j.is_number()) Fail(key, "expected a number, got " + JsonTypeName(j));
   const double v = j.get<double>();
   if (!std::isfinite(v)) Fail(key, "expected a finite number");
   return v;
@@ -194,7 +194,7 @@ double JsonReader::NumberIn(const std::string& key, double min, double max,
 int JsonReader::Integer(const std::string& key) const {
   const Json& j = Get(key);
   if (!j.is_number_integer() && !(j.is_number() && std::floor(j.get<double>()) == j.get<double>()))
-    Fail(key, "expected an integer, got " + (j.is_number() ? j.dump() : TypeName(j)));
+    Fail(key, "expected an integer, got " + (j.is_number() ? j.dump() : JsonTypeName(j)));
   const double v = j.get<double>();
   if (v < -2147483648.0 || v > 2147483647.0) Fail(key, "integer out of range");
   return static_cast<int>(v);
@@ -214,7 +214,7 @@ int JsonReader::IntegerIn(const std::string& key, int min, int max, int fallback
 
 bool JsonReader::Bool(const std::string& key) const {
   const Json& j = Get(key);
-  if (!j.is_boolean()) Fail(key, "expected true or false, got " + TypeName(j));
+  if (!j.is_boolean()) Fail(key, "expected true or false, got " + JsonTypeName(j));
   return j.get<bool>();
 }
 
@@ -224,7 +224,7 @@ bool JsonReader::Bool(const std::string& key, bool fallback) const {
 
 std::string JsonReader::String(const std::string& key) const {
   const Json& j = Get(key);
-  if (!j.is_string()) Fail(key, "expected a string, got " + TypeName(j));
+  if (!j.is_string()) Fail(key, "expected a string, got " + JsonTypeName(j));
   return j.get<std::string>();
 }
 
@@ -234,14 +234,14 @@ std::string JsonReader::String(const std::string& key, const std::string& fallba
 
 std::vector<double> JsonReader::NumberArray(const std::string& key, size_t expected_size) const {
   const Json& j = Get(key);
-  if (!j.is_array()) Fail(key, "expected an array of numbers, got " + TypeName(j));
+  if (!j.is_array()) Fail(key, "expected an array of numbers, got " + JsonTypeName(j));
   if (expected_size != 0 && j.size() != expected_size)
     Fail(key, "expected " + std::to_string(expected_size) + " numbers, got " +
                   std::to_string(j.size()));
   std::vector<double> values;
   for (size_t i = 0; i < j.size(); ++i) {
     if (!j[i].is_number())
-      Fail(key + "[" + std::to_string(i) + "]", "expected a number, got " + TypeName(j[i]));
+      Fail(key + "[" + std::to_string(i) + "]", "expected a number, got " + JsonTypeName(j[i]));
     const double v = j[i].get<double>();
     if (!std::isfinite(v)) Fail(key + "[" + std::to_string(i) + "]", "expected a finite number");
     values.push_back(v);

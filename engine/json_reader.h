@@ -21,6 +21,9 @@ Json ParseJsonText(const std::string& text, const std::string& source);
 // Writes JSON atomically (temporary file + rename), pretty-printed.
 void WriteJsonFile(const std::string& path, const Json& json);
 
+// "a number", "an array", ...: the JSON type of a value, for messages.
+std::string JsonTypeName(const Json& value);
+
 // The closest string in `candidates` to `word` by edit distance, if any is reasonably close.
 std::optional<std::string> NearestName(const std::string& word,
                                        const std::vector<std::string>& candidates);

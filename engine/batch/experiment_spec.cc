@@ -30,15 +30,6 @@ const std::vector<std::string> kTopLevelKeys = {"$schema",
                                                 "distributions",
                                                 "outputs"};
 
-std::string TypeName(const Json& j) {
-  if (j.is_null()) return "null";
-  if (j.is_boolean()) return "a boolean";
-  if (j.is_number()) return "a number";
-  if (j.is_string()) return "a string";
-  if (j.is_array()) return "an array";
-  return "an object";
-}
-
 std::string JoinPath(const std::string& parent, const std::string& key) {
   if (parent.empty()) return key;
   if (!key.empty() && key[0] == '[') return parent + key;
@@ -102,7 +93,7 @@ bool ExpectType(Problems& problems, const Json& j, const std::string& path, bool
   if (ok) return true;
   const bool scalar =
       j.is_number() || j.is_boolean() || (j.is_string() && j.get<std::string>().size() < 40);
-  problems.Add(path, "expected " + expected + ", got " + (scalar ? j.dump() : TypeName(j)));
+  problems.Add(path, "expected " + expected + ", got " + (scalar ? j.dump() : JsonTypeName(j)));
   return false;
 }
 
@@ -255,7 +246,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
   ExperimentSpec spec;
   spec.source = source;
   if (!json.is_object()) {
-    problems.Add("", "expected a JSON object at the top level, got " + TypeName(json));
+    problems.Add("", "expected a JSON object at the top level, got " + JsonTypeName(json));
     problems.ThrowIfAny();
   }
   RejectUnknown(problems, json, "", kTopLevelKeys);
@@ -282,11 +273,11 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     if (spec.dataset.size() != 1)
       problems.Add("dataset", "expected exactly one of \"path\", \"simulate\" or \"synthetic\"");
     if (spec.dataset.contains("path") && !spec.dataset["path"].is_string())
-      problems.Add("dataset.path", "expected a string, got " + TypeName(spec.dataset["path"]));
+      problems.Add("dataset.path", "expected a string, got " + JsonTypeName(spec.dataset["path"]));
     for (const char* kind : {"simulate", "synthetic"})
       if (spec.dataset.contains(kind) && !spec.dataset[kind].is_object())
         problems.Add(std::string("dataset.") + kind,
-                     "expected an object, got " + TypeName(spec.dataset[kind]));
+                     "expected an object, got " + JsonTypeName(spec.dataset[kind]));
   }
 
   // conditions
@@ -377,7 +368,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
         }
         if (!v.is_number() && !v.is_string() && !v.is_boolean()) {
           problems.Add(IndexPath(path, i),
-                       "expected a number, string or boolean, got " + TypeName(v));
+                       "expected a number, string or boolean, got " + JsonTypeName(v));
           sweep_ok = false;
           continue;
         }
