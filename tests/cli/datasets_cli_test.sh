@@ -3,24 +3,7 @@
 # written twice (byte-identical), checked, damaged and re-checked; bad specs fail with exit code 2.
 set -u
 bin="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-pass() { echo "ok: $1"; }
-fail() { echo "FAILED: $1"; failures=$((failures + 1)); }
-
-expect_exit() {  # expected-code message-fragment description command...
-  local code=$1 fragment=$2 what=$3
-  shift 3
-  local out
-  out=$("$@" 2>&1)
-  local got=$?
-  if [ "$got" != "$code" ]; then fail "$what: exit $got, expected $code: $out"; return; fi
-  if [ -n "$fragment" ] && ! grep -qF -- "$fragment" <<<"$out"; then
-    fail "$what: output lacks \"$fragment\": $out"; return
-  fi
-  pass "$what"
-}
+source "$(dirname "$0")/cli_lib.sh"
 
 for cmd in simulate dataset; do
   expect_exit 0 "usage: photomodel $cmd" "$cmd --help" "$bin" "$cmd" --help
