@@ -43,9 +43,9 @@ Table LongTable(const ReportContext& c, const std::string& setting,
   return t;
 }
 
-// Wide format as in the paper: rows lux, columns cloths.
-Table WideTable(const ReportContext& c, const std::string& setting, const std::string& light,
-                const std::vector<FitnessCell>& cells, const std::string& id) {
+// The cloths (natural order) and lux levels (ascending) that have cells under `light`.
+std::pair<std::vector<std::string>, std::vector<double>> ClothsAndLuxes(
+    const std::vector<FitnessCell>& cells, const std::string& light) {
   std::vector<std::string> cloths;
   std::vector<double> luxes;
   for (const auto& cell : cells) {
@@ -57,6 +57,13 @@ Table WideTable(const ReportContext& c, const std::string& setting, const std::s
   }
   std::sort(cloths.begin(), cloths.end(), NaturalLess);
   std::sort(luxes.begin(), luxes.end());
+  return {cloths, luxes};
+}
+
+// Wide format as in the paper: rows lux, columns cloths.
+Table WideTable(const ReportContext& c, const std::string& setting, const std::string& light,
+                const std::vector<FitnessCell>& cells, const std::string& id) {
+  const auto [cloths, luxes] = ClothsAndLuxes(cells, light);
   Table t;
   t.id = id;
   const int number = PaperTableNumber(light);
@@ -85,17 +92,7 @@ Table WideTable(const ReportContext& c, const std::string& setting, const std::s
 
 Figure FitnessFigure(const ReportContext& c, const std::string& setting, const std::string& light,
                      const std::vector<FitnessCell>& cells, const std::string& id) {
-  std::vector<std::string> cloths;
-  std::vector<double> luxes;
-  for (const auto& cell : cells) {
-    if (cell.light_source != light) continue;
-    if (std::find(cloths.begin(), cloths.end(), cell.cloth) == cloths.end())
-      cloths.push_back(cell.cloth);
-    if (std::none_of(luxes.begin(), luxes.end(), [&](double l) { return SameLux(l, cell.lux); }))
-      luxes.push_back(cell.lux);
-  }
-  std::sort(cloths.begin(), cloths.end(), NaturalLess);
-  std::sort(luxes.begin(), luxes.end());
+  const auto [cloths, luxes] = ClothsAndLuxes(cells, light);
 
   std::ostringstream data;
   data << "# index cloth";
