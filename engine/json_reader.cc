@@ -46,6 +46,9 @@ Json ParseJsonText(const std::string& text, const std::string& source) {
     const size_t line = 1 + std::count(text.begin(), text.begin() + offset, '\n');
     throw InputError(source + ":" + std::to_string(line),
                      std::string("malformed JSON (") + e.what() + ")");
+  }  catch (const Json::exception& e) {
+    // Raised while parsing, e.g. a number too large for a double (1e999).
+    throw InputError(source, std::string("invalid JSON value (") + e.what() + ")");
   }
 }
 

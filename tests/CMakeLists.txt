@@ -75,3 +75,6 @@ add_executable(reports_tests
 )
 target_link_libraries(reports_tests PRIVATE photomodel_reports photomodel_warnings GTest::gtest_main)
 gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60)
+
+# The bad-input catalog (tests/bad_inputs/catalog.tsv): every case exits 2 with its message.
+add_test(NAME bad_input_catalog COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_catalog.sh $<TARGET_FILE:photomodel>)
