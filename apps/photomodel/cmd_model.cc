@@ -37,7 +37,12 @@ int RunModel(int argc, char** argv) {
   const cv::Mat background = ReadImageRgb8(args.Get("background"));
   const cv::Mat cloth = ReadImageRgb8(args.Get("cloth"));
   ModelImages images;
-  const PhotoModel model = BuildPhotoModel(background, cloth, model_camera, options, &images);
+  PhotoModel model;
+  try {
+    model = BuildPhotoModel(background, cloth, model_camera, options, &images);
+  } catch (const InputError& e) {  // name the files: the engine only sees the images
+    throw InputError("--background " + args.Get("background") + " --cloth " + args.Get("cloth"), e.what());
+  }
   SaveModel(model, out_path);
   if (args.Has("overlay"))
     WriteImage(args.Get("overlay"), DrawModelOverlay(cloth, model, model_camera, images));
