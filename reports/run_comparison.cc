@@ -52,33 +52,29 @@ void CompareScope(const std::string& scope, const std::vector<const TrialRecord*
   Judge(success, success.a - success.b, tol.success_rate, tol.alpha);
   out.push_back(success);
 
-  const auto fa = Values(a, [](const TrialRecord& t) { return t.fitness; });
-  const auto fb = Values(b, [](const TrialRecord& t) { return t.fitness; });
-  MetricComparison fitness;
-  fitness.scope = scope;
-  fitness.metric = "fitness";
-  fitness.n_a = a.size();
-  fitness.n_b = b.size();
-  fitness.a = Mean(fa);
-  fitness.b = Mean(fb);
-  fitness.test = "Welch t";
-  fitness.result = WelchTTest(fa, fb);
-  Judge(fitness, fitness.a - fitness.b, tol.fitness, tol.alpha);
-  out.push_back(fitness);
-
-  const auto ta = Values(a, [](const TrialRecord& t) { return t.wall_seconds; });
-  const auto tb = Values(b, [](const TrialRecord& t) { return t.wall_seconds; });
-  MetricComparison time;
-  time.scope = scope;
-  time.metric = "wall seconds";
-  time.n_a = a.size();
-  time.n_b = b.size();
-  time.a = Mean(ta);
-  time.b = Mean(tb);
-  time.test = "Mann-Whitney U";
-  time.result = MannWhitneyTest(ta, tb);
-  Judge(time, time.a > 0 ? time.b / time.a - 1.0 : 0.0, tol.time, tol.alpha);
-  out.push_back(time);
+  // Fitness and time compare per-trial values the same way; only the test and the judged change differ.
+  const auto compare = [&](const char* metric, double TrialRecord::*field, const char* test_name,
+                           auto test, auto change, double tolerance) {
+    const auto va = Values(a, [&](const TrialRecord& t) { return t.*field; });
+    const auto vb = Values(b, [&](const TrialRecord& t) { return t.*field; });
+    MetricComparison m;
+    m.scope = scope;
+    m.metric = metric;
+    m.n_a = a.size();
+    m.n_b = b.size();
+    m.a = Mean(va);
+    m.b = Mean(vb);
+    m.test = test_name;
+    m.result = test(va, vb);
+    Judge(m, change(m), tolerance, tol.alpha);
+    out.push_back(m);
+  };
+  compare("fitness", &TrialRecord::fitness, "Welch t",
+          [](const auto& x, const auto& y) { return WelchTTest(x, y); },
+          [](const MetricComparison& m) { return m.a - m.b; }, tol.fitness);
+  compare("wall seconds", &TrialRecord::wall_seconds, "Mann-Whitney U",
+          [](const auto& x, const auto& y) { return MannWhitneyTest(x, y); },
+          [](const MetricComparison& m) { return m.a > 0 ? m.b / m.a - 1.0 : 0.0; }, tol.time);
 }
 
 }  // namespace
