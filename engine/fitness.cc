@@ -22,7 +22,7 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
       in_y_.push_back(p.y_mm);
       in_hue_.push_back(std::isfinite(p.hue_deg)
                             ? static_cast<int32_t>(std::lround(p.hue_deg * 10.0)) % kHueTenthsPerTurn
-                            : -1);
+                            : kNoModelHue);
     } else {
       out_x_.push_back(p.x_mm);
       out_y_.push_back(p.y_mm);
@@ -34,7 +34,7 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
   auto padded = [](size_t n) { return (n + kKernelPadding - 1) / kKernelPadding * kKernelPadding; };
   in_x_.resize(padded(in_count_), NAN);
   in_y_.resize(padded(in_count_), NAN);
-  in_hue_.resize(padded(in_count_), -1);
+  in_hue_.resize(padded(in_count_), kNoModelHue);
   out_x_.resize(padded(out_count_), NAN);
   out_y_.resize(padded(out_count_), NAN);
   for (int side = 0; side < 2; ++side) {
@@ -70,8 +70,8 @@ PlaneHomography FitnessEvaluator::Homography(int side, const Pose& hand_from_mod
   plane.col(1) = camera_from_model.linear().col(1);
   plane.col(2) = camera_from_model.translation();
   const PinholeCamera& c = frame_.camera[side];
-  Eigen::Matrix3d k;
-  k << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1;
+  Eigen::Matrix3d k;  // the intrinsics, with the half-pixel shift to lookup coordinates
+  k << c.fx, 0, c.cx + 0.5, 0, c.fy, c.cy + 0.5, 0, 0, 1;
   const Eigen::Matrix3d h = k * plane;
   PlaneHomography out;
   for (int r = 0; r < 3; ++r)

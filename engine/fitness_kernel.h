@@ -19,18 +19,24 @@ inline constexpr uint32_t kCodeValidBit = 1u << 12;
 inline constexpr uint32_t kCodeInBackgroundBit = 1u << 13;
 inline constexpr uint32_t kCodeOutBackgroundBit = 1u << 14;
 
+// A model point without hue: farther than any threshold (at most half a turn, 1800) from every
+// 12-bit image hue, also through the kernel's wrap-around (taken as an unsigned minimum).
+inline constexpr int32_t kNoModelHue = 1 << 20;
+
 inline constexpr size_t kCodePadding = 1;
 // Point arrays are padded to a multiple of this with NaN coordinates (never inside).
 inline constexpr size_t kKernelPadding = 64;
 
+// Model plane to pixel-lookup coordinates: (c w, r w, w) = H (x, y, 1) with c = u + 0.5 and
+// r = v + 0.5, the half-pixel shift folded into H, so the nearest pixel is (floor c, floor r).
 struct PlaneHomography {
-  float h[9];  // row-major; image (u w, v w, w) = H (x, y, 1)
+  float h[9];  // row-major
 };
 
 struct KernelInput {
   const float* in_x = nullptr;
   const float* in_y = nullptr;
-  const int32_t* in_hue = nullptr;  // tenths; -1: the model point has no hue, never matches
+  const int32_t* in_hue = nullptr;  // tenths, or kNoModelHue
   size_t in_padded = 0;
   const float* out_x = nullptr;
   const float* out_y = nullptr;
@@ -62,12 +68,11 @@ inline bool ProjectToPixel(const PlaneHomography& hom, float x, float y, int wid
   const float* h = hom.h;
   const float w = h[6] * x + h[7] * y + h[8];
   const float inv_w = 1.0f / w;  // one division for both coordinates
-  const float u = (h[0] * x + h[1] * y + h[2]) * inv_w;
-  const float v = (h[3] * x + h[4] * y + h[5]) * inv_w;
-  // The nearest pixel, floor(u + 0.5): for t >= 0 truncation is the floor, and floor(t) lies in
-  // [0, n) exactly when t does, so this equals the kernel's floor-then-compare. NaN fails every
-  // comparison, so padding points are never inside.
-  const float c = u + 0.5f, r = v + 0.5f;
+  const float c = (h[0] * x + h[1] * y + h[2]) * inv_w;
+  const float r = (h[3] * x + h[4] * y + h[5]) * inv_w;
+  // For t >= 0 truncation is the floor, and floor(t) lies in [0, n) exactly when t does, so this
+  // equals the kernel's floor-then-compare. NaN fails every comparison, so padding points are
+  // never inside.
   if (!(w > 0.0f && c >= 0.0f && c < static_cast<float>(width) && r >= 0.0f &&
         r < static_cast<float>(height)))
     return false;

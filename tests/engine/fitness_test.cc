@@ -45,23 +45,70 @@ TEST(FitnessTest, FastPathEqualsReferenceOnRenderedPairs) {
 }
 
 // Every instruction set the run-time dispatch may pick on some machine must give the same counts.
-TEST(FitnessTest, EverySimdTargetEqualsTheReference) {
-  const auto& s = SharedScene();
-  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+void ExpectEveryTargetEqualsTheReference(const FitnessEvaluator& fitness, const std::vector<Pose>& poses) {
   const std::vector<int64_t> targets = AvailableKernelTargets();
   ASSERT_FALSE(targets.empty());
   for (int64_t target : targets) {
     ForceKernelTarget(target);
-    Rng rng(17);
-    for (int i = 0; i < 200; ++i) {
-      const Pose p = RandomPoseNear(rng, s.truth);
+    for (const Pose& p : poses) {
       const FitnessResult fast = fitness.Evaluate(p), reference = fitness.EvaluateReference(p);
-      ASSERT_EQ(fast.counts[0], reference.counts[0]) << KernelTargetName(target);
-      ASSERT_EQ(fast.counts[1], reference.counts[1]) << KernelTargetName(target);
+      ASSERT_EQ(fast.counts[0], reference.counts[0]) << KernelTargetName(target) << " " << ToString(p);
+      ASSERT_EQ(fast.counts[1], reference.counts[1]) << KernelTargetName(target) << " " << ToString(p);
     }
-    std::printf("kernel target %s: 200 poses identical to the reference\n", KernelTargetName(target));
+    std::printf("kernel target %s: %zu poses identical to the reference\n", KernelTargetName(target), poses.size());
   }
   ForceKernelTarget(0);
+}
+
+TEST(FitnessTest, EverySimdTargetEqualsTheReference) {
+  const auto& s = SharedScene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  Rng rng(17);
+  std::vector<Pose> poses;
+  for (int i = 0; i < 200; ++i) poses.push_back(RandomPoseNear(rng, s.truth));
+  ExpectEveryTargetEqualsTheReference(fitness, poses);
+}
+
+// The corners of the kernel's arithmetic: model points without hue under the widest thresholds
+// (half a turn, where the wrap-around of the hue distance matters), the model straddling every
+// image border, and behind the cameras (w <= 0).
+TEST(FitnessTest, EverySimdTargetEqualsTheReferenceAtTheEdges) {
+  const auto& s = SharedScene();
+  PhotoModel model = s.model;
+  int without_hue = 0;
+  for (size_t i = 0; i < model.points.size(); i += 5)
+    if (model.points[i].inner) {
+      model.points[i].hue_deg = NAN;
+      ++without_hue;
+    }
+  ASSERT_GT(without_hue, 10);
+  FitnessOptions options;
+  options.threshold_in_match = options.threshold_in_background = options.threshold_out_background = 180;
+  const FitnessEvaluator fitness(model, s.prepared, options);
+  Rng rng(23);
+  std::vector<Pose> poses;
+  for (int i = 0; i < 100; ++i) {
+    Pose p = RandomPoseNear(rng, s.truth);
+    p.x_mm = s.truth.x_mm + rng.Uniform(-900, 900);  // partly or wholly out of the image
+    p.y_mm = s.truth.y_mm + rng.Uniform(-900, 900);
+    poses.push_back(p);
+    p.z_mm = -p.z_mm;  // behind the cameras
+    poses.push_back(p);
+  }
+  Pose near_plane = s.truth;
+  near_plane.z_mm = 0;  // the model plane through the cameras' centres
+  poses.push_back(near_plane);
+  ExpectEveryTargetEqualsTheReference(fitness, poses);
+  // The edges are exercised: some poses see none of the model, some part of it.
+  int none = 0, part = 0;
+  for (const Pose& p : poses) {
+    const FitnessResult r = fitness.EvaluateReference(p);
+    const int outside = r.counts[0].in_outside + r.counts[0].out_outside;
+    if (outside == static_cast<int>(model.points.size())) ++none;
+    else if (outside > 0) ++part;
+  }
+  EXPECT_GT(none, 20);
+  EXPECT_GT(part, 20);
 }
 
 TEST(FitnessTest, FastPathEqualsReferenceOnRandomImagesWithAchromaticPixels) {
