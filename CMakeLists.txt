@@ -26,10 +26,15 @@ find_package(Threads REQUIRED)
 # so a build directory works without installing. Overridable by the PHOTOMODEL_DATA_DIR env var.
 set(PHOTOMODEL_SOURCE_DATA_DIR "${CMAKE_SOURCE_DIR}")
 
-# Version and build facts for provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE PHOTOMODEL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+# Version and build facts for provenance. The git commit is read at every build (the target
+# below), not at configure time, so it names what was actually built.
 configure_file(engine/build_info.h.in ${CMAKE_BINARY_DIR}/generated/engine/build_info.h @ONLY)
+set(PHOTOMODEL_GIT_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/engine/git_commit.cc)
+add_custom_target(photomodel_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${PHOTOMODEL_GIT_COMMIT_SOURCE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_git_commit.cmake
+  BYPRODUCTS ${PHOTOMODEL_GIT_COMMIT_SOURCE}
+  COMMENT "Reading the git commit")
 
 add_subdirectory(engine)
 add_subdirectory(datasets)

@@ -222,7 +222,7 @@ BENCHMARK(BM_GaGenerationBookkeeping)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("git_commit", photomodel::build_info::kGitCommit);
+  benchmark::AddCustomContext("git_commit", photomodel::build_info::GitCommit());
   benchmark::AddCustomContext("build_type", photomodel::build_info::kBuildType);
   benchmark::AddCustomContext("compiler", photomodel::build_info::kCompiler);
   benchmark::AddCustomContext("fitness_kernel_target", photomodel::FitnessKernelTarget());

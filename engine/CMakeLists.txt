@@ -1,4 +1,5 @@
 add_library(photomodel_engine
+  ${PHOTOMODEL_GIT_COMMIT_SOURCE}
   batch/batch_runner.cc
   batch/distributions.cc
   batch/experiment_spec.cc
@@ -42,6 +43,7 @@ add_library(photomodel_engine
   synthetic_scene.cc
 )
 target_include_directories(photomodel_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(photomodel_engine photomodel_git_commit)
 find_package(hwy REQUIRED)
 find_package(pagmo REQUIRED)
 # Bit-identical fast and reference fitness need the same float operations in the same order:

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   }
   if (!std::strcmp(argv[1], "--version")) {
     std::printf("photomodel %s (%s, %s, %s)\n", photomodel::build_info::kVersion,
-                photomodel::build_info::kGitCommit, photomodel::build_info::kBuildType,
+                photomodel::build_info::GitCommit(), photomodel::build_info::kBuildType,
                 photomodel::build_info::kCompiler);
     return 0;
   }

@@ -47,7 +47,7 @@ Json ProvenanceJson() {
                            std::to_string(NLOHMANN_JSON_VERSION_PATCH);
   return Json{{"program", "photomodel"},
               {"version", build_info::kVersion},
-              {"git_commit", build_info::kGitCommit},
+              {"git_commit", build_info::GitCommit()},
               {"compiler", build_info::kCompiler},
               {"build_type", build_info::kBuildType},
               {"libraries", {{"opencv", CV_VERSION}, {"eigen", eigen}, {"nlohmann_json", json}}},
