@@ -23,6 +23,7 @@ const std::vector<std::string> kTopLevelKeys = {"$schema",
                                                 "search",
                                                 "optimizer",
                                                 "sweep",
+                                                "optimizers",
                                                 "trials",
                                                 "seed",
                                                 "recognition_threshold",
@@ -115,6 +116,31 @@ bool CheckFieldwise(Problems& problems, const Json& object, const std::string& p
   }
   if (problems.size() != before) return false;
   return problems.Check([&] { parse(JsonReader(whole, problems.source(), path)); });
+}
+
+// Checks an optimizer object field by field against its kind ("ga" when absent) and merges what
+// is written into *raw; *kind_ok is false when the kind itself is unknown.
+bool CheckOptimizerObject(Problems& problems, const Json& o, const std::string& path, Json* raw,
+                          bool* kind_ok) {
+  if (o.contains("kind")) {
+    *kind_ok = problems.Check([&] {
+      const Json kind_only{{"kind", o["kind"]}};
+      ResolveTrialMethod(JsonReader(kind_only, problems.source(), path));
+    });
+    if (!*kind_ok) return false;
+    (*raw)["kind"] = o["kind"];
+  }
+  const bool ok = CheckFieldwise(problems, o, path, Json{{"kind", (*raw)["kind"]}}, {},
+                                 [&](const JsonReader& r) { ResolveTrialMethod(r); });
+  for (const auto& item : o.items()) (*raw)[item.key()] = item.value();
+  return ok;
+}
+
+// Names that become directory names and parts of trial ids: [A-Za-z0-9_.-]+.
+bool ValidName(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
 }
 
 bool ValidId(const std::string& s) {
@@ -256,11 +282,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     problems.Add("name", "missing required field (a short name, e.g. \"smoke\")");
   } else if (ExpectType(problems, json["name"], "name", json["name"].is_string(), "a string")) {
     spec.name = json["name"].get<std::string>();
-    const bool ok =
-        !spec.name.empty() && std::all_of(spec.name.begin(), spec.name.end(), [](char c) {
-          return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-        });
-    if (!ok)
+    if (!ValidName(spec.name))
       problems.Add("name", "\"" + spec.name + "\": expected letters, digits, '_', '-' or '.'");
   }
 
@@ -322,27 +344,45 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
   bool optimizer_ok = true;
   bool kind_ok = true;
   if (json.contains("optimizer") && ExpectType(problems, json["optimizer"], "optimizer",
-                                               json["optimizer"].is_object(), "an object")) {
-    const Json& o = json["optimizer"];
-    if (o.contains("kind")) {
-      optimizer_ok = problems.Check([&] {
-        const Json kind_only{{"kind", o["kind"]}};
-        ResolveTrialMethod(JsonReader(kind_only, source, "optimizer"));
-      });
-      kind_ok = optimizer_ok;
-      if (optimizer_ok) optimizer_raw["kind"] = o["kind"];
-    }
-    if (optimizer_ok) {
-      optimizer_ok = CheckFieldwise(problems, o, "optimizer", Json{{"kind", optimizer_raw["kind"]}},
-                                    {}, [&](const JsonReader& r) { ResolveTrialMethod(r); });
-      for (const auto& item : o.items()) optimizer_raw[item.key()] = item.value();
-    }
-  }
+                                               json["optimizer"].is_object(), "an object"))
+    optimizer_ok = CheckOptimizerObject(problems, json["optimizer"], "optimizer", &optimizer_raw, &kind_ok);
   if (optimizer_ok)
     problems.Check([&] {
       spec.optimizer =
           ResolveTrialMethod(JsonReader(optimizer_raw, source, "optimizer"));
     });
+
+  // optimizers: {"name": {optimizer}, ...}, named alternatives compared in one run.
+  if (json.contains("optimizers") &&
+      ExpectType(problems, json["optimizers"], "optimizers",
+                 json["optimizers"].is_object() && !json["optimizers"].empty() &&
+                     json["optimizers"].size() <= 1000,
+                 "an object of 1 to 1000 named optimizers")) {
+    if (json.contains("optimizer") || json.contains("sweep"))
+      problems.Add("optimizers",
+                   "give either \"optimizers\" (named alternatives) or \"optimizer\" with an optional "
+                   "\"sweep\", not both");
+    for (const auto& item : json["optimizers"].items()) {
+      const std::string path = JoinPath("optimizers", item.key());
+      if (!ValidName(item.key())) {
+        problems.Add(path, "\"" + item.key() + "\": expected letters, digits, '_', '-' or '.' (the name becomes part of trial ids)");
+        continue;
+      }
+      if (!ExpectType(problems, item.value(), path, item.value().is_object(), "an object")) continue;
+      Json raw = Json{{"kind", "ga"}};
+      bool ignored = true;
+      if (CheckOptimizerObject(problems, item.value(), path, &raw, &ignored))
+        problems.Check([&] {
+          spec.optimizers.push_back({item.key(), ResolveTrialMethod(JsonReader(raw, source, path))});
+        });
+    }
+    // The distributions' base search (frames without ground truth) takes the first searching one.
+    for (const auto& named : spec.optimizers)
+      if (!IsFeatureMethod(named.settings)) {
+        spec.optimizer = named.settings;
+        break;
+      }
+  }
 
   // sweep: {"setting": [values...], ...}, Cartesian product over the axes.
   if (json.contains("sweep") &&
@@ -555,8 +595,6 @@ Json ExperimentSpecToJson(const ExperimentSpec& spec) {
          {"model", model},
          {"fitness", FitnessOptionsToJson(spec.fitness)},
          {"search", SearchSpaceToJson(spec.search)},
-         {"optimizer", spec.optimizer},
-         {"sweep", sweep},
          {"trials", spec.trials},
          {"seed", spec.seed},
          {"recognition_threshold", spec.recognition_threshold},
@@ -575,6 +613,15 @@ Json ExperimentSpecToJson(const ExperimentSpec& spec) {
                       ? Json(false)
                       : Json{{"axes", axes}, {"angle_deg", AxisToJson(d.angle_deg)}};
   j["distributions"] = dist;
+  // Named alternatives replace the single optimizer and its sweep (ParseExperimentSpec refuses both).
+  if (spec.optimizers.empty()) {
+    j["optimizer"] = spec.optimizer;
+    j["sweep"] = sweep;
+  } else {
+    Json named = Json::object();
+    for (const auto& n : spec.optimizers) named[n.name] = n.settings;
+    j["optimizers"] = named;
+  }
   return j;
 }
 

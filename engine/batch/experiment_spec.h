@@ -32,6 +32,12 @@ struct SweepAxis {
   std::vector<Json> values;
 };
 
+// One of several optimizers compared in one run ("optimizers" in the spec).
+struct NamedOptimizer {
+  std::string name;  // [A-Za-z0-9_.-]+, part of the trial ids
+  Json settings;     // resolved, with "kind"
+};
+
 struct PoseTolerance {
   double translation_mm = 20.0;  // a trial is "correct" when both errors are within these
   double rotation_deg = 10.0;
@@ -60,6 +66,9 @@ struct ExperimentSpec {
   SearchSpace search = SearchSpace::PaperDefault();
   Json optimizer = Json{{"kind", "ga"}};  // resolved settings of MakeOptimizer (with "kind")
   std::vector<SweepAxis> sweep;
+  // Named alternatives, each a sweep point "optimizer=<name>" (in name order); excludes a sweep.
+  // `optimizer` is then the first one that searches (for the distributions' base search).
+  std::vector<NamedOptimizer> optimizers;
   int trials = 10;  // per frame and sweep point
   uint64_t seed = 1;
   double recognition_threshold = 0.3;

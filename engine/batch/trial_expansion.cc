@@ -13,6 +13,12 @@ std::string ValueName(const Json& v) { return v.is_string() ? v.get<std::string>
 }  // namespace
 
 std::vector<SweepPoint> ExpandSweep(const ExperimentSpec& spec) {
+  if (!spec.optimizers.empty()) {
+    std::vector<SweepPoint> points;
+    for (const auto& n : spec.optimizers)
+      points.push_back(SweepPoint{"optimizer=" + n.name, Json{{"optimizer", n.name}}, n.settings});
+    return points;
+  }
   if (spec.sweep.empty()) return {SweepPoint{"default", Json::object(), spec.optimizer}};
   size_t count = 1;
   for (const auto& a : spec.sweep) count *= a.values.size();
@@ -59,7 +65,7 @@ std::vector<TrialSpec> ExpandTrials(const ExperimentSpec& spec, const std::vecto
               TrialSpec trial;
               trial.index = static_cast<int>(trials.size());
               trial.trial_id = frame_id + "/t" + std::to_string(t);
-              if (!spec.sweep.empty()) trial.trial_id += "/" + points[p].name;
+              if (!spec.sweep.empty() || !spec.optimizers.empty()) trial.trial_id += "/" + points[p].name;
               trial.frame = key;
               trial.trial = t;
               trial.sweep_point = static_cast<int>(p);

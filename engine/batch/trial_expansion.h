@@ -27,7 +27,8 @@ struct TrialSpec {
   uint64_t seed = 0;
 };
 
-// The Cartesian product of the sweep axes, in spec order (the last axis varies fastest).
+// The Cartesian product of the sweep axes, in spec order (the last axis varies fastest), or one
+// point per named optimizer ("optimizer=<name>").
 std::vector<SweepPoint> ExpandSweep(const ExperimentSpec& spec);
 
 // Requires ResolveConditions. Order: cloth, light source, lux, repeat (as listed in the resolved

@@ -90,6 +90,51 @@ TEST(ExperimentSpec, OptimizerKindCanBeSwept) {
   EXPECT_NE(m.find("kind=\"cmaes\" is not a valid optimizer"), std::string::npos) << m;
 }
 
+// Named alternatives: each is a sweep point "optimizer=<name>" with its own resolved settings,
+// so two settings of one kind (the paper's GA and a tuned one) and the feature peer share a run.
+TEST(ExperimentSpec, NamedOptimizersAreSweepPoints) {
+  const ExperimentSpec s = ParseExperimentSpec(ParseJsonText(R"({"name": "x", "dataset": {"simulate": {}},
+      "optimizers": {"paper_ga": {"kind": "ga"}, "tuned_ga": {"mutation_rate": 0.05},
+                     "peer": {"kind": "features"}, "cmaes": {"kind": "cmaes"}}})", "a"), "a");
+  const std::vector<SweepPoint> points = ExpandSweep(s);
+  ASSERT_EQ(points.size(), 4u);
+  EXPECT_EQ(points[0].name, "optimizer=cmaes");  // name order
+  EXPECT_EQ(points[2].name, "optimizer=peer");
+  EXPECT_EQ(points[2].optimizer["kind"], "features");
+  EXPECT_EQ(points[3].optimizer["kind"], "ga");  // kind defaults to the GA
+  EXPECT_EQ(points[3].optimizer["mutation_rate"], 0.05);
+  EXPECT_EQ(points[3].optimizer["population"], 60);  // resolved with the defaults
+  EXPECT_EQ(points[3].values, (Json{{"optimizer", "tuned_ga"}}));
+  EXPECT_EQ(s.optimizer["kind"], "cmaes");  // the first that searches: the distributions' base
+  // The resolved spec keeps them and parses back to the same spec.
+  const Json resolved = ExperimentSpecToJson(s);
+  EXPECT_FALSE(resolved.contains("sweep"));
+  EXPECT_EQ(ExperimentSpecToJson(ParseExperimentSpec(resolved, "resolved.json")), resolved);
+  // Trial ids end in the point's name.
+  SyntheticFrameSource source(testing::SmallSourceOptions());
+  ExperimentSpec resolved_spec = s;
+  ResolveConditions(resolved_spec, source.Keys());
+  const auto trials = ExpandTrials(resolved_spec, source.Keys());
+  ASSERT_FALSE(trials.empty());
+  EXPECT_NE(trials[0].trial_id.find("/optimizer=cmaes"), std::string::npos) << trials[0].trial_id;
+}
+
+TEST(ExperimentSpec, NamedOptimizersAreChecked) {
+  const std::string m = ProblemsOf(R"({"name": "x", "dataset": {"simulate": {}},
+      "optimizer": {"kind": "ga"},
+      "optimizers": {"a b": {"kind": "ga"}, "fast": {"kind": "cmaes", "mutation_rate": 0.1},
+                     "odd": {"kind": "gaa"}, "num": 3}})");
+  EXPECT_NE(m.find("optimizers: give either \"optimizers\""), std::string::npos) << m;
+  EXPECT_NE(m.find("optimizers.a b: \"a b\": expected letters"), std::string::npos) << m;
+  EXPECT_NE(m.find("optimizers.fast"), std::string::npos) << m;
+  EXPECT_NE(m.find("mutation_rate"), std::string::npos) << m;
+  EXPECT_NE(m.find("optimizers.odd"), std::string::npos) << m;
+  EXPECT_NE(m.find("optimizers.num: expected an object"), std::string::npos) << m;
+  EXPECT_NE(ProblemsOf(R"({"name": "x", "dataset": {"simulate": {}}, "optimizers": {}})")
+                .find("optimizers: expected an object of 1 to 1000 named optimizers"),
+            std::string::npos);
+}
+
 TEST(ExperimentSpec, ResolveConditionsChecksTheDataset) {
   ExperimentSpec s = ParseExperimentSpec(ParseJsonText(R"({"name": "x", "dataset": {"simulate": {}},
       "conditions": {"cloths": ["No.1", "No.99"], "lux": [700, 555]}})",
