@@ -169,6 +169,7 @@ double BestAtEvaluations(const TrialRecord& t, double evaluations) {
 }
 
 std::optional<double> EvaluationsToTarget(const TrialRecord& t, double target) {
+  if (t.termination == "no_estimate") return std::nullopt;  // a placeholder pose, not a result
   for (const auto& h : t.history)
     if (h.best_fitness >= target) return static_cast<double>(h.evaluations);
   if (t.history.empty() && t.fitness >= target) return TotalEvaluations(t);
@@ -243,6 +244,8 @@ Section BuildConvergenceSection(const ReportContext& c) {
   }
   art.columns.push_back("success_correct_pose");
   art.columns.push_back("aRT_correct_pose");
+  art.columns.push_back("cpu_s_per_trial");
+  art.columns.push_back("cpu_s_per_correct_pose");
   struct Row {
     std::string setting;
     std::vector<Cell> cells;
@@ -251,33 +254,42 @@ Section BuildConvergenceSection(const ReportContext& c) {
   std::vector<Row> rows;
   for (const auto& setting : Settings(all)) {
     const auto trials = Select(all, [&](const TrialRecord& t) { return t.setting == setting; });
+    // A method that spends no fitness evaluations (the feature peer) has no runtime in
+    // evaluations: it is listed, unranked, after the searches, and compared by CPU time.
+    double evaluations = 0;
+    for (const auto* t : trials) evaluations += TotalEvaluations(*t);
+    const bool searches = evaluations > 0;
     std::vector<Cell> cells = {setting, Cell::Integer(static_cast<long long>(trials.size()))};
     for (double target : targets) {
       size_t ok = 0;
       for (const auto* t : trials) ok += EvaluationsToTarget(*t, target).has_value();
       cells.push_back(Cell::Number(static_cast<double>(ok) / static_cast<double>(trials.size())));
-      cells.push_back(Cell::Number(AverageRuntime(trials, target), 0));
+      cells.push_back(searches ? Cell::Number(AverageRuntime(trials, target), 0) : Cell("n/a"));
     }
     size_t correct = 0, known = 0;
-    double evaluations = 0;
+    double cpu_seconds = 0;
     for (const auto* t : trials) {
-      evaluations += TotalEvaluations(*t);
+      cpu_seconds += t->cpu_seconds;
       if (t->correct) {
         ++known;
         correct += *t->correct;
       }
     }
     cells.push_back(Cell::Number(known ? double(correct) / double(known) : NAN));
-    cells.push_back(Cell::Number(correct ? evaluations / double(correct) : NAN, 0));
+    cells.push_back(searches ? Cell::Number(correct ? evaluations / double(correct) : NAN, 0)
+                             : Cell("n/a"));
+    cells.push_back(Cell::Number(cpu_seconds / static_cast<double>(trials.size()), 4));
+    cells.push_back(Cell::Number(correct ? cpu_seconds / double(correct) : NAN, 4));
     // Rank by the hardest target: a correct pose when known, else the highest fitness target.
     const double key = known ? (correct ? evaluations / double(correct) : NAN)
                              : AverageRuntime(trials, targets.back());
-    rows.push_back({setting, cells, std::isnan(key) ? 1e300 : key});
+    rows.push_back({setting, cells, !searches ? 2e300 : std::isnan(key) ? 1e300 : key});
   }
   std::stable_sort(rows.begin(), rows.end(),
                    [](const Row& a, const Row& b) { return a.key < b.key; });
   for (size_t i = 0; i < rows.size(); ++i) {
-    std::vector<Cell> cells = {Cell::Integer(static_cast<long long>(i + 1))};
+    std::vector<Cell> cells = {rows[i].key > 1e300 ? Cell("-")
+                                                   : Cell::Integer(static_cast<long long>(i + 1))};
     cells.insert(cells.end(), rows[i].cells.begin(), rows[i].cells.end());
     art.AddRow(cells);
   }
@@ -287,7 +299,9 @@ Section BuildConvergenceSection(const ReportContext& c) {
       "at the "
       "first history entry whose best fitness >= target; an unsuccessful trial adds all "
       "its evaluations. Pose targets use the final pose only (history has no poses): "
-      "aRT_correct_pose = all evaluations / correct trials.";
+      "aRT_correct_pose = all evaluations / correct trials. A method that spends no fitness "
+      "evaluations (the feature peer) has no aRT and no rank (n/a, -); cpu_s_per_correct_pose "
+      "(the workers' CPU seconds of all trials / correct trials) compares every method.";
   s.Add(art);
   s.Add(EcdfFigure(all, targets));
   return s;

@@ -248,6 +248,56 @@ TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
   EXPECT_FALSE(verdict["C2"].empty());
 }
 
+// The feature peer spends no fitness evaluations: no aRT and no rank, but success rates and CPU
+// time per correct pose, which compare it with the searches.
+TEST_F(ReportTest, SettingsBenchmarkListsAnEvaluationFreeMethodUnranked) {
+  std::vector<Json> records;
+  {
+    std::ifstream in(dir_ + "/trials.jsonl");
+    std::string line;
+    while (std::getline(in, line))
+      if (!line.empty() && line.back() == '}') records.push_back(Json::parse(line));  // not the torn one
+  }
+  ASSERT_FALSE(records.empty());
+  std::ofstream out(dir_ + "/trials.jsonl", std::ios::trunc);
+  size_t peer_trials = 0, peer_correct = 0;
+  for (Json r : records) {
+    out << r.dump() << "\n";
+    const bool no_estimate = r["trial"] == 2;
+    r["trial_id"] = r["trial_id"].get<std::string>() + "/optimizer=peer";
+    r["setting"] = "optimizer=peer";
+    r["optimizer"] = "features";
+    r["evaluations"] = 0;
+    r["generations"] = 0;
+    r["history"] = Json::array();
+    r["termination"] = no_estimate ? "no_estimate" : "direct";
+    r["recognized"] = !no_estimate;
+    r["correct"] = !no_estimate;
+    r["cpu_seconds"] = 0.1;
+    out << r.dump() << "\n";
+    ++peer_trials;
+    peer_correct += !no_estimate;
+  }
+  out.close();
+  WriteReport(dir_, dir_ + "/out");
+  const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "settings_benchmark.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const auto& h = rows[0];
+  EXPECT_EQ(rows[1][Column(h, "setting")], "default");
+  EXPECT_EQ(rows[1][Column(h, "rank")], "1");
+  EXPECT_NEAR(std::stod(rows[1][Column(h, "cpu_s_per_correct_pose")]), options_.seconds, 1e-9);
+  const auto& peer = rows[2];
+  EXPECT_EQ(peer[Column(h, "setting")], "optimizer=peer");
+  EXPECT_EQ(peer[Column(h, "rank")], "");  // "-" in the report, missing in CSV
+  EXPECT_EQ(peer[Column(h, "aRT_F>=0.30")], "n/a");
+  EXPECT_EQ(peer[Column(h, "aRT_correct_pose")], "n/a");
+  // The no_estimate trials reach no target, whatever their placeholder pose scores.
+  EXPECT_NEAR(std::stod(peer[Column(h, "success_F>=0.30")]), double(peer_correct) / double(peer_trials), 1e-9);
+  EXPECT_NEAR(std::stod(peer[Column(h, "cpu_s_per_trial")]), 0.1, 1e-9);
+  EXPECT_NEAR(std::stod(peer[Column(h, "cpu_s_per_correct_pose")]),
+              0.1 * double(peer_trials) / double(peer_correct), 1e-9);
+}
+
 TEST_F(ReportTest, WithoutGnuplotTheReportIsStillWritten) {
   setenv("PHOTOMODEL_GNUPLOT", "/nonexistent/gnuplot", 1);
   WriteReport(dir_, dir_ + "/nognuplot");
