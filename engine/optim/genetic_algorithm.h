@@ -27,7 +27,7 @@ struct GaOptions {
   double truncation_fraction = 0.3;   // kTruncation: parents drawn from the best fraction
   Crossover crossover = Crossover::kUniform;
   double crossover_rate = 0.8;     // probability a pair is recombined
-  double mutation_rate = 0.014;    // per-bit flip probability (about 1 bit per 72-bit child)
+  double mutation_rate = 0.05;     // per-bit flip probability (about 3.6 bits per 72-bit child; docs/ga.md)
   int elite_count = 2;             // best individuals copied unchanged
   double immigrant_fraction = 0.1; // fraction of each generation replaced by random individuals
   int max_generations = 200;
