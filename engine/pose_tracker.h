@@ -12,8 +12,18 @@
 
 namespace photomodel {
 
+// The GA's defaults, but the textbook mutation rate (one bit per chromosome), with which tracking
+// was measured: a carried population refines for a few generations per frame rather than
+// searching. The recognition default (0.05) gave 1.3-2x the in-plane error on the ideal sequence
+// and mixed x-y errors on the simulated ones (bench/README.md).
+inline GaOptions TrackingGaDefaults() {
+  GaOptions o;
+  o.mutation_rate = 0.014;
+  return o;
+}
+
 struct TrackingOptions {
-  GaOptions ga;                   // population, operators; max_generations is ignored
+  GaOptions ga = TrackingGaDefaults();  // population, operators; max_generations is ignored
   int generations_per_frame = 8;  // GA generations run on each new frame
   void Validate(const std::string& where) const;
 };
