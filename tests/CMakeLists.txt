@@ -92,6 +92,13 @@ add_test(NAME reports_html_render_test
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/html_render)
 set_tests_properties(reports_html_render_test PROPERTIES SKIP_RETURN_CODE 77)
 
+# Every shipped spec (experiments/, bench/) validates against experiments/schema.json, and the schema
+# refuses what the program refuses; skipped (77) without python3-jsonschema.
+find_program(PHOTOMODEL_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME experiments_schema_test
+         COMMAND ${PHOTOMODEL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/schema_check.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(experiments_schema_test PROPERTIES SKIP_RETURN_CODE 77)
+
 # The bad-input catalog (tests/bad_inputs/catalog.tsv): every case exits 2 with its message.
 add_test(NAME bad_input_catalog COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_catalog.sh $<TARGET_FILE:photomodel>)
 
