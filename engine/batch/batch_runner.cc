@@ -113,6 +113,19 @@ bool DirectoryHasEntries(const std::string& dir) {
   return fs::directory_iterator(dir) != fs::directory_iterator();
 }
 
+// Only what a start writes before its first manifest.json: spec.resolved.json (or its .tmp), the
+// manifest's .tmp and an empty distributions/.
+bool NothingRecorded(const std::string& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "spec.resolved.json" || name == "spec.resolved.json.tmp" || name == "manifest.json.tmp")
+      continue;
+    if (name == "distributions" && entry.is_directory() && fs::is_empty(entry.path())) continue;
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOptions& options) {
@@ -144,6 +157,25 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
       throw InputError(dir,
                        "run directory exists and is not empty (use --resume to continue it, "
                        "or choose another --out)");
+  }
+  // A start interrupted between spec.resolved.json and the first manifest.json recorded nothing:
+  // resuming it is starting it again, provided the spec is the same.
+  if (DirectoryHasEntries(dir) && !fs::exists(manifest_path) && NothingRecorded(dir)) {
+    const std::string spec_path = dir + "/spec.resolved.json";
+    if (fs::exists(spec_path)) {
+      Json previous;
+      try {
+        previous = ReadJsonFile(spec_path);
+      } catch (const InputError&) {  // unreadable: not this spec either
+      }
+      if (previous != resolved)
+        throw InputError(dir, "an interrupted start of a different spec (no manifest.json, and "
+                              "spec.resolved.json differs from this spec); start a new run directory");
+    }
+    // Only the files NothingRecorded accepted: nothing of value is removed.
+    for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
+  }
+  if (DirectoryHasEntries(dir)) {
     if (!fs::exists(manifest_path) || !fs::exists(dir + "/spec.resolved.json"))
       throw InputError(dir, "not a run directory (no manifest.json / spec.resolved.json)");
     manifest = ReadJsonFile(manifest_path);

@@ -194,6 +194,39 @@ TEST_F(BatchRunner, ResumeRefusesADifferentSpecOrShard) {
   EXPECT_THROW(RunSmall(Dir("a"), 2, Shard{0, 2}, true), InputError);
 }
 
+// A kill between spec.resolved.json and the first manifest.json leaves a directory with nothing
+// recorded: --resume starts it again (same spec), or refuses it naming the cause (another spec).
+TEST_F(BatchRunner, ResumeRestartsAStartInterruptedBeforeTheManifest) {
+  RunSmall(Dir("full"), 2);
+  const std::string cut = Dir("cut");
+  fs::create_directories(cut + "/distributions");
+  fs::copy_file(Dir("full") + "/spec.resolved.json", cut + "/spec.resolved.json");
+  { std::ofstream(cut + "/manifest.json.tmp") << "{\"torn"; }
+  EXPECT_THROW(RunSmall(cut, 2), InputError);  // without --resume: refused as before
+  const RunSummary s = RunSmall(cut, 2, {}, true);
+  EXPECT_EQ(s.skipped, 0u);
+  EXPECT_EQ(s.ran, 12u);
+  EXPECT_EQ(testing::Records(cut), testing::Records(Dir("full")));
+  EXPECT_FALSE(fs::exists(cut + "/manifest.json.tmp"));
+
+  const std::string other = Dir("other");
+  fs::create_directories(other);
+  Json different = ReadJsonFile(Dir("full") + "/spec.resolved.json");
+  different["trials"] = 4;
+  WriteJsonFile(other + "/spec.resolved.json", different);
+  try {
+    RunSmall(other, 2, {}, true);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("an interrupted start of a different spec"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(fs::exists(other + "/spec.resolved.json"));  // left as it was
+  // Anything recorded (here a trials.jsonl) makes it a run directory that needs its manifest.
+  { std::ofstream(other + "/trials.jsonl") << ""; }
+  EXPECT_THROW(RunSmall(other, 2, {}, true), InputError);
+}
+
 TEST_F(BatchRunner, SweepRecordsTheSetting) {
   Json j = testing::SmallSpecJson();
   j["conditions"]["cloths"] = {"No.1"};
