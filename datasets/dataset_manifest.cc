@@ -90,6 +90,7 @@ Json ManifestToJson(const DatasetManifest& m) {
               {"left", f.left},
               {"right", f.right}};
     if (f.ground_truth) j["ground_truth"] = PoseToJson(*f.ground_truth);
+    if (!f.symmetries_deg.empty()) j["symmetries_deg"] = f.symmetries_deg;
     if (f.measured_lux) j["measured_lux"] = *f.measured_lux;
     if (!f.meta.empty()) j["meta"] = f.meta;
     frames.push_back(j);
@@ -175,7 +176,7 @@ DatasetManifest ManifestFromJson(const Json& json, const std::string& source,
       Collect(problems, [&] {
         const JsonReader e = list.Element(i);
         e.RejectUnknownKeys({"cloth", "light_source", "lux", "repeat", "left", "right",
-                             "ground_truth", "measured_lux", "meta"});
+                             "ground_truth", "symmetries_deg", "measured_lux", "meta"});
         FrameEntry f;
         f.key.cloth_id = e.String("cloth");
         f.key.condition = ReadCondition(e);
@@ -184,6 +185,12 @@ DatasetManifest ManifestFromJson(const Json& json, const std::string& source,
         f.right = RelativePath(e, "right");
         if (e.Has("ground_truth") && !e.json()["ground_truth"].is_null())
           f.ground_truth = PoseFromJson(e.Child("ground_truth"));
+        if (e.Has("symmetries_deg")) {
+          f.symmetries_deg = e.NumberArray("symmetries_deg");
+          for (double turn : f.symmetries_deg)
+            if (!(turn > -360 && turn < 360 && turn != 0))
+              e.Fail("symmetries_deg", "expected turns in degrees, each in (-360, 360) and not 0");
+        }
         if (e.Has("measured_lux")) f.measured_lux = e.NumberIn("measured_lux", 0, 1e7);
         if (e.Has("meta")) {
           if (!e.json()["meta"].is_object()) e.Fail("meta", "expected an object");

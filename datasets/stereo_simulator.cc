@@ -328,6 +328,7 @@ StereoFrame StereoSimulator::RenderAt(const FrameKey& key, const Pose& pose, Rng
         Shoot(side, expected, key.condition.light_source, rng, &sides[side]);
   }
   if (settings_.ground_truth) frame.meta.ground_truth = pose;
+  if (Cloth(key.cloth_id).symmetric) frame.meta.symmetries_deg = {180.0};
   // A lux meter (the paper's MW700: +-5 % class) reading near the nominal value.
   frame.meta.measured_lux = key.condition.lux * (1.0 + 0.02 * rng.Normal());
   frame.meta.extra = Json{{"simulated", true},

@@ -33,6 +33,9 @@ struct FrameKey {
 struct FrameMeta {
   FrameKey key;
   std::optional<Pose> ground_truth;  // hand_from_model, when known
+  // Turns (degrees) of the model about its own z axis that leave the cloth looking the same, so
+  // the ground truth holds up to them (a plain rectangular towel: {180}). Empty: none.
+  std::vector<double> symmetries_deg;
   std::optional<double> measured_lux;  // lux-meter reading
   Json extra = Json::object();       // capture metadata (exposure, gain, timestamps, ...)
 };

@@ -117,6 +117,12 @@ double InPlaneErrorDeg(const Pose& estimate, const Pose& truth) {
   return WrapDeg(InPlaneAngleDeg(estimate) - InPlaneAngleDeg(truth));
 }
 
+Pose TurnedAboutModelZ(const Pose& pose, double angle_deg) {
+  RigidTransform turn = RigidTransform::Identity();
+  turn.linear() = Eigen::AngleAxisd(angle_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return TransformToPose(PoseToTransform(pose) * turn);
+}
+
 std::string ToString(const Pose& pose) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, "(x %.2f mm, y %.2f mm, z %.2f mm, e %.4f %.4f %.4f)",

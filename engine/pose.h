@@ -56,6 +56,10 @@ double TiltDeg(const Pose& pose);
 // Signed in-plane difference wrapped to (-180, 180].
 double InPlaneErrorDeg(const Pose& estimate, const Pose& truth);
 
+// The same placement with the model turned by `angle_deg` about its own z axis (through its
+// origin): for a cloth that looks the same after that turn, an equally true pose.
+Pose TurnedAboutModelZ(const Pose& pose, double angle_deg);
+
 std::string ToString(const Pose& pose);
 
 }  // namespace photomodel

@@ -25,9 +25,16 @@ std::map<const TrialRecord*, ModelErrors> ComputeErrors(
     if (!t.ground_truth || object == objects.end()) continue;
     const ObjectModel& o = object->second;
     ModelErrors e;
+    // ADD has no symmetries by definition; MSSD and MSPD take the nearest of the truth's
+    // symmetric turns, as BOP does with an object's symmetries.
     e.add_mm = AddError(t.best_pose, *t.ground_truth, o);
     e.mssd_mm = MssdError(t.best_pose, *t.ground_truth, o);
     e.mspd_px = run.rig ? MspdError(t.best_pose, *t.ground_truth, o, run.rig->left) : NAN;
+    for (double turn : t.symmetries_deg) {
+      const Pose truth = TurnedAboutModelZ(*t.ground_truth, turn);
+      e.mssd_mm = std::min(e.mssd_mm, MssdError(t.best_pose, truth, o));
+      if (run.rig) e.mspd_px = std::min(e.mspd_px, MspdError(t.best_pose, truth, o, run.rig->left));
+    }
     e.diameter_mm = o.diameter_mm;
     errors[&t] = e;
   }
@@ -73,10 +80,11 @@ void AddModelPoseAccuracy(const ReportContext& c, const std::vector<TrialGroup>&
   s.Add(Paragraph{
       "ADD (mean distance of the model points under the two poses), MSSD (their largest "
       "distance) and MSPD (the largest distance of their projections in the left camera, px), "
-      "as the BOP toolkit defines them, on the S_in points of each cloth's photo-model. The "
-      "cloths are treated as having **no symmetries**: a cloth's printed pattern tells its "
-      "orientation (No.11, plain white, is the exception, and MSSD/MSPD count its 180-degree "
-      "flips as errors). A pose is correct for ADD when ADD <= 0.1 d (d = the model's "
+      "as the BOP toolkit defines them, on the S_in points of each cloth's photo-model. MSSD "
+      "and MSPD take the nearest of the ground truth's symmetric turns that the dataset "
+      "declares (trial field `symmetries_deg`: the simulator's No.11, plain white, looks the "
+      "same turned by 180 degrees); ADD, by its definition, takes none. The te, re and correct "
+      "columns elsewhere use the same nearest turn (`symmetry_deg`). A pose is correct for ADD when ADD <= 0.1 d (d = the model's "
       "diameter); AR_MSSD is the mean recall over MSSD <= tau d, tau = 0.05, 0.10, ..., 0.50; "
       "AR_MSPD the mean recall over MSPD <= tau w/640 px, tau = 5, 10, ..., 50 (w = " +
       std::to_string(width) + " px). " + std::to_string(errors.size()) +

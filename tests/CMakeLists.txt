@@ -64,6 +64,7 @@ add_executable(batch_tests
   engine/batch/thread_pool_test.cc
   engine/batch/trial_expansion_test.cc
   engine/batch/trial_method_test.cc
+  engine/batch/trial_record_test.cc
 )
 target_link_libraries(batch_tests PRIVATE photomodel_engine photomodel_warnings GTest::gtest_main)
 gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)

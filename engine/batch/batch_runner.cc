@@ -55,6 +55,7 @@ class FrameCache {
   struct Use {
     std::shared_ptr<const FitnessEvaluator> fitness;
     std::optional<Pose> ground_truth;
+    std::vector<double> symmetries_deg;
     std::shared_ptr<const StereoFrame> images;  // only with keep_images
   };
 
@@ -72,9 +73,10 @@ class FrameCache {
       e.fitness =
           std::make_shared<const FitnessEvaluator>(models_.at(key.cloth_id), prepared, fitness_);
       e.ground_truth = frame.meta.ground_truth;
+      e.symmetries_deg = frame.meta.symmetries_deg;
       if (keep_images_) e.images = std::make_shared<const StereoFrame>(std::move(frame));
     }
-    return Use{e.fitness, e.ground_truth, e.images};
+    return Use{e.fitness, e.ground_truth, e.symmetries_deg, e.images};
   }
 
   void Release(const FrameKey& key) {
@@ -92,6 +94,7 @@ class FrameCache {
     int pending = 0;
     std::shared_ptr<const FitnessEvaluator> fitness;
     std::optional<Pose> ground_truth;
+    std::vector<double> symmetries_deg;
     std::shared_ptr<const StereoFrame> images;
   };
   FrameSource& source_;
@@ -330,7 +333,7 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         timing.wall_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
         cache.Release(t->frame);
-        const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth,
+        const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth, use.symmetries_deg,
                                                    models.at(t->frame.cloth_id), timing);
         appender.Append(record.dump());
         progress.Step();

@@ -91,6 +91,8 @@ OrderedJson TrialRecordToJson(const TrialRecord& t) {
   r["f_right"] = t.f_right;
   r["recognized"] = t.recognized;
   r["ground_truth"] = t.ground_truth ? PoseRecord(*t.ground_truth) : OrderedJson(nullptr);
+  r["symmetries_deg"] = t.symmetries_deg;
+  r["symmetry_deg"] = OrNull(t.symmetry_deg);
   r["translation_error_mm"] = OrNull(t.translation_error_mm);
   r["rotation_error_deg"] = OrNull(t.rotation_error_deg);
   r["in_plane_error_deg"] = OrNull(t.in_plane_error_deg);
@@ -136,6 +138,16 @@ TrialRecord TrialRecordFromJson(const JsonReader& r) {
   t.f_right = r.Number("f_right", NAN);
   t.recognized = r.Bool("recognized", false);
   if (r.Has("ground_truth")) t.ground_truth = PoseFromJson(r.Child("ground_truth"));
+  if (r.Has("symmetries_deg")) {
+    const Json& array = r.json()["symmetries_deg"];
+    if (!array.is_array()) r.Fail("symmetries_deg", "expected an array of angles in degrees");
+    for (size_t i = 0; i < array.size(); ++i) {
+      if (!array[i].is_number() || !std::isfinite(array[i].get<double>()))
+        r.Fail("symmetries_deg[" + std::to_string(i) + "]", "expected an angle in degrees");
+      t.symmetries_deg.push_back(array[i].get<double>());
+    }
+  }
+  t.symmetry_deg = OptionalNumber(r, "symmetry_deg");
   t.translation_error_mm = OptionalNumber(r, "translation_error_mm");
   t.rotation_error_deg = OptionalNumber(r, "rotation_error_deg");
   t.in_plane_error_deg = OptionalNumber(r, "in_plane_error_deg");
@@ -167,7 +179,8 @@ double ThreadCpuSeconds() {
 
 OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
                             const SweepPoint& point, const EstimateResult& result,
-                            const std::optional<Pose>& ground_truth, const PhotoModel& model,
+                            const std::optional<Pose>& ground_truth,
+                            const std::vector<double>& symmetries_deg, const PhotoModel& model,
                             const TrialTiming& timing) {
   const OptimizerSummary& s = result.summary;
   TrialRecord r;
@@ -188,8 +201,20 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
   // A method that gave no pose (result.found false) recognised nothing, whatever its placeholder scores.
   r.recognized = result.found && result.best.f >= spec.recognition_threshold;
   if (ground_truth) {
-    const Pose& truth = *ground_truth;
-    r.ground_truth = truth;
+    r.ground_truth = *ground_truth;
+    r.symmetries_deg = symmetries_deg;
+    // Of the truth and its symmetric turns, the one nearest the estimate in rotation.
+    double best_turn = 0;
+    double best_error = RotationErrorDeg(s.best_pose, *ground_truth);
+    for (double turn : symmetries_deg) {
+      const double error = RotationErrorDeg(s.best_pose, TurnedAboutModelZ(*ground_truth, turn));
+      if (error < best_error) {
+        best_error = error;
+        best_turn = turn;
+      }
+    }
+    r.symmetry_deg = best_turn;
+    const Pose truth = best_turn == 0 ? *ground_truth : TurnedAboutModelZ(*ground_truth, best_turn);
     r.translation_error_mm = TranslationErrorMm(s.best_pose, truth);
     r.rotation_error_deg = RotationErrorDeg(s.best_pose, truth);
     r.in_plane_error_deg = InPlaneErrorDeg(s.best_pose, truth);

@@ -53,6 +53,10 @@ struct TrialRecord {
   bool recognized = false;
   // The ground truth and the errors against it are all present or all absent (null).
   std::optional<Pose> ground_truth;
+  // The cloth's symmetries (FrameMeta::symmetries_deg) and the one whose turn of the truth is
+  // nearest the estimate: the errors below are against that equally true pose.
+  std::vector<double> symmetries_deg;
+  std::optional<double> symmetry_deg;
   std::optional<double> translation_error_mm;
   std::optional<double> rotation_error_deg;
   std::optional<double> in_plane_error_deg;
@@ -87,7 +91,8 @@ struct TrialTiming {
 // The record of a trial the runner finished, as JSON (TrialRecordToJson).
 OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
                             const SweepPoint& point, const EstimateResult& result,
-                            const std::optional<Pose>& ground_truth, const PhotoModel& model,
+                            const std::optional<Pose>& ground_truth,
+                            const std::vector<double>& symmetries_deg, const PhotoModel& model,
                             const TrialTiming& timing);
 
 // The fields that depend on the machine and load (wall_seconds, cpu_seconds): equality of two runs

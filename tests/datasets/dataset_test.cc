@@ -122,6 +122,32 @@ TEST(DatasetTest, DamagedManifestAndMissingImageAreReportedWithTheirFiles) {
   EXPECT_TRUE(mentions("manifest.json"));
 }
 
+// The simulator knows No.11 is plain and looks the same turned by 180 degrees; the dataset keeps
+// that with each frame's ground truth, and a wrong entry is named.
+TEST(DatasetTest, SymmetriesTravelWithTheGroundTruth) {
+  SimulationSettings settings = TinySettings();
+  settings.cloths = {"No.11", "No.8"};
+  settings.light_sources = {"led"};
+  const fs::path dir = fs::temp_directory_path() / "photomodel_dataset_symmetries";
+  fs::remove_all(dir);
+  SimulatedFrameSource source(settings);
+  DatasetWriteOptions options;
+  options.model_conditions = settings.model_conditions;
+  WriteDataset(source, source.Keys(), dir.string(), options);
+  DatasetFrameSource disk(dir.string());
+  EXPECT_EQ(disk.LoadFrame(FrameKey{"No.11", Condition{"led", 100}, 0}).meta.symmetries_deg,
+            std::vector<double>{180});
+  EXPECT_TRUE(disk.LoadFrame(FrameKey{"No.8", Condition{"led", 100}, 0}).meta.symmetries_deg.empty());
+
+  const std::string manifest_path = (dir / "manifest.json").string();
+  Json manifest = ReadJsonFile(manifest_path);
+  manifest["frames"][0]["symmetries_deg"] = Json::array({0});
+  WriteJsonFile(manifest_path, manifest);
+  const std::vector<std::string> problems = CheckDataset(dir.string(), false);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("frames[0].symmetries_deg"), std::string::npos) << problems[0];
+}
+
 TEST(FrameSourceFactoryTest, OpensDatasetsAndSimulations) {
   const std::string dir = WriteTiny("factory");
   const Json by_path = {{"path", fs::path(dir).filename().string()}};

@@ -50,5 +50,18 @@ TEST(PoseTest, ErrorsAndAngles) {
   EXPECT_NEAR(RotationErrorDeg(a, PoseFromEulerDeg(0, 0, 685, 50)), 20.0, 1e-6);
 }
 
+TEST(PoseTest, TurnedAboutModelZKeepsTheOriginAndTurnsTheModel) {
+  const Pose p = PoseFromEulerDeg(12, -7, 690, 30, 4, -3);
+  const Pose half = TurnedAboutModelZ(p, 180);
+  EXPECT_NEAR(TranslationErrorMm(half, p), 0, 1e-9);
+  EXPECT_NEAR(RotationErrorDeg(half, p), 180, 1e-6);
+  EXPECT_NEAR(RotationErrorDeg(TurnedAboutModelZ(half, 180), p), 0, 1e-6);
+  EXPECT_NEAR(RotationErrorDeg(TurnedAboutModelZ(p, 90), p), 90, 1e-6);
+  // Flat on the table, a turn about the model's z axis is an in-plane turn.
+  EXPECT_NEAR(std::abs(InPlaneErrorDeg(TurnedAboutModelZ(PoseFromEulerDeg(0, 0, 685, 30), 180),
+                                       PoseFromEulerDeg(0, 0, 685, 30))),
+              180, 1e-6);
+}
+
 }  // namespace
 }  // namespace photomodel

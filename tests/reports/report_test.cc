@@ -196,6 +196,38 @@ TEST_F(ReportTest, AddMssdMspdCsvEqualTheHandComputedErrors) {
   EXPECT_NEAR(std::stod(objects[1][Column(objects[0], "diameter_mm")]), diameter, 1e-9);
 }
 
+// A plain cloth found turned by half: MSSD and MSPD take the symmetric turn the trial declares,
+// ADD (no symmetries by definition) does not.
+TEST_F(ReportTest, MssdAndMspdTakeTheDeclaredSymmetries) {
+  std::vector<Json> records;
+  {
+    std::ifstream in(dir_ + "/trials.jsonl");
+    std::string line;
+    while (std::getline(in, line))
+      if (!line.empty() && line.back() == '}') records.push_back(Json::parse(line));
+  }
+  std::ofstream out(dir_ + "/trials.jsonl", std::ios::trunc);
+  for (Json r : records) {
+    r["best_pose"] = Json{{"x_mm", 0.0}, {"y_mm", 0.0}, {"z_mm", 685.0}, {"e1", 0.0}, {"e2", 0.0}, {"e3", 1.0}};
+    if (r["cloth"] == "No.11") r["symmetries_deg"] = Json::array({180});
+    out << r.dump() << "\n";
+  }
+  out.close();
+  WriteReport(dir_, dir_ + "/out");
+  const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "pose_errors_model_by_cloth.csv");
+  const auto& h = rows[0];
+  ASSERT_EQ(rows.size(), 3u);
+  const double half_turn_shift = 2 * std::hypot(50.0, 30.0);  // every corner of the +-50 x +-30 mm model
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const bool plain = rows[r][Column(h, "cloth")] == "No.11";
+    EXPECT_NEAR(std::stod(rows[r][Column(h, "add_median_mm")]), half_turn_shift, 1e-6);
+    EXPECT_NEAR(std::stod(rows[r][Column(h, "mssd_median_mm")]), plain ? 0.0 : half_turn_shift, 1e-6)
+        << rows[r][Column(h, "cloth")];
+    if (plain) EXPECT_NEAR(std::stod(rows[r][Column(h, "mspd_median_px")]), 0.0, 1e-6);
+    else EXPECT_GT(std::stod(rows[r][Column(h, "mspd_median_px")]), 10.0);
+  }
+}
+
 TEST_F(ReportTest, WithoutModelsAddMssdMspdAreSaidToBeNotComputable) {
   fs::remove_all(fs::path(dir_) / "models");
   fs::remove(fs::path(dir_) / "rig.json");

@@ -1,0 +1,70 @@
+#include "engine/batch/trial_record.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/error.h"
+#include "tests/engine/batch/batch_test_util.h"
+
+namespace photomodel {
+namespace {
+
+// A trial whose search ended at `estimate`, on a frame whose truth is `truth`.
+TrialRecord RecordOf(const Pose& estimate, const Pose& truth, const std::vector<double>& symmetries) {
+  const ExperimentSpec spec = ParseExperimentSpec(testing::SmallSpecJson(), "small.json");
+  TrialSpec trial;
+  trial.trial_id = "No.11/led/100lx/r0/t0";
+  trial.frame = FrameKey{"No.11", Condition{"led", 100}, 0};
+  SweepPoint point;
+  EstimateResult result;
+  result.summary.best_pose = estimate;
+  result.best.f = 0.9;
+  PhotoModel model;
+  model.points.push_back({0.f, 0.f, 10.f, true});
+  const OrderedJson json =
+      MakeTrialRecord(spec, trial, point, result, truth, symmetries, model, TrialTiming{});
+  return TrialRecordFromJson(JsonReader(Json::parse(json.dump()), "record"));
+}
+
+// A plain towel found upside down is found: the errors are against the nearest symmetric turn of
+// the truth, and the record says which.
+TEST(TrialRecord, ErrorsAreAgainstTheNearestSymmetricTurnOfTheTruth) {
+  const Pose truth = PoseFromEulerDeg(5, 0, 685, 20);
+  const Pose flipped = PoseFromEulerDeg(8, 0, 685, 20 + 180 + 3);  // 3 mm and 3 degrees off the turn
+  const TrialRecord plain = RecordOf(flipped, truth, {180});
+  EXPECT_EQ(plain.symmetries_deg, std::vector<double>{180});
+  ASSERT_TRUE(plain.symmetry_deg.has_value());
+  EXPECT_EQ(*plain.symmetry_deg, 180);
+  EXPECT_NEAR(*plain.translation_error_mm, 3, 1e-9);
+  EXPECT_NEAR(*plain.rotation_error_deg, 3, 1e-6);
+  EXPECT_NEAR(*plain.in_plane_error_deg, 3, 1e-6);
+  EXPECT_TRUE(*plain.correct);
+  EXPECT_EQ(plain.ground_truth->e3, truth.e3);  // the truth is recorded as given
+
+  const TrialRecord patterned = RecordOf(flipped, truth, {});
+  EXPECT_TRUE(patterned.symmetries_deg.empty());
+  EXPECT_EQ(*patterned.symmetry_deg, 0);
+  EXPECT_NEAR(*patterned.rotation_error_deg, 177, 1e-6);
+  EXPECT_FALSE(*patterned.correct);
+
+  // An estimate near the truth itself keeps the identity.
+  const TrialRecord near = RecordOf(PoseFromEulerDeg(5, 0, 685, 22), truth, {180});
+  EXPECT_EQ(*near.symmetry_deg, 0);
+  EXPECT_NEAR(*near.rotation_error_deg, 2, 1e-6);
+}
+
+TEST(TrialRecord, SymmetriesOfTheWrongTypeNameTheField) {
+  const OrderedJson json = MakeTrialRecord(
+      ParseExperimentSpec(testing::SmallSpecJson(), "small.json"), TrialSpec{}, SweepPoint{},
+      EstimateResult{}, Pose{}, {180}, PhotoModel{}, TrialTiming{});
+  Json bad = Json::parse(json.dump());
+  bad["symmetries_deg"] = Json::array({"half"});
+  try {
+    TrialRecordFromJson(JsonReader(bad, "RUN/trials.jsonl:3"));
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("symmetries_deg[0]"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace photomodel
