@@ -321,7 +321,7 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         EstimateResult result;
         if (IsFeatureMethod(point.optimizer)) {
           result = RunFeatureTrial({*feature_estimators.at({t->frame.cloth_id, t->sweep_point}), source.Rig(),
-                                    *use.images, *use.fitness, spec.search});
+                                    *use.images, *use.fitness, spec.search, point.optimizer, t->seed});
         } else {
           auto optimizer = MakeOptimizer(JsonReader(point.optimizer, "resolved spec", "optimizer"));
           result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); },

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/optim/genetic_algorithm.h"
 #include "engine/optim/optimizer_factory.h"
 
 namespace photomodel {
@@ -13,7 +14,9 @@ std::vector<std::string> TrialMethodKinds() {
 }
 
 FeaturePoseOptions FeaturePoseOptionsFromJson(const JsonReader& r) {
-  r.RejectUnknownKeys({"kind", "features", "max_features", "ratio", "ransac_threshold_px", "min_inliers"});
+  // "refine" is the trial method's (ResolveTrialMethod), not the peer's.
+  r.RejectUnknownKeys({"kind", "features", "max_features", "ratio", "ransac_threshold_px", "min_inliers",
+                       "refine"});
   FeaturePoseOptions o;
   if (r.Has("features")) {
     const std::string name = r.String("features");
@@ -40,7 +43,16 @@ Json FeaturePoseOptionsToJson(const FeaturePoseOptions& o) {
 
 Json ResolveTrialMethod(const JsonReader& r) {
   const std::string kind = r.String("kind", "ga");
-  if (kind == kFeatureMethodKind) return FeaturePoseOptionsToJson(FeaturePoseOptionsFromJson(r));
+  if (kind == kFeatureMethodKind) {
+    Json resolved = FeaturePoseOptionsToJson(FeaturePoseOptionsFromJson(r));
+    if (r.Has("refine")) {
+      const JsonReader refine = r.Child("refine");
+      if (refine.String("kind", "ga") != "ga")
+        refine.Fail("kind", "only the GA can start from the peer's pose (expected \"ga\")");
+      resolved["refine"] = MakeOptimizer(refine)->SettingsJson();
+    }
+    return resolved;
+  }
   const std::vector<std::string> optimizers = OptimizerKinds();
   if (std::find(optimizers.begin(), optimizers.end(), kind) == optimizers.end()) {
     const std::vector<std::string> kinds = TrialMethodKinds();
@@ -65,6 +77,16 @@ std::unique_ptr<FeaturePoseEstimator> MakeFeatureEstimator(const Json& resolved,
 EstimateResult RunFeatureTrial(const FeatureTrialInput& in) {
   const FeaturePoseResult found = in.estimator.Estimate(in.rig, in.frame.left_rgb, in.frame.right_rgb);
   EstimateResult result;
+  if (in.settings.contains("refine")) {
+    // The peer's pose, when it has one, joins the GA's first population (the elite keep it until
+    // the fitness finds better); without one, the GA searches alone. Either way there is a pose.
+    GaOptions options = GaOptionsFromJson(JsonReader(in.settings["refine"], "resolved spec", "optimizer.refine"));
+    GeneticAlgorithm ga(options);
+    if (found.found) ga.SetInitialPoses({CanonicalPose(found.pose)});
+    result.summary = ga.Maximize([&](const Pose& p) { return in.fitness.F(p); }, in.space, in.seed);
+    result.best = in.fitness.Evaluate(result.summary.best_pose);
+    return result;
+  }
   result.found = found.found;
   OptimizerSummary& s = result.summary;
   s.termination = found.found ? TerminationReason::kDirect : TerminationReason::kNoEstimate;

@@ -38,12 +38,16 @@ std::unique_ptr<FeaturePoseEstimator> MakeFeatureEstimator(const Json& resolved,
 // compare like with like; it spends no fitness evaluations on the search. Without enough matches
 // it has no pose: `found` is false and the record's pose is the search range's centre, a
 // placeholder that counts as neither recognised nor correct.
+// With "refine": {GA settings} the peer's pose (when it has one) seeds the GA's first population,
+// and the GA's search (seeded by `seed`) gives the pose: a hybrid that always has one.
 struct FeatureTrialInput {
   const FeaturePoseEstimator& estimator;
   const StereoRig& rig;
   const StereoFrame& frame;
   const FitnessEvaluator& fitness;
   const SearchSpace& space;
+  const Json& settings;  // the resolved method
+  uint64_t seed = 0;
 };
 EstimateResult RunFeatureTrial(const FeatureTrialInput& input);
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "engine/batch/batch_runner.h"
 #include "engine/error.h"
@@ -95,6 +96,58 @@ TEST(TrialMethod, NoPoseIsAFailureNotAGuess) {
   EXPECT_EQ(records[0]["termination"], "no_estimate");
   EXPECT_FALSE(records[0]["recognized"].get<bool>());
   EXPECT_FALSE(records[0]["correct"].get<bool>());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrialMethod, RefineTakesGaSettingsOnly) {
+  const Json resolved = ResolveTrialMethod(JsonReader(
+      Json{{"kind", "features"}, {"refine", {{"population", 20}}}}, "x.json", "optimizer"));
+  ASSERT_TRUE(resolved.contains("refine"));
+  EXPECT_EQ(resolved["refine"]["kind"], "ga");
+  EXPECT_EQ(resolved["refine"]["population"], 20);
+  EXPECT_EQ(resolved["refine"]["mutation_rate"], 0.05);  // the GA's defaults filled in
+  EXPECT_FALSE(ResolveTrialMethod(JsonReader(Json{{"kind", "features"}}, "x.json", "optimizer")).contains("refine"));
+
+  Json bad = PeerSpec();
+  bad.erase("sweep");
+  bad["optimizer"] = {{"kind", "features"}, {"refine", {{"kind", "cmaes"}}}};
+  EXPECT_NE(SpecError(bad).find("optimizer.refine.kind: only the GA"), std::string::npos) << SpecError(bad);
+  bad["optimizer"] = {{"kind", "features"}, {"refine", {{"populaton", 20}}}};
+  EXPECT_NE(SpecError(bad).find("did you mean \"population\""), std::string::npos) << SpecError(bad);
+}
+
+// The hybrid: the peer's pose seeds the GA, which keeps it unless the fitness finds better, and
+// without a peer pose the GA still gives one.
+TEST(TrialMethod, RefineStartsTheGaFromThePeersPoseOrWithoutIt) {
+  const std::string dir = testing::TempDir("peer_refine");
+  SyntheticSourceOptions source_options = testing::SmallSourceOptions();
+  source_options.image_scale = 1.0;
+  SyntheticFrameSource source(source_options);
+  Json j = PeerSpec();
+  j.erase("sweep");
+  j.erase("optimizer");
+  j["optimizers"] = {{"peer", {{"kind", "features"}}},
+                     {"hybrid", {{"kind", "features"}, {"refine", {{"max_generations", 30}}}}},
+                     {"hybrid_blind", {{"kind", "features"}, {"min_inliers", 100000},
+                                       {"refine", {{"max_generations", 30}}}}}};
+  RunOptions o;
+  o.out_dir = dir;
+  o.jobs = 2;
+  o.log = nullptr;
+  RunExperiment(ParseExperimentSpec(j, "peer.json"), source, o);
+  std::map<std::string, Json> by_setting;
+  for (const auto& r : testing::Records(dir)) by_setting[r["setting"].get<std::string>()] = r;
+  ASSERT_EQ(by_setting.size(), 3u);
+  const Json& peer = by_setting.at("optimizer=peer");
+  const Json& hybrid = by_setting.at("optimizer=hybrid");
+  const Json& blind = by_setting.at("optimizer=hybrid_blind");
+  EXPECT_EQ(peer["termination"], "direct");
+  EXPECT_GT(hybrid["evaluations"].get<int>(), 0);
+  EXPECT_GE(hybrid["fitness"].get<double>(), peer["fitness"].get<double>()) << hybrid.dump();
+  EXPECT_TRUE(hybrid["correct"].get<bool>()) << hybrid.dump();
+  EXPECT_NE(blind["termination"], "no_estimate");
+  EXPECT_GT(blind["evaluations"].get<int>(), 0);
+  EXPECT_TRUE(blind["recognized"].get<bool>()) << blind.dump();
   std::filesystem::remove_all(dir);
 }
 
