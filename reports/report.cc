@@ -65,8 +65,16 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
   ReportContext c = MakeReportContext(run, paper);
   c.gnuplot = gnuplot;
   ReportDocument d;
-  d.title = "photomodel report: " + fs::path(run.dir).lexically_normal().filename().string();
-  if (d.title.back() == ' ') d.title += run.dir;
+  // The experiment's name, and the run directory when its name says something else (a shard, a
+  // CI copy); a run without a readable name keeps the directory.
+  std::string folder = fs::path(run.dir).lexically_normal().filename().string();
+  if (folder.empty()) folder = run.dir;
+  const std::string experiment = run.spec.is_object() && run.spec.contains("name") && run.spec["name"].is_string()
+                                     ? run.spec["name"].get<std::string>()
+                                     : "";
+  d.title = "photomodel report: " + (experiment.empty() ? folder
+                                     : experiment == folder ? experiment
+                                                            : experiment + " (" + folder + ")");
   d.summary.push_back(std::to_string(run.trials.size()) + " trials, state " + run.status.state);
   if (!gnuplot) d.summary.push_back("Figures skipped: gnuplot is not installed");
   for (const auto& w : run.warnings) d.summary.push_back("Warning: " + w);

@@ -105,6 +105,13 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
   EXPECT_NE(md.find("torn write"), std::string::npos);
 }
 
+TEST_F(ReportTest, TitleNamesTheExperimentAndTheRunDirectory) {
+  WriteReport(dir_, dir_ + "/out");
+  const std::string md = ReadText(fs::path(dir_) / "out" / "report.md");
+  const std::string folder = fs::path(dir_).filename().string();
+  EXPECT_EQ(md.substr(0, md.find('\n')), "# photomodel report: synthetic (" + folder + ")");
+}
+
 TEST_F(ReportTest, FitnessCsvEqualsTheTrialRecords) {
   WriteReport(dir_, dir_ + "/out");
   const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "fitness.csv");
