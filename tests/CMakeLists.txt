@@ -96,8 +96,12 @@ set_tests_properties(reports_html_render_test PROPERTIES SKIP_RETURN_CODE 77)
 # Every shipped spec (experiments/, bench/) validates against experiments/schema.json, and the schema
 # refuses what the program refuses; skipped (77) without python3-jsonschema.
 find_program(PHOTOMODEL_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-add_test(NAME experiments_schema_test
-         COMMAND ${PHOTOMODEL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/schema_check.py ${CMAKE_SOURCE_DIR})
+if(PHOTOMODEL_SYSTEM_PYTHON)
+  add_test(NAME experiments_schema_test
+           COMMAND ${PHOTOMODEL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/schema_check.py ${CMAKE_SOURCE_DIR})
+else()
+  add_test(NAME experiments_schema_test COMMAND sh -c "echo 'skipped: no /usr/bin/python3'; exit 77")
+endif()
 set_tests_properties(experiments_schema_test PROPERTIES SKIP_RETURN_CODE 77)
 
 # The bad-input catalog (tests/bad_inputs/catalog.tsv): every case exits 2 with its message.
