@@ -64,7 +64,7 @@ class FitnessEvaluator {
   // Fast path data: structure-of-arrays model points (padded, see fitness_kernel.h) and packed
   // per-pixel codes.
   std::vector<float> in_x_, in_y_, out_x_, out_y_;
-  std::vector<int32_t> in_hue_;  // tenths; -1: achromatic model point, never matches
+  std::vector<int32_t> in_hue_;  // tenths, or kNoModelHue: achromatic model point, never matches
   size_t in_count_ = 0, out_count_ = 0;
   std::array<std::vector<PixelCode>, 2> pixel_code_;
 };

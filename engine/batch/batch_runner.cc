@@ -155,15 +155,14 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
 
   // The run directory: fresh, or an earlier session of the same spec and shard.
   Json manifest;
-  if (DirectoryHasEntries(dir)) {
-    if (!options.resume)
-      throw InputError(dir,
-                       "run directory exists and is not empty (use --resume to continue it, "
-                       "or choose another --out)");
-  }
+  bool existing = DirectoryHasEntries(dir);
+  if (existing && !options.resume)
+    throw InputError(dir,
+                     "run directory exists and is not empty (use --resume to continue it, "
+                     "or choose another --out)");
   // A start interrupted between spec.resolved.json and the first manifest.json recorded nothing:
   // resuming it is starting it again, provided the spec is the same.
-  if (DirectoryHasEntries(dir) && !fs::exists(manifest_path) && NothingRecorded(dir)) {
+  if (existing && !fs::exists(manifest_path) && NothingRecorded(dir)) {
     const std::string spec_path = dir + "/spec.resolved.json";
     if (fs::exists(spec_path)) {
       Json previous;
@@ -172,13 +171,15 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
       } catch (const InputError&) {  // unreadable: not this spec either
       }
       if (previous != resolved)
-        throw InputError(dir, "an interrupted start of a different spec (no manifest.json, and "
-                              "spec.resolved.json differs from this spec); start a new run directory");
+        throw InputError(dir, "the spec differs from the one this run was started with (an "
+                              "interrupted start: no manifest.json, another spec.resolved.json); "
+                              "start a new run directory");
     }
     // Only the files NothingRecorded accepted: nothing of value is removed.
     for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
+    existing = false;
   }
-  if (DirectoryHasEntries(dir)) {
+  if (existing) {
     if (!fs::exists(manifest_path) || !fs::exists(dir + "/spec.resolved.json"))
       throw InputError(dir, "not a run directory (no manifest.json / spec.resolved.json)");
     manifest = ReadJsonFile(manifest_path);

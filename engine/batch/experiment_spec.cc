@@ -137,6 +137,7 @@ bool CheckOptimizerObject(Problems& problems, const Json& o, const std::string& 
 }
 
 // Names that become directory names and parts of trial ids: [A-Za-z0-9_.-]+.
+constexpr const char* kNameRule = "expected letters, digits, '_', '-' or '.'";
 bool ValidName(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
@@ -283,7 +284,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
   } else if (ExpectType(problems, json["name"], "name", json["name"].is_string(), "a string")) {
     spec.name = json["name"].get<std::string>();
     if (!ValidName(spec.name))
-      problems.Add("name", "\"" + spec.name + "\": expected letters, digits, '_', '-' or '.'");
+      problems.Add("name", "\"" + spec.name + "\": " + kNameRule);
   }
 
   // dataset: passed through; only its shape is checked here.
@@ -365,7 +366,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     for (const auto& item : json["optimizers"].items()) {
       const std::string path = JoinPath("optimizers", item.key());
       if (!ValidName(item.key())) {
-        problems.Add(path, "\"" + item.key() + "\": expected letters, digits, '_', '-' or '.' (the name becomes part of trial ids)");
+        problems.Add(path, "\"" + item.key() + "\": " + kNameRule + " (the name becomes part of trial ids)");
         continue;
       }
       if (!ExpectType(problems, item.value(), path, item.value().is_object(), "an object")) continue;

@@ -73,6 +73,10 @@ std::vector<HistoryPoint> History(const JsonReader& r) {
 
 }  // namespace
 
+bool HasEstimate(const TrialRecord& record) {
+  return record.termination != ToString(TerminationReason::kNoEstimate);
+}
+
 OrderedJson TrialRecordToJson(const TrialRecord& t) {
   OrderedJson r;
   r["trial_id"] = t.trial_id;
@@ -138,15 +142,7 @@ TrialRecord TrialRecordFromJson(const JsonReader& r) {
   t.f_right = r.Number("f_right", NAN);
   t.recognized = r.Bool("recognized", false);
   if (r.Has("ground_truth")) t.ground_truth = PoseFromJson(r.Child("ground_truth"));
-  if (r.Has("symmetries_deg")) {
-    const Json& array = r.json()["symmetries_deg"];
-    if (!array.is_array()) r.Fail("symmetries_deg", "expected an array of angles in degrees");
-    for (size_t i = 0; i < array.size(); ++i) {
-      if (!array[i].is_number() || !std::isfinite(array[i].get<double>()))
-        r.Fail("symmetries_deg[" + std::to_string(i) + "]", "expected an angle in degrees");
-      t.symmetries_deg.push_back(array[i].get<double>());
-    }
-  }
+  if (r.Has("symmetries_deg")) t.symmetries_deg = r.NumberArray("symmetries_deg");
   t.symmetry_deg = OptionalNumber(r, "symmetry_deg");
   t.translation_error_mm = OptionalNumber(r, "translation_error_mm");
   t.rotation_error_deg = OptionalNumber(r, "rotation_error_deg");

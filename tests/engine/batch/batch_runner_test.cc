@@ -218,7 +218,7 @@ TEST_F(BatchRunner, ResumeRestartsAStartInterruptedBeforeTheManifest) {
     RunSmall(other, 2, {}, true);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("an interrupted start of a different spec"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("the spec differs from the one this run was started with (an interrupted start"), std::string::npos)
         << e.what();
   }
   EXPECT_TRUE(fs::exists(other + "/spec.resolved.json"));  // left as it was
