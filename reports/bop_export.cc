@@ -42,6 +42,7 @@ std::string BopResultsCsv(const std::vector<const TrialRecord*>& trials,
   std::ostringstream out;
   out << "scene_id,im_id,obj_id,score,R,t,time\n";
   for (const auto* t : trials) {
+    if (!HasEstimate(*t)) continue;  // a placeholder pose is no hypothesis
     const RigidTransform m = camera_from_hand * PoseToTransform(t->best_pose);
     const int obj_id =
         static_cast<int>(std::find(cloths.begin(), cloths.end(), t->cloth) - cloths.begin()) + 1;

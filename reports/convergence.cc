@@ -169,7 +169,7 @@ double BestAtEvaluations(const TrialRecord& t, double evaluations) {
 }
 
 std::optional<double> EvaluationsToTarget(const TrialRecord& t, double target) {
-  if (t.termination == "no_estimate") return std::nullopt;  // a placeholder pose, not a result
+  if (!HasEstimate(t)) return std::nullopt;  // a placeholder pose, not a result
   for (const auto& h : t.history)
     if (h.best_fitness >= target) return static_cast<double>(h.evaluations);
   if (t.history.empty() && t.fitness >= target) return TotalEvaluations(t);

@@ -1,8 +1,10 @@
 // Pose errors on the object's model points, as the BOP toolkit defines them
 // (bop_toolkit_lib/pose_error.py; Hodan et al., BOP challenge 2019/2020 evaluation):
 //   ADD  = mean_x ||P_est x - P_gt x||            (Hinterstoisser et al. 2012), mm
-//   MSSD = max_x  ||P_est x - P_gt x||            (no symmetries: the identity only), mm
-//   MSPD = max_x  ||proj(P_est x) - proj(P_gt x)|| (no symmetries), px
+//   MSSD = max_x  ||P_est x - P_gt x||            mm
+//   MSPD = max_x  ||proj(P_est x) - proj(P_gt x)|| px
+// for one truth; a caller with a symmetric object takes the minimum over its symmetric truths
+// (reports/model_pose_accuracy.cc, engine/pose.h TurnedAboutModelZ), as BOP does.
 // The model points x of a cloth are its photo-model's S_in points (z = 0 on the cloth plane);
 // S_out lies off the cloth and is not part of the object. P = hand_from_model, and for MSPD
 // camera_from_hand of the rig's left camera and its full projection (distortion included).

@@ -74,6 +74,10 @@ struct TrialRecord {
   int line = 0;       // not stored: 1-based line in trials.jsonl when read, for messages
 };
 
+// False for a method that gave no pose (termination "no_estimate"): its best_pose is a
+// placeholder, to be left out of anything that scores poses.
+bool HasEstimate(const TrialRecord& record);
+
 // The record as one JSON object, fields in the documented order.
 OrderedJson TrialRecordToJson(const TrialRecord& record);
 

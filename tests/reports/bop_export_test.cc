@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace photomodel {
 namespace {
 
@@ -30,6 +32,13 @@ TEST(BopExport, RowsAreCameraFromModelWithTheDocumentedIds) {
   EXPECT_EQ(BopIdsCsv(all),
             "kind,id,name\nobj_id,1,No.2\nobj_id,2,No.10\n"
             "scene_id,1,fluorescent 700 lx\nscene_id,2,led 100 lx\n");
+}
+
+TEST(BopExport, ATrialWithoutAPoseIsNoHypothesis) {
+  std::vector<TrialRecord> all = {Trial("No.2", "led", 100), Trial("No.2", "led", 100)};
+  all[1].termination = "no_estimate";  // the feature peer found nothing: a placeholder pose
+  const std::string csv = BopResultsCsv({&all[0], &all[1]}, all, RigidTransform::Identity());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2) << csv;  // header + the one estimate
 }
 
 }  // namespace
