@@ -163,7 +163,7 @@ std::vector<HandEyeViewFile> LoadHandEyeViews(const std::string& path, const Pa1
     r.Fail("format", "expected \"photomodel.hand_eye_views\"");
   if (r.Integer("version") != 1) r.Fail("version", "expected 1");
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  const JsonReader list(json.at("views"), path, "views");
+  const JsonReader list = r.ArrayMember("views");
   std::vector<HandEyeViewFile> views;
   for (size_t i = 0; i < list.ArraySize(); ++i) {
     const JsonReader v = list.Element(i);

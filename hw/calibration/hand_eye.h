@@ -37,7 +37,7 @@ struct HandEyeResult {
   RigidTransform flange_from_hand;  // flange_from_camera * camera_from_hand
   RigidTransform world_from_board;  // the board in the world (refined with the transform)
   // The board is fixed, so every view should put it at the same world pose: the RMS scatter of
-  // the views' board positions (mm) and orientations (deg) about the mean measures the fit.
+  // the views' board positions (mm) and orientations (deg) about world_from_board measures the fit.
   double board_spread_mm = 0;
   double board_spread_deg = 0;
   // Corners predicted through world_from_board, the flange poses and the estimate vs detected,

@@ -45,9 +45,15 @@ SessionArm::SessionArm(const SessionArmSpec& spec)
   arm_->Start();
   if (spec.joints_rad) {
     const MoveResult r = arm_->MoveTo(*spec.joints_rad, spec.speed_fraction);
-    if (!r.Ok())
+    if (!r.Ok()) {
+      // The destructor does not run for a constructor that throws: stop the started arm here.
+      try {
+        arm_->Stop();
+      } catch (const std::exception&) {
+      }
       throw ArmError(arm_->Describe() + ": move to the observation pose: " + ToString(r.outcome) +
                      ": " + r.message);
+    }
   }
 }
 
