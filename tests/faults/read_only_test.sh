@@ -9,6 +9,7 @@ for out in ro/run ro; do
   set +e; "$PM" run spec.json --out "$out" --quiet >/dev/null 2>run.err; rc=$?; set -e
   echo "--out $out: exit $rc: $(cat run.err)"
   [ "$rc" -eq 2 ] || { echo "expected exit 2"; exit 1; }
-  grep -q "$out" run.err && grep -qi "read-only" run.err || { echo "the message does not name the read-only directory"; exit 1; }
+  # The message's path is the directory or a file directly in it ("ro/spec.resolved.json: ...").
+  grep -qE -- "error: $out(/[^/ :]+)?: " run.err && grep -qi "read-only" run.err || { echo "the message does not name the read-only directory"; exit 1; }
 done
 echo "read_only_test: OK"
