@@ -41,6 +41,7 @@ add_library(photomodel_engine
   scan.cc
   stereo_rig.cc
   synthetic_scene.cc
+  undistortion.cc
 )
 target_include_directories(photomodel_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(photomodel_engine photomodel_git_commit)

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/error.h"
+#include "engine/undistortion.h"
 
 namespace photomodel {
 namespace {
@@ -18,6 +19,15 @@ cv::Mat Grey(const cv::Mat& rgb) {
   cv::Mat grey;
   cv::cvtColor(rgb, grey, cv::COLOR_RGB2GRAY);
   return grey;
+}
+
+// The detection mask of an undistorted image: its valid pixels less a margin of ORB's patch size
+// (31 px), so no keypoint's patch reaches the black border. Empty (everywhere) without distortion.
+cv::Mat Eroded(const cv::Mat& valid) {
+  if (valid.empty()) return valid;
+  cv::Mat out;
+  cv::erode(valid, out, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(33, 33)));
+  return out;
 }
 
 // camera_from_model from a plane (z = 0, mm) -> undistorted image homography: H ~ K [r1 r2 t].
@@ -62,10 +72,7 @@ FeaturePoseEstimator::FeaturePoseEstimator(const ModelImagePair& model_images,
   options_.Validate("features");
   ModelImages masks;
   BuildPhotoModel(model_images.background_rgb, model_images.cloth_rgb, model_camera, model_options, &masks);
-  cv::Mat cloth = model_images.cloth_rgb;
-  if (model_camera.camera.HasDistortion())
-    cv::undistort(model_images.cloth_rgb, cloth, model_camera.camera.CameraMatrix(),
-                  model_camera.camera.DistortionCoeffs());
+  const cv::Mat cloth = UndistortImage(model_images.cloth_rgb, model_camera.camera).image;
   std::vector<cv::KeyPoint> keypoints;
   MakeDetector(options_)->detectAndCompute(Grey(cloth), masks.mask_in, keypoints, model_descriptors_);
   const double sx = model_camera.MmPerPixelX(), sy = model_camera.MmPerPixelY();
@@ -88,11 +95,13 @@ FeaturePoseResult FeaturePoseEstimator::Estimate(const StereoRig& rig, const cv:
   const cv::BFMatcher matcher(options_.features == FeatureKind::kOrb ? cv::NORM_HAMMING : cv::NORM_HAMMING);
   for (int side = 0; side < 2; ++side) {
     const PinholeCamera& camera = rig[side].camera;
-    cv::Mat image = *images[side];
-    if (camera.HasDistortion()) cv::undistort(*images[side], image, camera.CameraMatrix(), camera.DistortionCoeffs());
+    // Features are detected only where the undistorted image has raw pixels: the border's edge
+    // would otherwise give corners of its own.
+    const UndistortedImage image = UndistortImage(*images[side], camera);
     std::vector<cv::KeyPoint> keypoints;
     cv::Mat descriptors;
-    MakeDetector(options_)->detectAndCompute(Grey(image), cv::noArray(), keypoints, descriptors);
+    MakeDetector(options_)->detectAndCompute(Grey(image.image), Eroded(image.valid), keypoints,
+                                             descriptors);
     if (descriptors.empty()) continue;
     std::vector<std::vector<cv::DMatch>> knn;
     matcher.knnMatch(model_descriptors_, descriptors, knn, 2);

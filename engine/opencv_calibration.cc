@@ -35,7 +35,8 @@ cv::Mat FindMatrix(const std::vector<cv::FileStorage>& files, const std::vector<
   throw InputError(names, "no matrix \"" + key + "\" found (expected M1, D1, M2, D2, R, T)");
 }
 
-PinholeCamera CameraFrom(const cv::Mat& k, const cv::Mat& d, const OpenCvImportOptions& o) {
+PinholeCamera CameraFrom(const cv::Mat& k, const cv::Mat& d, const OpenCvImportOptions& o,
+                         const std::string& where) {
   PinholeCamera c;
   c.width = o.width;
   c.height = o.height;
@@ -43,7 +44,10 @@ PinholeCamera CameraFrom(const cv::Mat& k, const cv::Mat& d, const OpenCvImportO
   c.fy = k.at<double>(1, 1);
   c.cx = k.at<double>(0, 2);
   c.cy = k.at<double>(1, 2);
-  for (int i = 0; i < std::min(5, d.cols); ++i) c.distortion[i] = d.at<double>(0, i);
+  // Every coefficient is kept: dropping k4..tau_y of a rational or tilted calibration would shift
+  // projections by tens of pixels.
+  c.distortion.assign(d.begin<double>(), d.end<double>());
+  DistortionModelName(c.distortion.size(), where);
   return c;
 }
 
@@ -72,8 +76,10 @@ StereoRig ImportOpenCvStereoCalibration(const std::vector<std::string>& paths,
   const cv::Mat t = FindMatrix(files, paths, "T", 1, 3, 3);
 
   StereoRig rig;
-  rig.left.camera = CameraFrom(m1, d1, options);
-  rig.right.camera = CameraFrom(m2, d2, options);
+  std::string names;
+  for (const auto& p : paths) names += (names.empty() ? "" : ", ") + p;
+  rig.left.camera = CameraFrom(m1, d1, options, names + ": D1");
+  rig.right.camera = CameraFrom(m2, d2, options, names + ": D2");
   Eigen::Matrix3d rotation;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) rotation(i, j) = r.at<double>(i, j);
@@ -81,8 +87,6 @@ StereoRig ImportOpenCvStereoCalibration(const std::vector<std::string>& paths,
   rig.right.camera_from_hand.translation() =
       Eigen::Vector3d(t.at<double>(0, 0), t.at<double>(0, 1), t.at<double>(0, 2)) *
       options.translation_scale_mm;
-  std::string names;
-  for (const auto& p : paths) names += (names.empty() ? "" : ", ") + p;
   rig.Validate(names);
   return rig;
 }

@@ -1,21 +1,14 @@
 #include "engine/photo_model.h"
 
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
 
 #include "engine/error.h"
+#include "engine/undistortion.h"
 
 namespace photomodel {
 namespace {
-
-cv::Mat Undistort(const cv::Mat& image, const PinholeCamera& camera) {
-  if (!camera.HasDistortion()) return image;
-  cv::Mat out;
-  cv::undistort(image, out, camera.CameraMatrix(), camera.DistortionCoeffs());
-  return out;
-}
 
 cv::Mat LargestRegion(const cv::Mat& mask) {
   cv::Mat labels, stats, centroids;
@@ -163,10 +156,9 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
                                          std::to_string(expected.height));
   CV_Assert(background_rgb.type() == CV_8UC3 && cloth_rgb.type() == CV_8UC3);
 
-  const cv::Mat background = Undistort(background_rgb, model_camera.camera);
-  const cv::Mat cloth = Undistort(cloth_rgb, model_camera.camera);
-  const cv::Mat background_hue = ComputeHueImage(background, options.hue);
-  const cv::Mat cloth_hue = ComputeHueImage(cloth, options.hue);
+  // The undistorted border has no hue: it is neither cloth nor part of the background's mean.
+  const cv::Mat background_hue = UndistortedHue(background_rgb, model_camera.camera, options.hue);
+  const cv::Mat cloth_hue = UndistortedHue(cloth_rgb, model_camera.camera, options.hue);
 
   PhotoModel model;
   model.options = options;
@@ -179,11 +171,11 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
   const int background_tenths = static_cast<int>(std::lround(model.background_hue_deg * 10)) %
                                 kHueTenthsPerTurn;
 
-  cv::Mat mask_in(cloth.size(), CV_8U, cv::Scalar(0));
-  for (int y = 0; y < cloth.rows; ++y) {
+  cv::Mat mask_in(cloth_rgb.size(), CV_8U, cv::Scalar(0));
+  for (int y = 0; y < cloth_rgb.rows; ++y) {
     const int16_t* h = cloth_hue.ptr<int16_t>(y);
     uint8_t* m = mask_in.ptr<uint8_t>(y);
-    for (int x = 0; x < cloth.cols; ++x)
+    for (int x = 0; x < cloth_rgb.cols; ++x)
       m[x] = (h[x] != kNoHue && CircularDifferenceTenths(h[x], background_tenths) > threshold_tenths)
                  ? 255 : 0;
   }
@@ -206,8 +198,8 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
   model.mm_per_px = 0.5 * (sx + sy);
   const int step = options.sampling_step_px;
   // Sample on a grid anchored at the image origin so the same images always give the same points.
-  for (int y = step / 2; y < cloth.rows; y += step) {
-    for (int x = step / 2; x < cloth.cols; x += step) {
+  for (int y = step / 2; y < cloth_rgb.rows; y += step) {
+    for (int x = step / 2; x < cloth_rgb.cols; x += step) {
       const bool in = mask_in.at<uint8_t>(y, x) != 0;
       const bool out = mask_out.at<uint8_t>(y, x) != 0;
       if (!in && !out) continue;
@@ -233,7 +225,8 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
 
 cv::Mat DrawModelOverlay(const cv::Mat& cloth_rgb, const PhotoModel& model,
                          const ModelCamera& model_camera, const ModelImages& images) {
-  cv::Mat overlay = cloth_rgb.clone();
+  // The model's pixels are those of the undistorted image: draw there.
+  cv::Mat overlay = UndistortImage(cloth_rgb, model_camera.camera).image.clone();
   const double sx = model_camera.MmPerPixelX(), sy = model_camera.MmPerPixelY();
   for (const auto& p : model.points) {
     const cv::Point center(static_cast<int>(std::lround(p.x_mm / sx + images.origin_px.x)),

@@ -1,8 +1,7 @@
 #include "engine/prepared_frame.h"
 
-#include <opencv2/calib3d.hpp>
-
 #include "engine/error.h"
+#include "engine/undistortion.h"
 
 namespace photomodel {
 namespace {
@@ -30,10 +29,7 @@ PreparedFrame PrepareFrame(const StereoRig& rig, const cv::Mat& left_rgb, const 
                                   " but the rig's " + names[side] + " camera is " +
                                   std::to_string(camera.width) + "x" +
                                   std::to_string(camera.height));
-    cv::Mat undistorted = image;
-    if (camera.HasDistortion())
-      cv::undistort(image, undistorted, camera.CameraMatrix(), camera.DistortionCoeffs());
-    frame.hue[side] = ComputeHueImage(undistorted, hue_options);
+    frame.hue[side] = UndistortedHue(image, camera, hue_options);
     frame.camera[side] = camera.WithoutDistortion();
     frame.camera_from_hand[side] = rig[side].camera_from_hand;
   }

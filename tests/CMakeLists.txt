@@ -15,6 +15,7 @@ add_executable(engine_tests
   engine/pose_tracker_test.cc
   engine/rng_test.cc
   engine/scan_test.cc
+  engine/undistortion_test.cc
 )
 target_link_libraries(engine_tests PRIVATE photomodel_engine photomodel_warnings GTest::gtest_main)
 target_compile_definitions(engine_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -37,6 +38,10 @@ add_test(NAME datasets_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/dataset
 add_test(NAME cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:photomodel>
          ${CMAKE_SOURCE_DIR})
 
+# Lens distortion through the CLI: rig-import (8 coefficients, the real sample), render, fitness, estimate, run.
+add_test(NAME distortion_cli_tests COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/distortion_cli_test.sh
+         $<TARGET_FILE:photomodel> ${CMAKE_SOURCE_DIR})
+
 add_executable(hw_tests
   hw/stereo_calibration_test.cc
   hw/stereo_capture_test.cc
@@ -46,6 +51,7 @@ add_executable(hw_tests
   hw/live_experiment_source_test.cc
   hw/pa10_arm_test.cc
   hw/pa10_kinematics_test.cc
+  hw/real_calibration_chain_test.cc
 )
 target_link_libraries(hw_tests PRIVATE photomodel_hw photomodel_warnings GTest::gtest_main)
 target_compile_definitions(hw_tests PRIVATE PHOTOMODEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

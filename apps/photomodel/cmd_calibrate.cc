@@ -81,6 +81,9 @@ int RunCalibrate(int argc, char** argv) {
        {"pattern", "CxR", "inner corners per row x per column (default 9x6)"},
        {"square-mm", "MM", "side of one chessboard square in mm (default 25)"},
        {"warn-rms", "PX", "warn when the stereo RMS reprojection error exceeds this (default 1)"},
+       {"distortion-model", "N",
+        "OpenCV distortion coefficients to fit: 5 plumb-bob (default), 8 rational, 12 + thin "
+        "prism, 14 + tilted sensor"},
        {"out", "FILE", "rig JSON to write (with --hand-eye: the PA10 JSON)"},
        {"hand-eye", "VIEWS", "hand-eye calibration from this views file (images + arm poses)"},
        {"rig", "FILE", "with --hand-eye: the stereo rig JSON (intrinsics, camera_from_hand)"},
@@ -101,6 +104,8 @@ int RunCalibrate(int argc, char** argv) {
     throw InputError("--square-mm", "expected a positive length");
   if (args.Has("hand-eye")) return RunHandEye(args, options.pattern);
   options.warn_rms_px = args.GetDouble("warn-rms", 1.0);
+  options.distortion_coefficients = static_cast<int>(args.GetInt("distortion-model", 5));
+  options.Validate("--distortion-model");
   if (!(options.warn_rms_px > 0)) throw InputError("--warn-rms", "expected a positive value in px");
   const std::string out = args.Get("out");
 
@@ -132,6 +137,8 @@ int RunCalibrate(int argc, char** argv) {
               r.cx, r.cy, result.right_rms_px);
   std::printf("baseline       %.2f mm, T = (%.2f, %.2f, %.2f) mm\n", result.baseline_mm, t.x(),
               t.y(), t.z());
+  std::printf("distortion     %zu coefficients (%s)\n", l.distortion.size(),
+              DistortionModelName(l.distortion.size(), "calibration result").c_str());
   std::printf("stereo RMS     %.3f px\n", result.stereo_rms_px);
   if (result.Poor(options.warn_rms_px)) {
     std::fprintf(stderr,

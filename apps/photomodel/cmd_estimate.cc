@@ -14,7 +14,15 @@
 namespace photomodel::cli {
 namespace {
 
-void PrintHuman(const EstimateResult& r, const std::optional<Pose>& truth) {
+// F at the ground truth on the same frame: tells a search that missed (F below it) from a
+// fitness whose peak is not at the truth (F above it).
+FitnessResult FitnessAtTruth(const StereoInputs& in, const FitnessOptions& options, const Pose& truth) {
+  const PreparedFrame frame = PrepareFrame(in.rig, in.left_rgb, in.right_rgb, options.hue);
+  return FitnessEvaluator(in.model, frame, options).Evaluate(truth);
+}
+
+void PrintHuman(const EstimateResult& r, const std::optional<Pose>& truth,
+                const std::optional<FitnessResult>& at_truth) {
   const OptimizerSummary& s = r.summary;
   std::printf("best pose     %s\n", ToString(s.best_pose).c_str());
   std::printf("              in-plane angle %.2f deg, tilt %.2f deg\n", InPlaneAngleDeg(s.best_pose),
@@ -23,7 +31,8 @@ void PrintHuman(const EstimateResult& r, const std::optional<Pose>& truth) {
   std::printf("search        %d generations, %lld evaluations, %.3f s, stopped: %s\n", s.generations,
               static_cast<long long>(s.evaluations), s.wall_seconds, ToString(s.termination).c_str());
   if (truth) {
-    std::printf("ground truth  %s, F at truth shown by `photomodel fitness`\n", ToString(*truth).c_str());
+    std::printf("ground truth  %s, F at truth %.4f (F_L %.4f, F_R %.4f)\n", ToString(*truth).c_str(),
+                at_truth->f, at_truth->f_left, at_truth->f_right);
     std::printf("error         translation %.2f mm (depth %.2f mm), rotation %.2f deg (in-plane %.2f "
                 "deg, tilt %.2f deg)\n",
                 TranslationErrorMm(s.best_pose, *truth), s.best_pose.z_mm - truth->z_mm,
@@ -40,7 +49,10 @@ int RunEstimate(int argc, char** argv) {
   specs.push_back(OptimizerSpec());
   specs.push_back(SearchSpec());
   specs.push_back({"seed", "N", "random seed of the search (default 1)"});
-  specs.push_back({"truth", "X,Y,Z,E1,E2,E3", "ground-truth pose, to report the pose error"});
+  specs.push_back({"truth", "X,Y,Z,E1,E2,E3",
+                   "ground-truth pose, to report the pose error and F at it: x, y, z in mm, "
+                   "E1-E3 the unit quaternion's vector part (not angles: 0.2 about z is a turn of "
+                   "2 asin(0.2) = 23 deg)"});
   specs.push_back({"demo", "", "use the built-in synthetic example instead of files"});
   specs.push_back(LiveSpec());
   specs.push_back({"json", "", "print JSON instead of text"});
@@ -94,6 +106,8 @@ int RunEstimate(int argc, char** argv) {
   }
   const EstimateResult result = EstimatePose(in.model, in.rig, in.left_rgb, in.right_rgb,
                                              fitness_options, *optimizer, space, seed, progress);
+  std::optional<FitnessResult> at_truth;
+  if (truth) at_truth = FitnessAtTruth(in, fitness_options, *truth);
   if (args.Has("json")) {
     Json j = OptimizerSummaryToJson(result.summary, true);
     j["fitness"] = FitnessResultToJson(result.best);
@@ -102,10 +116,11 @@ int RunEstimate(int argc, char** argv) {
       j["ground_truth"] = PoseToJson(*truth);
       j["translation_error_mm"] = TranslationErrorMm(result.summary.best_pose, *truth);
       j["rotation_error_deg"] = RotationErrorDeg(result.summary.best_pose, *truth);
+      j["fitness_at_truth"] = FitnessResultToJson(*at_truth);
     }
     std::cout << j.dump(2) << "\n";
   } else {
-    PrintHuman(result, truth);
+    PrintHuman(result, truth, at_truth);
   }
   return 0;
 }

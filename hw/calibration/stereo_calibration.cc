@@ -7,7 +7,7 @@
 namespace photomodel {
 namespace {
 
-PinholeCamera CameraFrom(const cv::Mat& k, const cv::Mat& d, cv::Size size) {
+PinholeCamera CameraFrom(const cv::Mat& k, const cv::Mat& d, cv::Size size, int coefficients) {
   PinholeCamera camera;
   camera.width = size.width;
   camera.height = size.height;
@@ -15,8 +15,12 @@ PinholeCamera CameraFrom(const cv::Mat& k, const cv::Mat& d, cv::Size size) {
   camera.fy = k.at<double>(1, 1);
   camera.cx = k.at<double>(0, 2);
   camera.cy = k.at<double>(1, 2);
-  for (int i = 0; i < 5 && i < static_cast<int>(d.total()); ++i)
-    camera.distortion[i] = d.at<double>(i);
+  // stereoCalibrate may hand back all 14 of OpenCV's coefficients for the rational model; those
+  // beyond the fitted model were held at zero, so the model's own count is kept.
+  camera.distortion.assign(d.begin<double>(), d.end<double>());
+  for (size_t i = static_cast<size_t>(coefficients); i < camera.distortion.size(); ++i)
+    CV_Assert(camera.distortion[i] == 0.0);
+  camera.distortion.resize(static_cast<size_t>(coefficients), 0.0);
   return camera;
 }
 
@@ -26,6 +30,10 @@ void StereoCalibrationOptions::Validate(const std::string& where) const {
   pattern.Validate(where);
   if (min_pairs < 1) throw InputError(where, "min_pairs: expected at least 1");
   if (!(warn_rms_px > 0)) throw InputError(where, "warn_rms_px: expected a positive value");
+  const int n = distortion_coefficients;
+  if (n != 5 && n != 8 && n != 12 && n != 14)
+    throw InputError(where, "distortion model of " + std::to_string(n) +
+                                " coefficients: expected 5, 8, 12 or 14");
 }
 
 StereoCalibrationResult CalibrateStereo(const std::vector<StereoImagePaths>& pairs,
@@ -78,6 +86,9 @@ StereoCalibrationResult CalibrateStereo(const std::vector<StereoImagePaths>& pai
   int flags = 0;
   if (options.fix_k3) flags |= cv::CALIB_FIX_K3;
   if (options.zero_tangential) flags |= cv::CALIB_ZERO_TANGENT_DIST;
+  if (options.distortion_coefficients >= 8) flags |= cv::CALIB_RATIONAL_MODEL;
+  if (options.distortion_coefficients >= 12) flags |= cv::CALIB_THIN_PRISM_MODEL;
+  if (options.distortion_coefficients >= 14) flags |= cv::CALIB_TILTED_MODEL;
   cv::Mat k_left, d_left, k_right, d_right;
   std::vector<cv::Mat> rvecs, tvecs;
   result.left_rms_px =
@@ -90,8 +101,8 @@ StereoCalibrationResult CalibrateStereo(const std::vector<StereoImagePaths>& pai
       flags | cv::CALIB_USE_INTRINSIC_GUESS,
       cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-6));
 
-  result.rig.left.camera = CameraFrom(k_left, d_left, size);
-  result.rig.right.camera = CameraFrom(k_right, d_right, size);
+  result.rig.left.camera = CameraFrom(k_left, d_left, size, options.distortion_coefficients);
+  result.rig.right.camera = CameraFrom(k_right, d_right, size, options.distortion_coefficients);
   result.rig.left.camera_from_hand = RigidTransform::Identity();
   RigidTransform right_from_left = RigidTransform::Identity();
   for (int i = 0; i < 3; ++i) {

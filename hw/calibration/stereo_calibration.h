@@ -18,6 +18,9 @@ struct StereoCalibrationOptions {
   double warn_rms_px = 1.0;      // RMS reprojection error above which the result is called poor
   bool fix_k3 = true;            // k3 = 0: well-conditioned for few views (OpenCV's advice)
   bool zero_tangential = false;  // p1 = p2 = 0
+  // OpenCV's distortion model by its coefficient count: 5 plumb-bob (default), 8 rational,
+  // 12 + thin prism, 14 + tilted sensor. More coefficients need more, better spread views.
+  int distortion_coefficients = 5;
   void Validate(const std::string& where) const;
 };
 

@@ -21,8 +21,24 @@ PinholeCamera DistortedCamera() {
   return c;
 }
 
-TEST(PinholeCameraTest, ProjectionEqualsOpenCvProjectPointsWithDistortion) {
-  const PinholeCamera camera = DistortedCamera();
+// Realistic coefficients of each OpenCV model (a wide-angle lens; the tilt is half a degree).
+std::vector<double> Coefficients(size_t count) {
+  const std::vector<double> all = {-0.28, 0.09, 0.0012, -0.0003, 0.02, 0.05, -0.01, 0.004,
+                                   0.0015, -0.0004, -0.0011, 0.0003, 0.0087, -0.0052};
+  return std::vector<double>(all.begin(), all.begin() + static_cast<long>(count));
+}
+
+class DistortionModelTest : public ::testing::TestWithParam<size_t> {
+ protected:
+  PinholeCamera Camera() const {
+    PinholeCamera c = DistortedCamera();
+    c.distortion = Coefficients(GetParam());
+    return c;
+  }
+};
+
+TEST_P(DistortionModelTest, ProjectionEqualsOpenCvProjectPoints) {
+  const PinholeCamera camera = Camera();
   Rng rng(7);
   std::vector<cv::Point3d> points;
   for (int i = 0; i < 500; ++i)
@@ -45,8 +61,8 @@ TEST(PinholeCameraTest, ProjectionEqualsOpenCvProjectPointsWithDistortion) {
   }
 }
 
-TEST(PinholeCameraTest, UnprojectDistortedInvertsProject) {
-  const PinholeCamera camera = DistortedCamera();
+TEST_P(DistortionModelTest, UnprojectDistortedInvertsProject) {
+  const PinholeCamera camera = Camera();
   for (double u : {20.0, 200.0, 342.5, 600.0})
     for (double v : {15.0, 233.9, 460.0}) {
       const Eigen::Vector3d ray = camera.UnprojectDistorted(Eigen::Vector2d(u, v));
@@ -55,6 +71,29 @@ TEST(PinholeCameraTest, UnprojectDistortedInvertsProject) {
       EXPECT_NEAR(back.x(), u, 1e-6);
       EXPECT_NEAR(back.y(), v, 1e-6);
     }
+}
+
+TEST_P(DistortionModelTest, SurvivesJsonRoundTripWithEveryCoefficient) {
+  const PinholeCamera camera = Camera();
+  const PinholeCamera back = CameraFromJson(JsonReader(CameraToJson(camera), "test"));
+  EXPECT_EQ(back.distortion, camera.distortion);
+}
+
+INSTANTIATE_TEST_SUITE_P(OpenCvModels, DistortionModelTest, ::testing::Values(4, 5, 8, 12, 14));
+
+TEST(PinholeCameraTest, CoefficientCountsOpenCvDoesNotDefineAreRefusedNamingTheCount) {
+  PinholeCamera c = DistortedCamera();
+  for (size_t count : {1, 3, 6, 7, 9, 13, 15}) {
+    c.distortion.assign(count, 0.01);
+    try {
+      c.Validate("rig.json: left");
+      ADD_FAILURE() << count << " coefficients accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::to_string(count) + " distortion coefficients"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(PinholeCameraTest, PointsBehindTheCameraDoNotProject) {

@@ -68,6 +68,37 @@ TEST(OpenCvImportTest, ReadsTheSampleIntrinsicsAndAnExtrinsicsFile) {
             std::string::npos);
 }
 
+// An OpenCV calibration file with `count` coefficients per camera (CALIB_RATIONAL_MODEL etc.).
+std::string CalibrationWithCoefficients(int count) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("photomodel_calib_" + std::to_string(count) + ".yml");
+  cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+  const cv::Mat k = (cv::Mat_<double>(3, 3) << 530, 0, 320, 0, 530, 240, 0, 0, 1);
+  cv::Mat d(1, count, CV_64F);
+  for (int i = 0; i < count; ++i) d.at<double>(0, i) = 0.001 * (i + 1);
+  fs << "M1" << k << "D1" << d << "M2" << k << "D2" << d;
+  fs << "R" << cv::Mat::eye(3, 3, CV_64F) << "T" << (cv::Mat_<double>(3, 1) << -120, 0, 0);
+  return path.string();
+}
+
+TEST(OpenCvImportTest, KeepsEveryCoefficientOfEachOpenCvModel) {
+  for (int count : {4, 5, 8, 12, 14}) {
+    const StereoRig rig = ImportOpenCvStereoCalibration({CalibrationWithCoefficients(count)}, {});
+    ASSERT_EQ(rig.left.camera.distortion.size(), static_cast<size_t>(count));
+    EXPECT_DOUBLE_EQ(rig.right.camera.distortion.back(), 0.001 * count);
+    // And the rig JSON keeps them too.
+    const StereoRig back = RigFromJson(RigToJson(rig), "rig.json");
+    EXPECT_EQ(back.right.camera.distortion, rig.right.camera.distortion);
+  }
+}
+
+TEST(OpenCvImportTest, RefusesACoefficientCountOpenCvDoesNotDefine) {
+  const std::string message =
+      ErrorOf([] { ImportOpenCvStereoCalibration({CalibrationWithCoefficients(6)}, {}); });
+  EXPECT_NE(message.find("D1"), std::string::npos) << message;
+  EXPECT_NE(message.find("6 distortion coefficients"), std::string::npos) << message;
+}
+
 TEST(OptionsJsonTest, FitnessOptionsRoundTripAndRejectUnknownKeys) {
   FitnessOptions o;
   o.hue_scale = HueScale::kOpenCv180;
