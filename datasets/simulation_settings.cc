@@ -76,6 +76,13 @@ std::vector<FrameKey> SimulationSettings::Keys() const {
 }
 
 SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::string& base_dir) {
+  // An experiment spec given where a simulation spec belongs: say so, instead of listing this
+  // format's keys once for each of the experiment's.
+  if (r.json().is_object() && r.json().contains("dataset") &&
+      (r.json().contains("conditions") || r.json().contains("optimizer") || r.json().contains("trials")))
+    throw InputError(r.Where(), "this is an experiment spec (it has \"dataset\"): run it with "
+                                "`photomodel run`; `photomodel simulate` takes a simulation spec, "
+                                "the object under an experiment's dataset.simulate (datasets/README.md)");
   r.RejectUnknownKeys({"seed", "cloths", "light_sources", "lux", "repeats", "model_conditions",
                        "lights", "camera", "model_camera_settings", "rig", "model_camera",
                        "background_rgb", "observation_pose", "pose_jitter", "wrinkles",

@@ -27,6 +27,9 @@ expect_exit 2 'did you mean "lux"' "unknown spec key" "$bin" simulate "$work/bad
 echo '{"camera": {"exposure": {"mode": "manual"}}}' > "$work/bad2.json"
 expect_exit 2 "camera.exposure.mode" "bad exposure mode names its field" "$bin" simulate "$work/bad2.json" --out "$work/c"
 expect_exit 2 "--out" "missing --out" "$bin" simulate "$work/spec.json"
+echo '{"name": "e", "dataset": {"simulate": {}}, "optimizer": {"kind": "ga"}, "trials": 1}' > "$work/experiment.json"
+expect_exit 2 "this is an experiment spec" "an experiment spec given to simulate" \
+  "$bin" simulate "$work/experiment.json" --out "$work/d"
 
 echo "$failures failure(s)"
 [ "$failures" = 0 ]
