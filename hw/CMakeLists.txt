@@ -16,9 +16,11 @@ add_library(photomodel_hw
   pa10/simulated_arm.cc
   pa10/simulated_controller.cc
   pa10/clock.cc
+  pa10/joint_trajectory.cc
   pa10/pa10_arcnet_arm.cc
   pa10/pa10_config.cc
   pa10/pa10_kinematics.cc
+  pa10/pa10_status.cc
   pa10/transport.cc
   session/capture_session.cc
   session/dataset_recorder.cc

@@ -1,5 +1,5 @@
-// photomodel arm: PA10 forward kinematics (hand and camera poses in the world frame) and moves on
-// the simulated arm or the real one over ARCNET.
+// photomodel arm: PA10 forward kinematics (hand and camera poses in the world frame); moves, status
+// and alarm clearing on the simulated arm or the real one over ARCNET.
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -10,7 +10,9 @@
 #include "engine/stereo_rig.h"
 #include "hw/pa10/pa10_arcnet_arm.h"
 #include "hw/pa10/pa10_kinematics.h"
+#include "hw/pa10/pa10_status.h"
 #include "hw/pa10/simulated_arm.h"
+#include "hw/pa10/transport.h"
 
 namespace photomodel::cli {
 namespace {
@@ -53,6 +55,40 @@ void PrintState(const ArmState& s) {
   std::printf("\nservo %s, brakes %s%s%s\n", s.servo_on ? "on" : "off",
               s.brakes_released ? "released" : "on", s.alarm ? ", ALARM: " : "",
               s.alarm_text.c_str());
+  if (!s.warning_text.empty()) std::printf("warning: %s\n", s.warning_text.c_str());
+}
+
+// Every axis's angle, speed, torque and status word, decoded (pa10_status.h).
+void PrintStatus(const ArmState& s) {
+  std::printf("axis  angle (deg)  speed (deg/s)  torque (N m)  status\n");
+  for (int j = 0; j < kPa10Joints; ++j) {
+    std::string flags;
+    for (const std::string& line : DescribeServoStatus(s.servo_status[j]))
+      flags += (flags.empty() ? "" : ", ") + line;
+    std::printf("%4d  %11.4f  %13.3f  %12.4f  0x%04X %s\n", j + 1, RadToDeg(s.angles_rad[j]),
+                RadToDeg(s.speeds_rad_s[j]), s.torques_nm[j], s.servo_status[j], flags.c_str());
+  }
+  std::string flags;
+  for (const std::string& line : DescribeArmStatus(s.arm_status))
+    flags += (flags.empty() ? "" : ", ") + line;
+  std::printf("arm   0x%04X %s\n", s.arm_status, flags.c_str());
+  PrintState(s);
+}
+
+std::unique_ptr<Arm> OpenArm(const Args& args, const Pa10Config& config, Clock* clock,
+                             const std::string& action) {
+  if (args.Has("simulate") == args.Has("arcnet")) {
+    throw InputError("arm " + action, "expected exactly one of --simulate and --arcnet IFACE");
+  }
+  if (args.Has("simulate")) {
+    Pa10DriverOptions options = SimulatedArm::SimulationDriverOptions();
+    options.send_start_brake_release = args.Has("start-brake-release");
+    return std::make_unique<SimulatedArm>(config, SimulatedControllerOptions{}, options);
+  }
+  Pa10DriverOptions options;
+  options.send_start_brake_release = args.Has("start-brake-release");
+  return std::make_unique<Pa10ArcnetArm>(OpenArcnetRawSocket(args.Get("arcnet")), config, clock,
+                                         options);
 }
 
 }  // namespace
@@ -62,27 +98,48 @@ int RunArm(int argc, char** argv) {
       "arm",
       "PA10 arm. `arm fk --joints-deg ...` prints the flange, hand and (with --rig) camera "
       "poses in the world (robot base) frame; `arm move --joints-deg ... --simulate` or "
-      "`--arcnet IFACE` moves the arm there; `arm config` prints the PA10 JSON (defaults or "
-      "--config). DH parameters and the protocol's assumptions: hw/README.md.",
+      "`--arcnet IFACE` moves the arm there; `arm status` reads and decodes the controller's "
+      "status words (`--table`: the status bits and alarm codes); `arm clear-alarm` clears the "
+      "servos' alarms; `arm config` prints the PA10 JSON (defaults or --config). DH parameters "
+      "and the protocol: hw/README.md.",
       {{"joints-deg", "S1,...,W2", "seven joint angles in degrees"},
        {"config", "FILE", "PA10 JSON (DH, joint limits, flange_from_hand); default: PA10-7C"},
        {"rig", "FILE", "rig JSON: also print the cameras' poses in the world"},
        {"speed", "FRACTION", "move at this fraction (0, 1] of the speed limits (default 0.2)"},
-       {"simulate", "", "move the simulated arm"},
-       {"arcnet", "IFACE", "move the real arm over this ARCNET interface (e.g. arc0)"}},
+       {"simulate", "", "the simulated arm (the driver against a simulated controller)"},
+       {"arcnet", "IFACE", "the real arm over this ARCNET interface (e.g. arc0)"},
+       {"start-brake-release", "", "also send 'T' after 'S' before moving (hw/README.md)"},
+       {"table", "", "arm status: print the status bits and alarm codes"}},
       argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
     return 0;
   }
   if (args.Positional().size() != 1)
-    throw InputError("arm", "expected one action: fk, move or config");
+    throw InputError("arm", "expected one action: fk, move, status, clear-alarm or config");
   const std::string action = args.Positional()[0];
   const Pa10Config config =
       args.Has("config") ? LoadPa10Config(args.Get("config")) : Pa10Config::Default7C();
   if (action == "config") {
     std::cout << Pa10ConfigToJson(config).dump(2) << "\n";
     return 0;
+  }
+  SteadyClock clock;
+  if (action == "status" || action == "clear-alarm") {
+    if (action == "status" && args.Has("table")) {
+      std::cout << StatusTablesText();
+      return 0;
+    }
+    const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock, action);
+    if (action == "clear-alarm") arm->ClearAlarm();
+    const ArmState state = arm->State();
+    std::printf("%s\n", arm->Describe().c_str());
+    PrintStatus(state);
+    return state.alarm ? 1 : 0;
+  }
+  if (action != "fk" && action != "move") {
+    throw InputError("arm", "unknown action \"" + action +
+                                "\", expected fk, move, status, clear-alarm or config");
   }
   const JointVector q = ParseJointsDeg(args.Get("joints-deg"));
   if (action == "fk") {
@@ -97,19 +154,12 @@ int RunArm(int argc, char** argv) {
     }
     return 0;
   }
-  if (action != "move")
-    throw InputError("arm", "unknown action \"" + action + "\", expected fk, move or config");
   const double speed = args.GetDouble("speed", 0.2);
-  if (args.Has("simulate") == args.Has("arcnet")) {
-    throw InputError("arm move", "expected exactly one of --simulate and --arcnet IFACE");
+  // A target beyond a joint limit or a zero speed is bad input, refused before any motion.
+  if (const std::string why = CheckTarget(config, q, speed); !why.empty()) {
+    throw InputError(why.rfind("speed", 0) == 0 ? "--speed" : "--joints-deg", why);
   }
-  std::unique_ptr<Arm> arm;
-  SteadyClock clock;
-  if (args.Has("simulate")) {
-    arm = std::make_unique<SimulatedArm>(config);
-  } else {
-    arm = std::make_unique<Pa10ArcnetArm>(OpenArcnetRawSocket(args.Get("arcnet")), config, &clock);
-  }
+  const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock, action);
   arm->Start();
   const MoveResult r = arm->MoveTo(q, speed);
   std::printf("%s: %s%s%s after %d cycles, %.3f s\n", arm->Describe().c_str(),

@@ -19,6 +19,8 @@ std::string ToString(MoveOutcome outcome) {
       return "limit breach";
     case MoveOutcome::kProtocolError:
       return "protocol error";
+    case MoveOutcome::kCommTimeout:
+      return "communication timeout";
   }
   return "?";
 }

@@ -19,11 +19,15 @@ class ArmError : public std::runtime_error {
 struct ArmState {
   JointVector angles_rad{};
   JointVector speeds_rad_s{};
-  JointVector torques_nm{};
-  bool servo_on = false;
-  bool brakes_released = false;
+  JointVector torques_nm{};  // motor torques as the controller reports them
+  bool servo_on = false;         // every servo powered (as last reported)
+  bool brakes_released = false;  // as last commanded (the controller does not report brakes)
   bool alarm = false;
-  std::string alarm_text;  // which axis and why, when `alarm`
+  std::string alarm_text;    // which axis and which alarm, with its description, when `alarm`
+  std::string warning_text;  // angle limits reached, supply temperature
+  // The controller's raw status words of its last reply (pa10_status.h decodes them).
+  std::array<uint16_t, kPa10Joints> servo_status{};
+  uint16_t arm_status = 0;
 };
 
 enum class MoveOutcome {
@@ -33,6 +37,7 @@ enum class MoveOutcome {
   kAlarm,          // the controller reported an alarm (incl. its watchdog): stop sent
   kLimitBreach,    // a reported angle or speed outside the limits: stop sent
   kProtocolError,  // malformed or out-of-sequence reply: stop sent
+  kCommTimeout,    // our cycle came later than the controller's watchdog allows: stop sent
 };
 std::string ToString(MoveOutcome outcome);
 
@@ -50,14 +55,15 @@ class Arm {
   virtual ~Arm() = default;
   virtual std::string Describe() const = 0;
   virtual const Pa10Config& Config() const = 0;
-  // Servo on and brakes released; throws ArmError if the controller refuses or does not answer.
+  // Checks that the arm answers without an alarm and enables moves; throws ArmError otherwise.
   virtual void Start() = 0;
-  // Zero speed, brakes on. Never throws for a silent controller (it is already stopping).
+  // Disables moves (and brakes, ending control, if a move was cut short). Never throws for a
+  // silent controller (it is already stopping).
   virtual void Stop() = 0;
   virtual void ClearAlarm() = 0;
   virtual ArmState State() = 0;
   // Moves all joints along a straight line in joint space, arriving together, each joint at most
-  // `speed_fraction` (0, 1] of its speed limit.
+  // `speed_fraction` (0, 1] of its speed limit (trapezoidal speed profile, joint_trajectory.h).
   virtual MoveResult MoveTo(const JointVector& target_rad, double speed_fraction) = 0;
 };
 

@@ -1,8 +1,12 @@
-// The PA10 over its controller's ARCNET protocol (arcnet_packet.h): start control and brake
-// release, then one motion command per 2 ms cycle, each answered by the controller with every
-// axis's status, angle, speed and torque. The driver's watchdog: a reply that does not come
-// within the reply timeout stops the arm; so do an alarm bit and a reported angle or speed
-// outside the limits. Every outcome is reported in MoveResult.
+// The PA10 over its controller's ARCNET protocol (arcnet_packet.h). The controller takes joint
+// velocities, so a move is a joint-space trajectory (joint_trajectory.h) sampled every 2 ms
+// cycle: start control ('S'), optionally start brake release ('T'), a motion command ('C') with
+// brakes on to read where the arm is, then one velocity command per cycle with the brakes
+// released (trajectory speed plus a correction towards the trajectory's angle), a last command
+// with the brakes on, and stop control ('E'). Every command is answered; the next must follow
+// the answer within the controller's 10 ms watchdog. The driver stops the arm and reports when a
+// reply is late or missing, malformed or out of sequence, carries an alarm, or shows an angle or
+// speed outside the limits, and when its own cycle was late (the controller will have stopped).
 #pragma once
 
 #include <memory>
@@ -16,13 +20,21 @@
 namespace photomodel {
 
 struct Pa10DriverOptions {
-  uint8_t node_id = 1;             // our ARCNET node
-  uint8_t controller_id = 2;       // the controller's node
-  int64_t cycle_us = 2000;         // the controller's 2 ms cycle
-  int reply_timeout_ms = 20;       // no reply within this: stop and report
-  double speed_margin = 1.02;      // a reported speed above limit * margin is a breach
-  double angle_margin_rad = 1e-3;  // a reported angle beyond a limit by more than this is a breach
+  uint8_t node_id = kPa10HostNode;
+  uint8_t controller_id = kPa10ControllerNode;
+  int64_t cycle_us = 2000;      // the controller's communication cycle
+  int64_t watchdog_us = 10000;  // the controller's: a command must follow each reply within it
+  int reply_timeout_ms = 10;    // a reply not within this is "no reply"
+  // Send 'T' after 'S'. Off by default: the public driver defines it but never sends it (it
+  // releases the brakes through the motion command's brake bit); hw/README.md.
+  bool send_start_brake_release = false;
+  // Set every axis's "stop on another axis's alarm" bit (the public driver leaves it clear).
+  bool stop_all_axes_on_alarm = false;
+  double position_gain_per_s = 20;  // correction towards the trajectory's angle
+  double speed_margin = 1.02;       // a reported speed above limit * margin is a breach
+  double angle_margin_rad = 1e-3;   // a reported angle beyond a limit by more than this is one
   double arrival_tolerance_rad = 1e-4;
+  int settle_cycles = 250;  // after the trajectory, at most this many cycles to arrive
   void Validate() const;
 };
 
@@ -33,28 +45,40 @@ class Pa10ArcnetArm : public Arm {
 
   std::string Describe() const override;
   const Pa10Config& Config() const override { return config_; }
+  // Reads the arm's state (S, one braked C, E) and enables moves; throws ArmError on an alarm
+  // or a silent controller.
   void Start() override;
   void Stop() override;
+  // One clear alarm ('A') per axis (numbered 1..7, as the public driver does), then a fresh read.
   void ClearAlarm() override;
+  // A fresh read (S, one braked C, E).
   ArmState State() override;
   MoveResult MoveTo(const JointVector& target_rad, double speed_fraction) override;
 
  private:
-  // Sends one request and waits for its reply; nullopt with `error` set on timeout or a bad reply
-  // (`*protocol` tells which).
-  std::optional<ArcnetPacket> Transact(Pa10MessageType type,
-                                       const std::array<AxisWords, kPa10Joints>& axes,
-                                       std::string* error, bool* protocol);
-  ArmState StateFrom(const ArcnetPacket& reply) const;
-  // Stops (best effort) and fills `result`.
-  void Abort(MoveOutcome outcome, const std::string& message, MoveResult* result);
-  std::string CheckReported(const ArmState& state) const;
+  struct Failure {
+    MoveOutcome outcome;
+    std::string message;
+  };
+  // Sends one frame and waits for its answer (same frame number, from the controller); for a
+  // motion command also decodes the reply into last_state_.
+  std::optional<Failure> Exchange(Pa10MessageType type, std::vector<uint8_t> data);
+  std::optional<Failure> SendCommand(const JointVector& speeds_rad_s, bool brakes_on);
+  std::optional<Failure> ReadFresh();  // S, braked C, E
+  void UpdateState(const MotionReply& reply, bool brakes_on);
+  std::string CheckReported() const;
+  // Brakes on and stop control (best effort), then fills `result`.
+  void Abort(const Failure& failure, MoveResult* result);
 
   std::unique_ptr<Transport> transport_;
   Pa10Config config_;
   Clock* clock_;
   Pa10DriverOptions options_;
-  uint16_t frame_counter_ = 0;
+  uint8_t frame_number_ = 0;
+  bool started_ = false;
+  bool in_control_ = false;
+  bool command_brakes_on_ = true;  // of the motion command being exchanged
+  std::optional<int64_t> last_reply_us_;  // while in control: when the last answer came
   ArmState last_state_;
 };
 

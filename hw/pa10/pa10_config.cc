@@ -17,9 +17,11 @@ Pa10Config Pa10Config::Default7C() {
   c.dh = {DhLink{0, -90, 317, 0}, DhLink{0, 90, 0, 0}, DhLink{0, -90, 450, 0}, DhLink{0, 90, 0, 0},
           DhLink{0, -90, 480, 0}, DhLink{0, 90, 0, 0}, DhLink{0, 0, 70, 0}};
   // To be verified against the controller's manual: ranges and rated speeds as commonly quoted.
-  c.limits = {JointLimit{-177, 177, 57},  JointLimit{-94, 94, 57},    JointLimit{-174, 174, 114},
-              JointLimit{-137, 137, 114}, JointLimit{-255, 255, 360}, JointLimit{-165, 165, 360},
-              JointLimit{-255, 255, 360}};
+  // Accelerations: our choice, full speed in 0.25 s (no public source gives the PA10's).
+  c.limits = {JointLimit{-177, 177, 57, 228},   JointLimit{-94, 94, 57, 228},
+              JointLimit{-174, 174, 114, 456},  JointLimit{-137, 137, 114, 456},
+              JointLimit{-255, 255, 360, 1440}, JointLimit{-165, 165, 360, 1440},
+              JointLimit{-255, 255, 360, 1440}};
   return c;
 }
 
@@ -34,6 +36,7 @@ void Pa10Config::Validate(const std::string& where) const {
     const JointLimit& lim = limits[j];
     if (!(lim.min_deg < lim.max_deg)) throw InputError(at, "expected min_deg < max_deg");
     if (!(lim.max_speed_deg_s > 0)) throw InputError(at, "expected max_speed_deg_s > 0");
+    if (!(lim.max_accel_deg_s2 > 0)) throw InputError(at, "expected max_accel_deg_s2 > 0");
   }
   ValidateRotation(flange_from_hand.linear(), where + ": flange_from_hand");
 }
@@ -48,6 +51,7 @@ bool Pa10Config::WithinLimits(const JointVector& q) const {
 double Pa10Config::MinRad(int j) const { return DegToRad(limits[j].min_deg); }
 double Pa10Config::MaxRad(int j) const { return DegToRad(limits[j].max_deg); }
 double Pa10Config::MaxSpeedRadS(int j) const { return DegToRad(limits[j].max_speed_deg_s); }
+double Pa10Config::MaxAccelRadS2(int j) const { return DegToRad(limits[j].max_accel_deg_s2); }
 
 Json Pa10ConfigToJson(const Pa10Config& c) {
   Json dh = Json::array(), limits = Json::array();
@@ -58,7 +62,8 @@ Json Pa10ConfigToJson(const Pa10Config& c) {
                   {"theta_offset_deg", c.dh[j].theta_offset_deg}});
     limits.push_back({{"min_deg", c.limits[j].min_deg},
                       {"max_deg", c.limits[j].max_deg},
-                      {"max_speed_deg_s", c.limits[j].max_speed_deg_s}});
+                      {"max_speed_deg_s", c.limits[j].max_speed_deg_s},
+                      {"max_accel_deg_s2", c.limits[j].max_accel_deg_s2}});
   }
   return {{"format", "photomodel.pa10"},
           {"version", 1},
@@ -92,9 +97,11 @@ Pa10Config Pa10ConfigFromJson(const Json& json, const std::string& source) {
     if (lims.ArraySize() != kPa10Joints) r.Fail("joint_limits", "expected 7 entries");
     for (int j = 0; j < kPa10Joints; ++j) {
       const JsonReader l = lims.Element(j);
-      l.RejectUnknownKeys({"min_deg", "max_deg", "max_speed_deg_s"});
+      l.RejectUnknownKeys({"min_deg", "max_deg", "max_speed_deg_s", "max_accel_deg_s2"});
+      // 375 deg/s: the controller's speed word (s16, 5000 counts per rad/s) holds 6.55 rad/s.
+      const double speed = l.NumberIn("max_speed_deg_s", 1e-6, 375);
       c.limits[j] = JointLimit{l.NumberIn("min_deg", -360, 360), l.NumberIn("max_deg", -360, 360),
-                               l.NumberIn("max_speed_deg_s", 1e-6, 3600)};
+                               speed, l.NumberIn("max_accel_deg_s2", 1e-6, 1e5, 4 * speed)};
       if (!(c.limits[j].min_deg < c.limits[j].max_deg)) {
         l.Fail("max_deg", "expected max_deg > min_deg");
       }

@@ -26,6 +26,7 @@ struct JointLimit {
   double min_deg = -180;
   double max_deg = 180;
   double max_speed_deg_s = 57;
+  double max_accel_deg_s2 = 228;  // the trajectory's ramps (our choice: full speed in 0.25 s)
 };
 
 struct Pa10Config {
@@ -43,10 +44,12 @@ struct Pa10Config {
   double MinRad(int joint) const;
   double MaxRad(int joint) const;
   double MaxSpeedRadS(int joint) const;
+  double MaxAccelRadS2(int joint) const;
 };
 
 // {"format": "photomodel.pa10", "version": 1, "dh": [7 x {"a_mm", "alpha_deg", "d_mm",
-//  "theta_offset_deg"}], "joint_limits": [7 x {"min_deg", "max_deg", "max_speed_deg_s"}],
+//  "theta_offset_deg"}], "joint_limits": [7 x {"min_deg", "max_deg", "max_speed_deg_s",
+//  "max_accel_deg_s2" (optional: 4 x max_speed_deg_s)}],
 //  "flange_from_hand": TRANSFORM}; "dh", "joint_limits", "flange_from_hand" default to Default7C().
 Json Pa10ConfigToJson(const Pa10Config& config);
 Pa10Config Pa10ConfigFromJson(const Json& json, const std::string& source);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "hw/pa10/pa10_status.h"
+
 namespace photomodel {
 
 SimulatedPa10Controller::SimulatedPa10Controller(std::unique_ptr<Transport> transport,
@@ -10,7 +12,9 @@ SimulatedPa10Controller::SimulatedPa10Controller(std::unique_ptr<Transport> tran
     : transport_(std::move(transport)),
       config_(std::move(config)),
       clock_(clock),
-      options_(options) {}
+      options_(options) {
+  last_update_us_ = clock_->NowUs();
+}
 
 SimulatedPa10Controller::~SimulatedPa10Controller() { Shutdown(); }
 
@@ -21,7 +25,7 @@ void SimulatedPa10Controller::Run() {
       try {
         ServeOne(20);
       } catch (const std::exception&) {
-        break;  // peer closed or malformed traffic: the simulation ends
+        break;  // the peer closed: the simulation ends
       }
     }
   });
@@ -33,17 +37,25 @@ void SimulatedPa10Controller::Shutdown() {
 }
 
 bool SimulatedPa10Controller::ServeOne(int timeout_ms) {
-  ArcnetBytes bytes;
+  ArcnetFrame bytes;
   if (!transport_->Receive(&bytes, timeout_ms)) return false;
-  Handle(DecodePacket(bytes.data(), bytes.size()));
+  try {
+    Handle(DecodeFrame(bytes));
+  } catch (const ProtocolError&) {
+    // A malformed frame gets no answer (the driver's reply timeout reports it).
+  }
   return true;
 }
 
-void SimulatedPa10Controller::InjectAlarm(int axis, uint8_t code, int after_requests) {
+void SimulatedPa10Controller::InjectServoAlarm(int axis, uint16_t code, int after_frames) {
   std::lock_guard lock(mutex_);
   injected_axis_ = axis;
   injected_code_ = code;
-  injected_countdown_ = after_requests;
+  injected_countdown_ = after_frames;
+}
+
+void SimulatedPa10Controller::InjectArmAlarm(uint16_t code, int after_frames) {
+  InjectServoAlarm(-2, code, after_frames);
 }
 
 void SimulatedPa10Controller::SetReplyBudget(int replies) {
@@ -64,10 +76,20 @@ bool SimulatedPa10Controller::Moving() const {
   return false;
 }
 
+bool SimulatedPa10Controller::InControl() const {
+  std::lock_guard lock(mutex_);
+  return in_control_;
+}
+
 bool SimulatedPa10Controller::AnyAlarm() const {
   std::lock_guard lock(mutex_);
-  for (uint16_t b : alarm_bits_) {
-    if (b) return true;
+  return AnyAlarmLocked();
+}
+
+bool SimulatedPa10Controller::AnyAlarmLocked() const {
+  if (arm_alarm_ != 0) return true;
+  for (uint16_t code : servo_alarm_) {
+    if (code != 0) return true;
   }
   return false;
 }
@@ -77,102 +99,148 @@ int SimulatedPa10Controller::RepliesSent() const {
   return replies_sent_;
 }
 
-void SimulatedPa10Controller::StopArm() {
-  speeds_rad_s_ = {};
-  servo_on_ = false;
-  brakes_released_ = false;
-  watchdog_armed_ = false;
-}
-
-void SimulatedPa10Controller::RaiseAlarm(int axis, uint16_t bit, uint8_t code) {
-  alarm_bits_[axis] |= axis_status::kAlarm | bit;
-  alarm_codes_[axis] = code;
-  StopArm();
-}
-
-void SimulatedPa10Controller::Handle(const ArcnetPacket& request) {
+std::string SimulatedPa10Controller::MessageLog() const {
   std::lock_guard lock(mutex_);
-  if (request.receiver != options_.node_id) return;  // not for us
-  const int64_t now = clock_->NowUs();
-  if (watchdog_armed_ && now - last_motion_us_ > options_.watchdog_us) {
-    for (int j = 0; j < kPa10Joints; ++j)
-      RaiseAlarm(j, axis_status::kWatchdog, alarm_code::kWatchdog);
+  return log_;
+}
+
+void SimulatedPa10Controller::StopAxis(int axis) {
+  speeds_rad_s_[axis] = 0;
+  servo_on_[axis] = false;
+}
+
+void SimulatedPa10Controller::StopAll() {
+  for (int j = 0; j < kPa10Joints; ++j) StopAxis(j);
+}
+
+void SimulatedPa10Controller::RaiseServoAlarm(int axis, uint16_t code) {
+  servo_alarm_[axis] = code;
+  StopAxis(axis);
+  for (int j = 0; j < kPa10Joints; ++j) {
+    if (stop_on_other_alarm_[j]) StopAxis(j);
   }
-  if (injected_axis_ >= 0 && injected_countdown_-- <= 0) {
-    RaiseAlarm(injected_axis_, 0, injected_code_);
+}
+
+void SimulatedPa10Controller::Advance(int64_t now_us) {
+  const double dt = (now_us - last_update_us_) * 1e-6;
+  last_update_us_ = now_us;
+  if (dt <= 0) return;
+  for (int j = 0; j < kPa10Joints; ++j) {
+    if (speeds_rad_s_[j] == 0) continue;
+    const double q = angles_rad_[j] + speeds_rad_s_[j] * dt;
+    const double lo = config_.MinRad(j), hi = config_.MaxRad(j);
+    if (q > hi + options_.angle_tolerance_rad || q < lo - options_.angle_tolerance_rad) {
+      angles_rad_[j] = q > hi ? hi : lo;
+      limit_bits_[j] = q > hi ? servo_status::kPositiveAngleLimit : servo_status::kNegativeAngleLimit;
+      RaiseServoAlarm(j, servo_alarm::kPositionLimit);
+    } else {
+      angles_rad_[j] = q;
+    }
+  }
+}
+
+void SimulatedPa10Controller::ApplyMotionCommand(const MotionCommand& command) {
+  if (!in_control_ || arm_alarm_ != 0) {
+    StopAll();  // outside control mode commands are answered but not executed
+    return;
+  }
+  for (int j = 0; j < kPa10Joints; ++j) {
+    const ServoCommandWords& a = command.axes[j];
+    stop_on_other_alarm_[j] = a.status & servo_command::kStopOnOtherAxisAlarm;
+    if (servo_alarm_[j] != 0) continue;  // an alarmed axis stays stopped until cleared
+    servo_on_[j] = a.status & servo_command::kServoPowerOn;
+    const bool moving = servo_on_[j] && !(a.status & servo_command::kBrakeOn) &&
+                        !(a.status & servo_command::kTorqueCommand);  // no torque model: holds
+    const double v = moving ? CountsToSpeed(a.speed) : 0.0;
+    if (std::abs(v) > config_.MaxSpeedRadS(j) + options_.speed_tolerance_rad_s) {
+      RaiseServoAlarm(j, servo_alarm::kOverVelocity);
+      continue;
+    }
+    speeds_rad_s_[j] = j == options_.runaway_axis && moving ? options_.runaway_speed_rad_s : v;
+  }
+  bool any_servo_alarm = false;
+  for (uint16_t code : servo_alarm_) any_servo_alarm = any_servo_alarm || code != 0;
+  for (int j = 0; j < kPa10Joints && any_servo_alarm; ++j) {
+    if (stop_on_other_alarm_[j]) StopAxis(j);
+  }
+}
+
+MotionReply SimulatedPa10Controller::Reply() const {
+  MotionReply reply;
+  for (int j = 0; j < kPa10Joints; ++j) {
+    uint16_t status = limit_bits_[j] | servo_alarm_[j];
+    if (!servo_on_[j]) status |= servo_status::kPowerOff;
+    if (!in_control_ || servo_alarm_[j] != 0) status |= servo_status::kUncontrollable;
+    ServoReplyWords& w = reply.axes[j];
+    w.status = status;
+    w.angle = AngleToCounts(angles_rad_[j]);
+    w.speed = SpeedToCounts(speeds_rad_s_[j]);
+    w.torque = TorqueToCounts(j, options_.torque_per_speed * speeds_rad_s_[j]);
+  }
+  reply.arm_status = arm_alarm_;
+  if (in_control_) reply.arm_status |= arm_status::kPower100VOn;
+  if (!in_control_ || arm_alarm_ != 0) reply.arm_status |= arm_status::kUncontrollable;
+  return reply;
+}
+
+void SimulatedPa10Controller::Handle(const Pa10Frame& frame) {
+  std::lock_guard lock(mutex_);
+  if (frame.receiver != options_.node_id) return;  // not for us
+  log_ += IsPa10MessageType(frame.type) ? static_cast<char>(frame.type) : '?';
+  const int64_t now = clock_->NowUs();
+  Advance(now);
+  if (in_control_ && now - last_reply_us_ > options_.watchdog_us) {
+    arm_alarm_ = arm_alarm::kHostTimeout;  // the host was late: stop, brakes on
+    StopAll();
+    in_control_ = false;
+  }
+  if (injected_axis_ != -1 && injected_countdown_-- <= 0) {
+    if (injected_axis_ == -2) {
+      arm_alarm_ = injected_code_;
+      StopAll();
+    } else {
+      RaiseServoAlarm(injected_axis_, injected_code_);
+    }
     injected_axis_ = -1;
   }
-  bool alarm = false;
-  for (uint16_t b : alarm_bits_) alarm = alarm || b != 0;
 
-  switch (static_cast<Pa10MessageType>(request.type)) {
-    case Pa10MessageType::kStartControl:
-      if (!alarm) servo_on_ = true;
+  Pa10Frame answer;
+  answer.sender = options_.node_id;
+  answer.receiver = frame.sender;
+  answer.frame_number = frame.frame_number;
+  answer.type = frame.type;
+  switch (frame.type) {
+    case static_cast<uint8_t>(Pa10MessageType::kStartControl):
+      in_control_ = true;
       break;
-    case Pa10MessageType::kBrakeRelease:
-      if (!alarm && servo_on_) brakes_released_ = true;
+    case static_cast<uint8_t>(Pa10MessageType::kStartBrakeRelease):
+      break;  // what the real controller does with it is unknown (hw/README.md)
+    case static_cast<uint8_t>(Pa10MessageType::kMotionCommand):
+      ApplyMotionCommand(DecodeMotionCommand(frame));
+      answer.data = MotionReplyData(Reply());
       break;
-    case Pa10MessageType::kMotionCommand: {
-      if (alarm || !servo_on_ || !brakes_released_) break;  // ignored: status tells the driver
-      bool any_speed = false;
-      for (int j = 0; j < kPa10Joints && servo_on_; ++j) {
-        const double v = WordToSpeed(request.axes[j].speed);
-        if (std::abs(v) > config_.MaxSpeedRadS(j) + options_.limit_tolerance) {
-          RaiseAlarm(j, axis_status::kSpeedLimit, alarm_code::kSpeedLimit);
-          break;
-        }
-        speeds_rad_s_[j] = v * options_.speed_error_factor;
-        any_speed = any_speed || v != 0;
+    case static_cast<uint8_t>(Pa10MessageType::kStopControl):
+      StopAll();
+      in_control_ = false;
+      break;
+    case static_cast<uint8_t>(Pa10MessageType::kClearAlarm): {
+      const uint16_t axis = DecodeClearAlarm(frame);  // 1-based, as the driver numbers them
+      if (axis >= 1 && axis <= kPa10Joints) {
+        servo_alarm_[axis - 1] = 0;
+        limit_bits_[axis - 1] = 0;
       }
-      if (!servo_on_) break;
-      const double dt = options_.cycle_us * 1e-6;
-      for (int j = 0; j < kPa10Joints; ++j) {
-        double q = angles_rad_[j] + speeds_rad_s_[j] * dt;
-        const double lo = config_.MinRad(j), hi = config_.MaxRad(j);
-        if (q < lo - options_.limit_tolerance || q > hi + options_.limit_tolerance) {
-          angles_rad_[j] = q < lo ? lo : hi;
-          RaiseAlarm(j, axis_status::kJointLimit, alarm_code::kJointLimit);
-          break;
-        }
-        angles_rad_[j] = q;
-      }
-      if (servo_on_) {
-        watchdog_armed_ = any_speed;
-        last_motion_us_ = now;
-      }
+      arm_alarm_ = 0;
       break;
     }
-    case Pa10MessageType::kStop:
-      StopArm();
-      break;
-    case Pa10MessageType::kClearAlarm:
-      alarm_bits_ = {};
-      alarm_codes_ = {};
-      break;
-    case Pa10MessageType::kStatusRequest:
     default:
-      break;
+      return;  // unknown type: no answer
   }
 
   if (reply_budget_ == 0) return;
   if (reply_budget_ > 0) --reply_budget_;
-  ArcnetPacket reply;
-  reply.sender = options_.node_id;
-  reply.receiver = request.sender;
-  reply.frame_counter = request.frame_counter;
-  reply.type = request.type | static_cast<uint8_t>(Pa10MessageType::kReplyFlag);
-  for (int j = 0; j < kPa10Joints; ++j) {
-    uint16_t status =
-        alarm_bits_[j] | static_cast<uint16_t>(alarm_codes_[j] << axis_status::kAlarmCodeShift);
-    if (servo_on_) status |= axis_status::kServoOn;
-    if (brakes_released_) status |= axis_status::kBrakeReleased;
-    reply.axes[j].status = status;
-    reply.axes[j].angle = AngleToWord(angles_rad_[j]);
-    reply.axes[j].speed = SpeedToWord(speeds_rad_s_[j]);
-    reply.axes[j].torque = TorqueToWord(2.0 * speeds_rad_s_[j]);  // a viscous-friction stand-in
-  }
-  transport_->Send(EncodePacket(reply));
+  transport_->Send(EncodeFrame(answer));
   ++replies_sent_;
+  last_reply_us_ = now;
 }
 
 }  // namespace photomodel

@@ -16,7 +16,9 @@
 namespace photomodel {
 namespace {
 
-// Linux <linux/if_ether.h>: ETH_P_ARCNET = 0x001A (all ARCNET frames on the interface).
+// Linux <linux/if_ether.h>: ETH_P_ARCNET = 0x001A, the protocol the arcnet raw mode gives the
+// frames it receives. (The public driver listens with ETH_P_ALL, which also returns a socket's
+// own outgoing frames; hw/README.md.)
 constexpr uint16_t kEthPArcnet = 0x001A;
 
 std::string Errno(const std::string& what) { return what + ": " + std::strerror(errno); }
@@ -30,13 +32,13 @@ FdTransport::~FdTransport() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void FdTransport::Send(const ArcnetBytes& packet) {
-  const ssize_t n = ::send(fd_, packet.data(), packet.size(), MSG_NOSIGNAL);
-  if (n != static_cast<ssize_t>(packet.size()))
+void FdTransport::Send(const ArcnetFrame& frame) {
+  const ssize_t n = ::send(fd_, frame.data(), frame.size(), MSG_NOSIGNAL);
+  if (n != static_cast<ssize_t>(frame.size()))
     throw std::runtime_error(Errno(description_ + ": send"));
 }
 
-bool FdTransport::Receive(ArcnetBytes* packet, int timeout_ms) {
+bool FdTransport::Receive(ArcnetFrame* frame, int timeout_ms) {
   pollfd p{fd_, POLLIN, 0};
   int rc;
   do {
@@ -44,14 +46,15 @@ bool FdTransport::Receive(ArcnetBytes* packet, int timeout_ms) {
   } while (rc < 0 && errno == EINTR);
   if (rc < 0) throw std::runtime_error(Errno(description_ + ": poll"));
   if (rc == 0) return false;
-  uint8_t buffer[kArcnetPacketBytes + 64];
+  uint8_t buffer[kArcnetPageBytes + 64];
   const ssize_t n = ::recv(fd_, buffer, sizeof(buffer), 0);
   if (n < 0) throw std::runtime_error(Errno(description_ + ": recv"));
   if (n == 0) throw std::runtime_error(description_ + ": peer closed");
-  if (n != static_cast<ssize_t>(kArcnetPacketBytes)) {
-    throw ProtocolError(description_ + ": received " + std::to_string(n) + " bytes, expected 256");
+  if (n > static_cast<ssize_t>(kArcnetPageBytes)) {
+    throw ProtocolError(description_ + ": received " + std::to_string(n) +
+                        " bytes, more than an ARCNET page (256)");
   }
-  std::memcpy(packet->data(), buffer, kArcnetPacketBytes);
+  frame->assign(buffer, buffer + n);
   return true;
 }
 

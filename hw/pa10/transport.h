@@ -1,5 +1,6 @@
-// How PA10 packets travel: a Linux raw packet socket on the lab's ARCNET interface, or one end of
-// a socket pair whose other end a simulated controller serves (tests).
+// How PA10 frames travel: a Linux raw packet socket on the lab's ARCNET interface, or one end of
+// a socket pair whose other end a simulated controller serves (tests and --simulate). A frame is
+// the ARCNET hardware header and the message (arcnet_packet.h), at most 256 bytes.
 #pragma once
 
 #include <memory>
@@ -14,11 +15,11 @@ class Transport {
  public:
   virtual ~Transport() = default;
   virtual std::string Describe() const = 0;
-  // Throws std::runtime_error if the packet cannot be sent.
-  virtual void Send(const ArcnetBytes& packet) = 0;
-  // Waits up to `timeout_ms` for one packet; false on timeout. Throws ProtocolError for a packet
-  // of the wrong size, std::runtime_error on a socket error or a closed peer.
-  virtual bool Receive(ArcnetBytes* packet, int timeout_ms) = 0;
+  // Throws std::runtime_error if the frame cannot be sent.
+  virtual void Send(const ArcnetFrame& frame) = 0;
+  // Waits up to `timeout_ms` for one frame; false on timeout. Throws ProtocolError for a frame
+  // longer than a page, std::runtime_error on a socket error or a closed peer.
+  virtual bool Receive(ArcnetFrame* frame, int timeout_ms) = 0;
 };
 
 // A transport over a connected datagram file descriptor (owns and closes it).
@@ -29,8 +30,8 @@ class FdTransport : public Transport {
   FdTransport(const FdTransport&) = delete;
   FdTransport& operator=(const FdTransport&) = delete;
   std::string Describe() const override { return description_; }
-  void Send(const ArcnetBytes& packet) override;
-  bool Receive(ArcnetBytes* packet, int timeout_ms) override;
+  void Send(const ArcnetFrame& frame) override;
+  bool Receive(ArcnetFrame* frame, int timeout_ms) override;
 
  protected:
   int fd_ = -1;
@@ -40,9 +41,9 @@ class FdTransport : public Transport {
 // Two connected ends (AF_UNIX, SOCK_SEQPACKET: packet boundaries kept, like ARCNET frames).
 std::pair<std::unique_ptr<Transport>, std::unique_ptr<Transport>> MakeSocketPairTransports();
 
-// A raw AF_PACKET socket bound to an ARCNET interface (e.g. "arc0", Linux arcnet driver; needs
-// CAP_NET_RAW). Sends and receives our 256-byte buffers as whole frames. Untested here: no
-// ARCNET hardware (hw/README.md).
+// A raw AF_PACKET socket bound to an ARCNET interface (e.g. "arc0", Linux arcnet driver in raw
+// mode; needs CAP_NET_RAW). Frames go out and come in whole, hardware header included. Untested
+// here: no ARCNET hardware (hw/README.md).
 std::unique_ptr<Transport> OpenArcnetRawSocket(const std::string& interface_name);
 
 }  // namespace photomodel

@@ -95,7 +95,8 @@ TEST_F(CaptureSessionTest, WritesADatasetTheReaderAccepts) {
   EXPECT_FALSE(source.manifest().frames[3].measured_lux.has_value());  // neither
   EXPECT_TRUE(first.meta["capture"].contains("skew_us"));
   EXPECT_EQ(first.meta["cameras"]["left"]["settings"]["requested"][0]["name"], "exposure");
-  EXPECT_DOUBLE_EQ(first.meta["hand"]["joints_deg"][1].get<double>(), 30.0);
+  // As the simulated controller reports it: within the driver's arrival tolerance (1e-4 rad).
+  EXPECT_NEAR(first.meta["hand"]["joints_deg"][1].get<double>(), 30.0, 0.006);
   EXPECT_TRUE(first.meta["hand"].contains("world_from_hand"));
   const ModelImagePair model = source.LoadModelImages("No.2", {"fluorescent", 700});
   EXPECT_EQ(model.cloth_rgb.at<cv::Vec3b>(0, 0)[0], 62);  // model frames 2 (background), 3 (cloth)
