@@ -43,8 +43,9 @@ void Expect(const Pa10Frame& frame, Pa10MessageType type, size_t data_bytes,
     throw ProtocolError("expected a " + ToString(type) + " message, got " + TypeText(frame.type));
   }
   if (frame.data.size() != data_bytes) {
-    throw ProtocolError(ToString(type) + (check_type ? "" : " reply") + " with " + std::to_string(frame.data.size()) +
-                        " data bytes, expected " + std::to_string(data_bytes));
+    throw ProtocolError(ToString(type) + (check_type ? "" : " reply") + " with " +
+                        std::to_string(frame.data.size()) + " data bytes, expected " +
+                        std::to_string(data_bytes));
   }
 }
 

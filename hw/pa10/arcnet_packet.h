@@ -52,7 +52,7 @@ uint8_t DataPointerFor(size_t data_bytes);
 namespace servo_command {
 constexpr uint16_t kBrakeOn = 0x0001;
 constexpr uint16_t kServoPowerOn = 0x0002;
-constexpr uint16_t kTorqueCommand = 0x0004;    // the value is a torque, else a speed
+constexpr uint16_t kTorqueCommand = 0x0004;         // the value is a torque, else a speed
 constexpr uint16_t kStopOnOtherAxisAlarm = 0x0010;  // an alarm on any axis stops this one too
 }  // namespace servo_command
 namespace comm_command {

@@ -19,7 +19,7 @@ class ArmError : public std::runtime_error {
 struct ArmState {
   JointVector angles_rad{};
   JointVector speeds_rad_s{};
-  JointVector torques_nm{};  // motor torques as the controller reports them
+  JointVector torques_nm{};      // motor torques as the controller reports them
   bool servo_on = false;         // every servo powered (as last reported)
   bool brakes_released = false;  // as last commanded (the controller does not report brakes)
   bool alarm = false;

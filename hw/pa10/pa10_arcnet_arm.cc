@@ -75,8 +75,7 @@ std::optional<Pa10ArcnetArm::Failure> Pa10ArcnetArm::Exchange(Pa10MessageType ty
         answer.frame_number != request.frame_number) {
       return Failure{MoveOutcome::kProtocolError,
                      "unexpected reply to " + what + ": frame " + Hex2(answer.frame_number) +
-                         " from node " + Hex2(answer.sender) + " to node " +
-                         Hex2(answer.receiver)};
+                         " from node " + Hex2(answer.sender) + " to node " + Hex2(answer.receiver)};
     }
     if (type == Pa10MessageType::kMotionCommand) {
       UpdateState(DecodeMotionReply(answer), command_brakes_on_);
@@ -276,15 +275,15 @@ MoveResult Pa10ArcnetArm::MoveTo(const JointVector& target, double speed_fractio
     for (int j = 0; j < kPa10Joints; ++j) {
       predicted[j] = last_state_.angles_rad[j] + commanded[j] * (now - commanded_us) * 1e-6;
       arrived = arrived && std::abs(target[j] - predicted[j]) <= options_.arrival_tolerance_rad;
-      const double v = (ahead[j] - here[j]) / cycle_s +
-                       options_.position_gain_per_s * (here[j] - predicted[j]);
+      const double v =
+          (ahead[j] - here[j]) / cycle_s + options_.position_gain_per_s * (here[j] - predicted[j]);
       speeds[j] = std::clamp(v, -config_.MaxSpeedRadS(j), config_.MaxSpeedRadS(j));
     }
     if (arrived) break;
     if (t > trajectory.DurationS() + options_.settle_cycles * cycle_s) {
-      return fail({MoveOutcome::kProtocolError,
-                   "the arm did not arrive within " + std::to_string(options_.settle_cycles) +
-                       " cycles after the trajectory's end"});
+      return fail({MoveOutcome::kProtocolError, "the arm did not arrive within " +
+                                                    std::to_string(options_.settle_cycles) +
+                                                    " cycles after the trajectory's end"});
     }
     if (auto f = SendCommand(speeds, /*brakes_on=*/false)) return fail(*f);
     commanded = speeds;

@@ -77,7 +77,7 @@ class Pa10ArcnetArm : public Arm {
   uint8_t frame_number_ = 0;
   bool started_ = false;
   bool in_control_ = false;
-  bool command_brakes_on_ = true;  // of the motion command being exchanged
+  bool command_brakes_on_ = true;         // of the motion command being exchanged
   std::optional<int64_t> last_reply_us_;  // while in control: when the last answer came
   ArmState last_state_;
 };

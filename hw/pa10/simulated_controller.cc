@@ -131,7 +131,8 @@ void SimulatedPa10Controller::Advance(int64_t now_us) {
     const double lo = config_.MinRad(j), hi = config_.MaxRad(j);
     if (q > hi + options_.angle_tolerance_rad || q < lo - options_.angle_tolerance_rad) {
       angles_rad_[j] = q > hi ? hi : lo;
-      limit_bits_[j] = q > hi ? servo_status::kPositiveAngleLimit : servo_status::kNegativeAngleLimit;
+      limit_bits_[j] =
+          q > hi ? servo_status::kPositiveAngleLimit : servo_status::kNegativeAngleLimit;
       RaiseServoAlarm(j, servo_alarm::kPositionLimit);
     } else {
       angles_rad_[j] = q;

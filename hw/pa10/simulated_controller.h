@@ -25,13 +25,13 @@ namespace photomodel {
 
 struct SimulatedControllerOptions {
   uint8_t node_id = kPa10ControllerNode;
-  int64_t watchdog_us = 10000;      // a command must follow each reply within this
+  int64_t watchdog_us = 10000;  // a command must follow each reply within this
   double angle_tolerance_rad = 1e-6;
   double speed_tolerance_rad_s = 1 / kSpeedCountsPerRadS;  // one count: the words' rounding
   // Fault injection: this axis (0-based) runs away at this speed whatever it is commanded.
   int runaway_axis = -1;
   double runaway_speed_rad_s = 0;
-  double torque_per_speed = 0.1;    // reported motor torque (N m) per rad/s: a friction stand-in
+  double torque_per_speed = 0.1;  // reported motor torque (N m) per rad/s: a friction stand-in
 };
 
 class SimulatedPa10Controller {

@@ -12,6 +12,7 @@
 namespace photomodel {
 namespace {
 
+// clang-format off
 // Header: sender, receiver, data pointer, 0xb7, frame number, type letter.
 const ArcnetFrame kStartControl = {0xFF, 0xFE, 0xFE, 0xB7, 0x01, 'S'};
 const ArcnetFrame kStartBrakeRelease = {0xFF, 0xFE, 0xFE, 0xB7, 0x02, 'T'};
@@ -46,6 +47,7 @@ const ArcnetFrame kMotionReply = {
     0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,  // W2
     0x00, 0x54,  // arm: 100 V output on (0x0004), alarm 0x0050 (host timed out)
 };
+// clang-format on
 
 Pa10Frame Frame(uint8_t sender, uint8_t receiver, uint8_t number, Pa10MessageType type,
                 std::vector<uint8_t> data = {}) {
@@ -72,7 +74,8 @@ TEST(ArcnetPacketTest, ClearAlarmBothWays) {
 
 TEST(ArcnetPacketTest, MotionCommandBothWays) {
   MotionCommand c;
-  for (ServoCommandWords& a : c.axes) a.status = servo_command::kServoPowerOn | servo_command::kBrakeOn;
+  for (ServoCommandWords& a : c.axes)
+    a.status = servo_command::kServoPowerOn | servo_command::kBrakeOn;
   c.axes[0] = {servo_command::kServoPowerOn, SpeedToCounts(0.5), SpeedToCounts(0.5)};
   c.axes[2] = {servo_command::kServoPowerOn, SpeedToCounts(-0.1), SpeedToCounts(-0.1)};
   c.axes[6].status |= servo_command::kStopOnOtherAxisAlarm;
@@ -136,7 +139,7 @@ TEST(ArcnetPacketTest, MalformedFramesAreProtocolErrors) {
   EXPECT_THROW(DecodeFrame(wrong_pointer), ProtocolError);
   EXPECT_THROW(DecodeFrame(ArcnetFrame(257, 0)), ProtocolError);
   EXPECT_THROW(DecodeMotionCommand(DecodeFrame(kClearAlarmAxis3)), ProtocolError);  // type 'A'
-  EXPECT_THROW(DecodeMotionReply(DecodeFrame(kMotionCommand)), ProtocolError);  // 44 bytes
+  EXPECT_THROW(DecodeMotionReply(DecodeFrame(kMotionCommand)), ProtocolError);      // 44 bytes
   EXPECT_THROW(DecodeClearAlarm(DecodeFrame(kStopControl)), ProtocolError);
 }
 

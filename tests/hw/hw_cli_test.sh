@@ -38,8 +38,16 @@ expect 2 'views\[0\]: expected exactly one of' -- "$bin" calibrate --hand-eye <(
 expect 2 'method "tsia"' -- "$bin" calibrate --hand-eye "$tmp/views.json" --rig "$tmp/rig.json" --method tsia --out "$tmp/x.json"
 expect 0 'flange in world +position \(0\.00, 0\.00, 1317\.00\)' -- "$bin" arm fk --joints-deg 0,0,0,0,0,0,0
 expect 0 'left camera' -- "$bin" arm fk --joints-deg 0,30,0,60,0,90,0 --rig "$tmp/rig.json"
-expect 0 'reached after 351 cycles' -- "$bin" arm move --simulate --joints-deg 0,20,0,0,0,0,0 --speed 0.5
-expect 1 'rejected: joint 4' -- "$bin" arm move --simulate --joints-deg 0,0,0,150,0,0,0
+# The simulated arm runs the driver through the simulated controller: S2 20 deg at half speed is
+# a 0.827 s trapezoid, 413 velocity commands plus the braked first and last ones.
+expect 0 'reached after 415 cycles, 0\.828 s' -- "$bin" arm move --simulate --joints-deg 0,20,0,0,0,0,0 --speed 0.5
+expect 0 'reached after' -- "$bin" arm move --simulate --start-brake-release --joints-deg 5,0,0,0,0,0,0
+expect 2 'joint 4 target 150\.000 deg outside \[-137\.0, 137\.0\]' -- "$bin" arm move --simulate --joints-deg 0,0,0,150,0,0,0
+expect 2 'speed fraction must be in \(0, 1\]' -- "$bin" arm move --simulate --joints-deg 0,10,0,0,0,0,0 --speed 0
+expect 0 'arm +0x0004 100 V power output on' -- "$bin" arm status --simulate
+expect 0 '0x0FF0  communication timeout' -- "$bin" arm status --table
+expect 0 'servo off, brakes on' -- "$bin" arm clear-alarm --simulate
+expect 2 'exactly one of --simulate and --arcnet' -- "$bin" arm status
 expect 2 'expected 7 comma-separated' -- "$bin" arm fk --joints-deg 1,2
 expect 2 'cannot open' -- "$bin" capture-test --live "images:$tmp/l_%02d.png,images:$tmp/r_%02d.png"
 exit $fail

@@ -148,8 +148,8 @@ TEST_F(Pa10ArmTest, MovesAlongATrapezoidWithinTheSpeedLimitsAndReachesTheTarget)
   // Over 128 frames: the frame numbers wrapped from 0x7f to 0x00 and every reply matched.
   bool wrapped = false;
   for (size_t i = 1; i < transport_->sent_frames.size(); ++i) {
-    wrapped = wrapped || (transport_->sent_frames[i - 1][4] == 0x7f &&
-                          transport_->sent_frames[i][4] == 0x00);
+    wrapped = wrapped ||
+              (transport_->sent_frames[i - 1][4] == 0x7f && transport_->sent_frames[i][4] == 0x00);
   }
   EXPECT_TRUE(wrapped);
 }
@@ -341,8 +341,7 @@ TEST_F(Pa10ArmTest, StartMeetingAnAlarmThrowsAndNamesIt) {
     arm_->Start();
     FAIL() << "Start() accepted an alarmed arm";
   } catch (const ArmError& e) {
-    EXPECT_NE(std::string(e.what()).find("joint 3: alarm 0x00E0 over current"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("joint 3: alarm 0x00E0 over current"), std::string::npos)
         << e.what();
   }
   EXPECT_EQ(controller_->MessageLog(), "SCE");
