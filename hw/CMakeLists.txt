@@ -19,6 +19,7 @@ add_library(photomodel_hw
   pa10/joint_trajectory.cc
   pa10/pa10_arcnet_arm.cc
   pa10/pa10_config.cc
+  pa10/pa10_inverse_kinematics.cc
   pa10/pa10_kinematics.cc
   pa10/pa10_status.cc
   pa10/transport.cc

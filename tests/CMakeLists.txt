@@ -46,6 +46,7 @@ add_executable(hw_tests
   hw/live_experiment_source_test.cc
   hw/pa10_arm_test.cc
   hw/joint_trajectory_test.cc
+  hw/pa10_inverse_kinematics_test.cc
   hw/pa10_kinematics_test.cc
 )
 target_link_libraries(hw_tests PRIVATE photomodel_hw photomodel_warnings GTest::gtest_main)

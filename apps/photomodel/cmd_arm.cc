@@ -2,13 +2,16 @@
 // and alarm clearing on the simulated arm or the real one over ARCNET.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
 #include "engine/error.h"
+#include "engine/json_reader.h"
 #include "engine/stereo_rig.h"
 #include "hw/pa10/pa10_arcnet_arm.h"
+#include "hw/pa10/pa10_inverse_kinematics.h"
 #include "hw/pa10/pa10_kinematics.h"
 #include "hw/pa10/pa10_status.h"
 #include "hw/pa10/simulated_arm.h"
@@ -91,6 +94,40 @@ std::unique_ptr<Arm> OpenArm(const Args& args, const Pa10Config& config, Clock* 
                                          options);
 }
 
+int Move(Arm* arm, const JointVector& q, double speed) {
+  const MoveResult r = arm->MoveTo(q, speed);
+  std::printf("%s: %s%s%s after %d cycles, %.3f s\n", arm->Describe().c_str(),
+              ToString(r.outcome).c_str(), r.message.empty() ? "" : ": ", r.message.c_str(),
+              r.cycles, r.duration_s);
+  PrintState(r.final_state);
+  PrintTransform("hand in world", WorldFromHand(arm->Config(), r.final_state.angles_rad));
+  arm->Stop();
+  return r.Ok() ? 0 : 1;
+}
+
+// `arm move --hand-pose FILE`: inverse kinematics from the arm's current angles, then the move.
+int MoveToHandPose(const Args& args, const Pa10Config& config) {
+  if (args.Has("joints-deg")) {
+    throw InputError("arm move", "expected one of --joints-deg and --hand-pose, not both");
+  }
+  const std::string path = args.Get("hand-pose");
+  const RigidTransform world_from_hand = TransformFromJson(JsonReader(ReadJsonFile(path), path));
+  const double speed = args.GetDouble("speed", 0.2);
+  if (const std::string why = CheckTarget(config, {}, speed); !why.empty())
+    throw InputError("--speed", why);
+  SteadyClock clock;
+  const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock, "move");
+  arm->Start();
+  const JointVector from = arm->State().angles_rad;
+  std::string why;
+  const std::optional<JointVector> q = SolveHandPose(config, world_from_hand, from, &why);
+  if (!q) throw InputError(path, why);
+  std::printf("joints for the hand pose (deg)");
+  for (double a : *q) std::printf(" %.3f", RadToDeg(a));
+  std::printf("\n");
+  return Move(arm.get(), *q, speed);
+}
+
 }  // namespace
 
 int RunArm(int argc, char** argv) {
@@ -98,11 +135,15 @@ int RunArm(int argc, char** argv) {
       "arm",
       "PA10 arm. `arm fk --joints-deg ...` prints the flange, hand and (with --rig) camera "
       "poses in the world (robot base) frame; `arm move --joints-deg ... --simulate` or "
-      "`--arcnet IFACE` moves the arm there; `arm status` reads and decodes the controller's "
+      "`--arcnet IFACE` moves the arm there (or `--hand-pose FILE`: where inverse kinematics "
+      "puts the hand there); `arm status` reads and decodes the controller's "
       "status words (`--table`: the status bits and alarm codes); `arm clear-alarm` clears the "
       "servos' alarms; `arm config` prints the PA10 JSON (defaults or --config). DH parameters "
       "and the protocol: hw/README.md.",
       {{"joints-deg", "S1,...,W2", "seven joint angles in degrees"},
+       {"hand-pose", "FILE",
+        "arm move: a hand pose in the world (a TRANSFORM JSON, as in the rig JSON); the angles "
+        "come from inverse kinematics near the current ones"},
        {"config", "FILE", "PA10 JSON (DH, joint limits, flange_from_hand); default: PA10-7C"},
        {"rig", "FILE", "rig JSON: also print the cameras' poses in the world"},
        {"speed", "FRACTION", "move at this fraction (0, 1] of the speed limits (default 0.2)"},
@@ -141,6 +182,7 @@ int RunArm(int argc, char** argv) {
     throw InputError("arm", "unknown action \"" + action +
                                 "\", expected fk, move, status, clear-alarm or config");
   }
+  if (action == "move" && args.Has("hand-pose")) return MoveToHandPose(args, config);
   const JointVector q = ParseJointsDeg(args.Get("joints-deg"));
   if (action == "fk") {
     if (!config.WithinLimits(q)) std::fprintf(stderr, "warning: joint angles outside the limits\n");
@@ -161,14 +203,7 @@ int RunArm(int argc, char** argv) {
   }
   const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock, action);
   arm->Start();
-  const MoveResult r = arm->MoveTo(q, speed);
-  std::printf("%s: %s%s%s after %d cycles, %.3f s\n", arm->Describe().c_str(),
-              ToString(r.outcome).c_str(), r.message.empty() ? "" : ": ", r.message.c_str(),
-              r.cycles, r.duration_s);
-  PrintState(r.final_state);
-  PrintTransform("hand in world", WorldFromHand(config, r.final_state.angles_rad));
-  arm->Stop();
-  return r.Ok() ? 0 : 1;
+  return Move(arm.get(), q, speed);
 }
 
 }  // namespace photomodel::cli

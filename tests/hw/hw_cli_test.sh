@@ -48,6 +48,11 @@ expect 0 'arm +0x0004 100 V power output on' -- "$bin" arm status --simulate
 expect 0 '0x0FF0  communication timeout' -- "$bin" arm status --table
 expect 0 'servo off, brakes on' -- "$bin" arm clear-alarm --simulate
 expect 2 'exactly one of --simulate and --arcnet' -- "$bin" arm status
+# A hand pose (z axis down, 500 mm out, 400 mm up): inverse kinematics, then the move.
+echo '{"rotation": [[1,0,0],[0,-1,0],[0,0,-1]], "translation_mm": [500, 0, 400]}' > "$tmp/hand.json"
+expect 0 'hand in world +position \(500\.0[0-9], -?0\.0[0-9], (399\.9[0-9]|400\.0[0-9])\) mm, z axis \(-?0\.0000, -?0\.0000, -1\.0000\)' -- "$bin" arm move --simulate --hand-pose "$tmp/hand.json" --speed 0.5
+echo '{"rotation": [[1,0,0],[0,-1,0],[0,0,-1]], "translation_mm": [3000, 0, 400]}' > "$tmp/far.json"
+expect 2 'no joint angles within the limits reach the hand pose' -- "$bin" arm move --simulate --hand-pose "$tmp/far.json"
 expect 2 'expected 7 comma-separated' -- "$bin" arm fk --joints-deg 1,2
 expect 2 'cannot open' -- "$bin" capture-test --live "images:$tmp/l_%02d.png,images:$tmp/r_%02d.png"
 exit $fail
