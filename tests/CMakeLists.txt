@@ -50,6 +50,8 @@ add_executable(hw_tests
   hw/capture_session_test.cc
   hw/live_experiment_source_test.cc
   hw/pa10_arm_test.cc
+  hw/joint_trajectory_test.cc
+  hw/pa10_inverse_kinematics_test.cc
   hw/pa10_kinematics_test.cc
   hw/real_calibration_chain_test.cc
 )
