@@ -2,6 +2,10 @@
 # report, run comparison, BOP export. Reads only the run directory format.
 add_library(photomodel_reports
   bop_export.cc
+  bop_layout.cc
+  bop_models.cc
+  bop_names.cc
+  bop_results.cc
   claims.cc
   convergence.cc
   distribution_figures.cc

@@ -59,6 +59,22 @@ Section OverviewSection(const RunData& run, const ReportContext& c, bool gnuplot
   return s;
 }
 
+// The BOP export into `dir` when the run directory holds what it needs; a sentence saying what
+// was written, or why not (the report is written either way).
+std::string WriteBopExport(const RunData& run, const fs::path& dir) {
+  if (!run.rig || run.models.empty())
+    return "BOP export: not written, the run directory has no rig.json or no models/.";
+  try {
+    const BopExportSummary s = ExportBop(run, dir.string(), BopDatasetNameOf(run));
+    return "BOP export: dataset `bop/" + s.dataset + "/` with " + std::to_string(s.images) +
+           " images (" + std::to_string(s.images_with_truth) + " with a ground truth) and " +
+           std::to_string(s.result_files.size()) + " results files in `bop/results/` " +
+           "(`bop/result_files.csv` says which setting and trial each holds).";
+  } catch (const InputError& e) {
+    return std::string("BOP export: not written: ") + e.what();
+  }
+}
+
 }  // namespace
 
 ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gnuplot) {
@@ -93,10 +109,9 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
   files.Add(BulletList{{"`tables/*.csv`: every table above, numbers at full precision",
                         "`figures/<id>.{png,svg}`, with `<id>.dat` (data) and `<id>.gp` (gnuplot "
                         "script; rerun `gnuplot <id>.gp` in figures/ after restyling)",
-                        "`bop/results_<setting>.csv`: poses as a BOP results CSV (scene_id, im_id, "
-                        "obj_id, score, R, t, time); `bop/ids.csv` maps the ids to cloths and "
-                        "conditions. R, t are camera_from_model of the rig's left camera "
-                        "(hand_from_model when the run directory has no rig.json)."}});
+                        "`bop/`: the run as a BOP dataset (`bop/<dataset>/`: cameras, ground "
+                        "truths, object models) with results files for the BOP toolkit "
+                        "(`bop/results/`), as `photomodel export-bop` writes it"}});
   d.sections.push_back(files);
   return d;
 }
@@ -125,16 +140,8 @@ void WriteReport(const std::string& run_dir, const std::string& out_dir_arg) {
       if (auto* figure = std::get_if<Figure>(&block))
         WriteFigure((out / "figures").string(), *figure, gnuplot);
     }
-  // BOP results, one CSV per setting, and the id mapping.
-  fs::create_directories(out / "bop", ec);
-  for (const auto& setting : Settings(run.trials)) {
-    const auto trials =
-        Select(run.trials, [&](const TrialRecord& t) { return t.setting == setting; });
-    WriteText(out / "bop" / ("results_" + FileStem(setting) + ".csv"),
-              BopResultsCsv(trials, run.trials,
-                            run.rig ? run.rig->left.camera_from_hand : RigidTransform::Identity()));
-  }
-  WriteText(out / "bop" / "ids.csv", BopIdsCsv(run.trials));
+  for (auto& section : d.sections)
+    if (section.id == "files") section.Add(Paragraph{WriteBopExport(run, out / "bop")});
   WriteText(out / "report.md", RenderMarkdown(d));
   WriteText(out / "index.html", RenderHtml(d));
 }

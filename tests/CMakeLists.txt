@@ -77,6 +77,8 @@ set_tests_properties(batch_slurm_test PROPERTIES SKIP_RETURN_CODE 77)
 # Reports: run directory reader, statistics, the full report of a synthetic run, comparison.
 add_executable(reports_tests
   reports/bop_export_test.cc
+  reports/bop_metrics_test.cc
+  reports/bop_toolkit_rules.cc
   reports/model_pose_errors_test.cc
   reports/report_test.cc
   reports/run_comparison_test.cc

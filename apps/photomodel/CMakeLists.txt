@@ -10,6 +10,7 @@ add_executable(photomodel
   cmd_simulate.cc
   cmd_dataset.cc
   cmd_report.cc
+  cmd_export_bop.cc
   cmd_scan.cc
   cmd_calibrate.cc
   cmd_capture_test.cc

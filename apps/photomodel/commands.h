@@ -13,6 +13,7 @@ int RunRigImport(int argc, char** argv);
 int RunSimulate(int argc, char** argv);
 int RunDataset(int argc, char** argv);
 int RunReport(int argc, char** argv);
+int RunExportBop(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunCaptureTest(int argc, char** argv);
 int RunArm(int argc, char** argv);

@@ -26,6 +26,7 @@ const Command kCommands[] = {
     {"simulate", photomodel::cli::RunSimulate, "render a dataset with the spectral stereo simulator"},
     {"dataset", photomodel::cli::RunDataset, "check or summarise a dataset directory"},
     {"report", photomodel::cli::RunReport, "run directory -> tables, figures, report; --compare"},
+    {"export-bop", photomodel::cli::RunExportBop, "run directory -> BOP dataset + results files"},
     {"calibrate", photomodel::cli::RunCalibrate, "chessboard stereo pairs -> rig JSON"},
     {"capture-test", photomodel::cli::RunCaptureTest, "grab paired frames from live sources"},
     {"arm", photomodel::cli::RunArm, "PA10 kinematics and simulated/ARCNET arm moves"},

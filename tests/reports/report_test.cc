@@ -99,8 +99,10 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".dat"))) << figure;
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".gp"))) << figure;
   }
-  EXPECT_TRUE(fs::exists(out / "bop" / "results_default.csv"));
-  EXPECT_TRUE(fs::exists(out / "bop" / "ids.csv"));
+  // The BOP export (tests/reports/bop_export_test.cc checks its content).
+  EXPECT_TRUE(fs::exists(out / "bop" / "results" / "photomodel-default_synthetic-test.csv"));
+  EXPECT_TRUE(fs::exists(out / "bop" / "synthetic" / "test" / "000001" / "scene_gt.json"));
+  EXPECT_NE(md.find("BOP export: dataset `bop/synthetic/` with 12 images"), std::string::npos);
   // The torn last line is reported, not fatal.
   EXPECT_NE(md.find("torn write"), std::string::npos);
 }
