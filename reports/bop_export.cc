@@ -61,13 +61,15 @@ double VisibleFraction(const ObjectModel& object, const RigidTransform& camera_f
 
 void RemoveStaleResults(const fs::path& results_dir) {
   std::error_code ec;
-  if (!fs::is_directory(results_dir, ec)) return;
-  for (const auto& entry : fs::directory_iterator(results_dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name.rfind("photomodel", 0) == 0 &&
+  std::vector<fs::path> stale;  // collected first: no removal while the directory is iterated
+  for (const auto& entry : fs::directory_iterator(results_dir, ec))
+    if (entry.is_regular_file() && entry.path().filename().string().rfind("photomodel", 0) == 0 &&
         entry.path().extension() == ".csv")
-      fs::remove(entry.path(), ec);
-  }
+      stale.push_back(entry.path());
+  for (const auto& path : stale)
+    if (!fs::remove(path, ec) && ec)
+      throw InputError(path.string(), "cannot remove the results file of an earlier export: " +
+                                          ec.message());
 }
 
 }  // namespace

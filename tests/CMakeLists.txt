@@ -88,6 +88,9 @@ add_executable(reports_tests
 )
 target_link_libraries(reports_tests PRIVATE photomodel_reports photomodel_warnings GTest::gtest_main)
 gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60)
+# photomodel export-bop's exit codes and files on a hand-made run directory.
+add_test(NAME reports_export_bop_cli_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reports/export_bop_cli_test.sh $<TARGET_FILE:photomodel>)
 # The smoke run's report in headless Chromium: every image loaded, a screenshot in
 # html_render/screenshot.png of the build tree; skipped (77) without chromium.
 add_test(NAME reports_html_render_test

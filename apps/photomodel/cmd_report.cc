@@ -44,7 +44,8 @@ int RunReport(int argc, char** argv) {
             "photomodel report RUN_DIR [--out DIR]: the paper's tables and figures, claims C1-C6, "
             "pose accuracy, recognition, GA convergence and time from a run directory "
             "(docs/run_directory.md) -> DIR/index.html, report.md, tables/*.csv, "
-            "figures/*.{png,svg,dat,gp}, bop_results.csv (DIR defaults to RUN_DIR/report).\n"
+            "figures/*.{png,svg,dat,gp}, bop/ (the BOP export, as photomodel export-bop writes it) "
+            "(DIR defaults to RUN_DIR/report).\n"
             "photomodel report --compare RUN_A RUN_B [--fail-on-regression] [--tolerance ...]: "
             "success rate, fitness and time of B against baseline A with significance tests; "
             "Markdown to stdout (or --out FILE); exit 3 on regression with --fail-on-regression.",
