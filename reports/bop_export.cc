@@ -32,8 +32,22 @@ void MakeDirectory(const fs::path& dir) {
     throw InputError(dir.string(), "cannot create the directory: " + ec.message());
 }
 
-// BOP's JSON: ordered keys (ids in numeric order), two-space indentation.
-void WriteJson(const fs::path& path, const OrderedJson& json) { WriteFile(path, json.dump(2) + "\n"); }
+// JSON laid out as the BOP datasets' files are: one line per top-level entry (per image, object or
+// target), keys in insertion order (ids ascending).
+void WriteJson(const fs::path& path, const OrderedJson& json) {
+  std::string text;
+  if (json.is_object() && !json.empty()) {
+    for (const auto& [key, value] : json.items())
+      text += (text.empty() ? "{\n  " : ",\n  ") + OrderedJson(key).dump() + ": " + value.dump();
+    text += "\n}\n";
+  } else if (json.is_array() && !json.empty()) {
+    for (const auto& value : json) text += (text.empty() ? "[\n  " : ",\n  ") + value.dump();
+    text += "\n]\n";
+  } else {
+    text = json.dump() + "\n";
+  }
+  WriteFile(path, text);
+}
 
 std::vector<double> RowMajor(const Eigen::Matrix3d& m) {
   std::vector<double> v;
