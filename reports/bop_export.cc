@@ -1,9 +1,8 @@
 #include "reports/bop_export.h"
 
-#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include "engine/error.h"
