@@ -85,6 +85,8 @@ set_tests_properties(batch_slurm_test PROPERTIES SKIP_RETURN_CODE 77)
 # Reports: run directory reader, statistics, the full report of a synthetic run, comparison.
 add_executable(reports_tests
   reports/bop_export_test.cc
+  reports/bop_metrics_test.cc
+  reports/bop_toolkit_rules.cc
   reports/model_pose_errors_test.cc
   reports/report_test.cc
   reports/run_comparison_test.cc
@@ -94,6 +96,9 @@ add_executable(reports_tests
 )
 target_link_libraries(reports_tests PRIVATE photomodel_reports photomodel_warnings GTest::gtest_main)
 gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60)
+# photomodel export-bop's exit codes and files on a hand-made run directory.
+add_test(NAME reports_export_bop_cli_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reports/export_bop_cli_test.sh $<TARGET_FILE:photomodel>)
 # The smoke run's report in headless Chromium: every image loaded, a screenshot in
 # html_render/screenshot.png of the build tree; skipped (77) without chromium.
 add_test(NAME reports_html_render_test
