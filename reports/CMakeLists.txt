@@ -1,6 +1,7 @@
 # photomodel_reports: run directory (docs/run_directory.md) -> tables, figures, Markdown/HTML
 # report, run comparison, BOP export. Reads only the run directory format.
 add_library(photomodel_reports
+  bootstrap.cc
   bop_export.cc
   claims.cc
   convergence.cc
@@ -14,10 +15,13 @@ add_library(photomodel_reports
   paper_tables.cc
   model_pose_accuracy.cc
   model_pose_errors.cc
+  multiple_testing.cc
+  paired_tests.cc
   pose_accuracy.cc
   recognition.cc
   report.cc
   report_context.cc
+  run_comparability.cc
   run_comparison.cc
   run_reader.cc
   settings_section.cc
@@ -25,5 +29,9 @@ add_library(photomodel_reports
   table.cc
   timing.cc
   trial_groups.cc
+  trial_pairs.cc
 )
-target_link_libraries(photomodel_reports PUBLIC photomodel_engine PRIVATE photomodel_warnings)
+# Boost.Math (header-only, Debian libboost-math-dev): the distributions and quantiles of the tests.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(photomodel_reports PUBLIC photomodel_engine PRIVATE photomodel_warnings
+                      Boost::headers)

@@ -5,6 +5,9 @@
 #include <map>
 #include <sstream>
 
+#include "engine/rng.h"
+#include "reports/bootstrap.h"
+#include "reports/paired_tests.h"
 #include "reports/statistics.h"
 #include "reports/trial_groups.h"
 
@@ -32,81 +35,113 @@ std::vector<std::string> GridCloths(const FitnessGrid& grid, const std::string& 
   return cloths;
 }
 
-// C5: positions per (light, cloth, lux) from the x-y distribution peaks, else from the trials'
-// median best positions; the largest distance between two lux levels must stay within tolerance.
+constexpr double kAlpha = 0.05;
+constexpr int kPermutations = 10000;
+constexpr uint64_t kClaimsSeed = 0x636c61696d73ull;  // fixed: the same run, the same intervals
+
+const CellSamples* FindSamples(const std::vector<CellSamples>& samples, const std::string& light,
+                               const std::string& cloth, double lux) {
+  for (const auto& s : samples)
+    if (SameLight(s.light_source, light) && s.cloth == cloth && SameLux(s.lux, lux)) return &s;
+  return nullptr;
+}
+
+// The spread of positions over lux: the largest distance between two lux levels' positions.
+double Spread(const std::vector<std::pair<double, double>>& xy) {
+  double spread = 0;
+  for (const auto& a : xy)
+    for (const auto& b : xy) spread = std::max(spread, std::hypot(a.first - b.first, a.second - b.second));
+  return spread;
+}
+
+// C5: per (light, cloth), the median recognised position (x, y of the trials' best poses with
+// fitness >= threshold) at each lux; the spread over lux with a bootstrap interval (trials
+// resampled within each lux level). Supported when every interval lies within the tolerance,
+// contradicted when one lies beyond it.
 ClaimResult EvaluateC5(const ReportContext& c, const std::vector<const TrialRecord*>& trials) {
   ClaimResult r;
   r.id = "C5";
-  struct Position {
-    double lux, x, y, height;
-  };
-  using PositionMap = std::map<std::pair<std::string, std::string>, std::vector<Position>>;
-  const auto testable = [](const PositionMap& m) {
-    return std::any_of(m.begin(), m.end(), [](const auto& kv) { return kv.second.size() >= 2; });
-  };
-  PositionMap positions;
-  std::string basis = "peaks of the x-y fitness distributions";
-  for (const auto& d : c.run->distributions)
-    if (d.kind == Distribution::Kind::kXy)
-      positions[{d.light_source, d.cloth}].push_back({d.lux, d.PeakX(), d.PeakY(), d.PeakValue()});
-  if (!testable(positions)) {
-    positions.clear();
-    basis =
-        "median best positions of the recognised trials (the x-y distributions do not cover "
-        "two lux levels of one cloth)";
-    std::vector<TrialRecord> copies;
-    for (const auto* t : trials) copies.push_back(*t);
-    for (const auto& light : LightSources(copies))
-      for (const auto& cloth : Cloths(copies))
-        for (double lux : LuxLevels(copies)) {
-          std::vector<double> xs, ys, fs;
-          for (const auto* t : trials)
-            if (t->light_source == light && t->cloth == cloth && SameLux(t->lux, lux) &&
-                t->fitness >= c.recognition_threshold) {
-              xs.push_back(t->best_pose.x_mm);
-              ys.push_back(t->best_pose.y_mm);
-              fs.push_back(t->fitness);
-            }
-          if (!xs.empty())
-            positions[{light, cloth}].push_back({lux, Median(xs), Median(ys), Max(fs)});
+  std::vector<TrialRecord> copies;
+  for (const auto* t : trials) copies.push_back(*t);
+  size_t tested = 0, within = 0, beyond = 0;
+  double worst = -1;
+  std::string worst_text;
+  for (const auto& light : LightSources(copies))
+    for (const auto& cloth : Cloths(copies)) {
+      std::vector<std::vector<std::pair<double, double>>> levels;  // recognised x, y per lux
+      for (double lux : LuxLevels(copies)) {
+        std::vector<std::pair<double, double>> xy;
+        for (const auto* t : trials)
+          if (t->light_source == light && t->cloth == cloth && SameLux(t->lux, lux) &&
+              HasEstimate(*t) && t->fitness >= c.recognition_threshold)
+            xy.emplace_back(t->best_pose.x_mm, t->best_pose.y_mm);
+        if (!xy.empty()) levels.push_back(std::move(xy));
+      }
+      if (levels.size() < 2) continue;
+      ++tested;
+      const auto medians = [&](const std::vector<std::vector<std::pair<double, double>>>& l) {
+        std::vector<std::pair<double, double>> m;
+        for (const auto& xy : l) {
+          std::vector<double> xs, ys;
+          for (const auto& p : xy) {
+            xs.push_back(p.first);
+            ys.push_back(p.second);
+          }
+          m.emplace_back(Median(xs), Median(ys));
         }
-  }
-  double worst = 0;
-  std::string worst_at;
-  size_t tested = 0, within = 0;
-  std::ostringstream detail;
-  for (const auto& [key, list] : positions) {
-    if (list.size() < 2) continue;
-    ++tested;
-    double spread = 0;
-    double low = 1e300, high = -1e300;
-    for (const auto& a : list) {
-      low = std::min(low, a.height);
-      high = std::max(high, a.height);
-      for (const auto& b : list) spread = std::max(spread, std::hypot(a.x - b.x, a.y - b.y));
+        return m;
+      };
+      // Resample within each lux level: draw i picks trial (index[i] mod size) of every level,
+      // so one draw of n indices resamples all levels at once.
+      size_t largest = 0;
+      for (const auto& l : levels) largest = std::max(largest, l.size());
+      Rng rng(DeriveSeed(kClaimsSeed, "C5/" + light + "/" + cloth));
+      std::vector<double> draws;
+      for (int b = 0; b < kBootstrapResamples; ++b) {
+        std::vector<std::vector<std::pair<double, double>>> drawn;
+        for (const auto& l : levels) {
+          std::vector<std::pair<double, double>> d;
+          for (size_t i = 0; i < l.size(); ++i) d.push_back(l[rng.Below(l.size())]);
+          drawn.push_back(std::move(d));
+        }
+        draws.push_back(Spread(medians(drawn)));
+      }
+      std::sort(draws.begin(), draws.end());
+      const Interval spread{Spread(medians(levels)), draws[draws.size() / 40],
+                            draws[draws.size() - 1 - draws.size() / 40]};
+      if (spread.high <= c.position_tolerance_mm) ++within;
+      if (spread.low > c.position_tolerance_mm) ++beyond;
+      if (spread.estimate > worst) {
+        worst = spread.estimate;
+        worst_text = cloth + " " + light + ": " + FormatInterval(spread, 1) + " mm over " +
+                     std::to_string(levels.size()) + " lux levels";
+      }
     }
-    if (spread <= c.position_tolerance_mm) ++within;
-    if (spread >= worst) {
-      worst = spread;
-      worst_at = key.second + " " + key.first;
-    }
-    if (tested > 1) detail << "; ";
-    detail << key.second << " " << key.first << ": spread " << Fmt(spread, 1) << " mm over "
-           << list.size() << " lux, peak height " << Fmt(low) << ".." << Fmt(high);
-  }
   if (tested == 0) {
-    r.numbers = "needs one cloth under one light source at two or more lux levels";
+    r.numbers = "needs recognised trials of one cloth under one light source at two or more lux";
     return r;
   }
-  r.verdict = within == tested ? Verdict::kHolds : Verdict::kDoesNotHold;
-  r.numbers = "From the " + basis + ": " + std::to_string(within) + " of " +
-              std::to_string(tested) + " cloth x light combinations keep their position within " +
-              Fmt(c.position_tolerance_mm, 1) + " mm across lux (largest spread " + Fmt(worst, 1) +
-              " mm, " + worst_at + "). " + detail.str() + ".";
+  r.verdict = beyond > 0 ? Verdict::kContradicted
+              : within == tested ? Verdict::kSupported
+                                 : Verdict::kInconclusive;
+  r.numbers = "Spread over lux of the median recognised position (x, y of the trials' best "
+              "poses with F >= " + Fmt(c.recognition_threshold) + "), 95% bootstrap interval: " +
+              std::to_string(within) + " of " + std::to_string(tested) +
+              " cloth x light combinations within " + Fmt(c.position_tolerance_mm, 1) + " mm, " +
+              std::to_string(beyond) + " beyond it; largest " + worst_text + ".";
   return r;
 }
 
-// C6: for No.11, the angle-distribution peak is off 0 at the paper's conditions.
+// Distance of an angle from the nearest of the identity and the cloth's symmetric turns.
+double OffTruth(double angle_deg, const std::vector<double>& symmetries_deg) {
+  const auto wrapped = [](double a) { return std::abs(std::remainder(a, 360.0)); };
+  double off = wrapped(angle_deg);
+  for (double s : symmetries_deg) off = std::min(off, wrapped(angle_deg - s));
+  return off;
+}
+
+// C6: for No.11, the angle-distribution peak is off the truth at the paper's conditions. A peak
+// at a declared symmetric turn of the truth (No.11's half turn) is at the truth.
 ClaimResult EvaluateC6(const ReportContext& c) {
   ClaimResult r;
   r.id = "C6";
@@ -120,6 +155,12 @@ ClaimResult EvaluateC6(const ReportContext& c) {
     r.numbers = "needs angle distributions (axis z) of cloth No.11 in distributions/";
     return r;
   }
+  std::vector<double> symmetries;
+  for (const auto& t : c.run->trials)
+    if (t.cloth == "No.11" && !t.symmetries_deg.empty()) {
+      symmetries = t.symmetries_deg;
+      break;
+    }
   std::stable_sort(scans.begin(), scans.end(), [](const Distribution* a, const Distribution* b) {
     return a->light_source != b->light_source ? a->light_source < b->light_source : a->lux < b->lux;
   });
@@ -128,7 +169,7 @@ ClaimResult EvaluateC6(const ReportContext& c) {
   for (const auto* d : scans) {
     const double step = d->angle_deg.size() > 1 ? std::abs(d->angle_deg[1] - d->angle_deg[0]) : 1;
     const double peak = d->PeakX();
-    const bool off = std::abs(peak) > 0.5 * step;
+    const bool off = OffTruth(peak, symmetries) > 0.5 * step;
     const bool expected = std::any_of(paper_off.begin(), paper_off.end(), [&](const auto& p) {
       return SameLight(p.first, d->light_source) && SameLux(p.second, d->lux);
     });
@@ -140,20 +181,27 @@ ClaimResult EvaluateC6(const ReportContext& c) {
       others_off += off;
     }
     if (d != scans.front()) detail << "; ";
-    detail << d->light_source << " " << LuxText(d->lux) << " lx: peak at " << Fmt(peak, 1) << " deg"
-           << (expected ? " (paper: off 0)" : " (paper: at 0)");
+    detail << d->light_source << " " << LuxText(d->lux) << " lx: peak at " << Fmt(peak, 1)
+           << " deg, " << Fmt(OffTruth(peak, symmetries), 1) << " off the truth"
+           << (expected ? " (paper: off)" : " (paper: at it)");
   }
   if (expected_tested == 0) {
     r.numbers =
         "no angle distribution of No.11 at the conditions the paper names (" + detail.str() + ")";
     return r;
   }
-  r.verdict = expected_off > 0 ? Verdict::kHolds : Verdict::kDoesNotHold;
+  r.verdict = 2 * expected_off >= expected_tested ? Verdict::kSupported
+              : expected_off == 0                  ? Verdict::kContradicted
+                                                   : Verdict::kInconclusive;
+  std::string turns;
+  for (double s : symmetries) turns += (turns.empty() ? "" : ", ") + Fmt(s, 0);
   r.numbers = std::to_string(expected_off) + " of " + std::to_string(expected_tested) +
-              " conditions the paper names have the No.11 peak off 0 (more than half a grid "
-              "step), and " +
-              std::to_string(others_off) + " of " + std::to_string(others) +
-              " where the paper has it at 0. " + detail.str() + ".";
+              " conditions the paper names have the No.11 peak off the truth (more than half a "
+              "grid step from it" +
+              (turns.empty() ? std::string(")") : " and from its symmetric turns " + turns + " deg)") +
+              ", and " + std::to_string(others_off) + " of " + std::to_string(others) +
+              " where the paper has it at the truth (supported: at least half the named "
+              "conditions off). " + detail.str() + ".";
   return r;
 }
 
@@ -161,10 +209,12 @@ ClaimResult EvaluateC6(const ReportContext& c) {
 
 std::string ToString(Verdict verdict) {
   switch (verdict) {
-    case Verdict::kHolds:
-      return "holds";
-    case Verdict::kDoesNotHold:
-      return "does not hold";
+    case Verdict::kSupported:
+      return "supported";
+    case Verdict::kContradicted:
+      return "contradicted";
+    case Verdict::kInconclusive:
+      return "inconclusive";
     case Verdict::kNotTestable:
       break;
   }
@@ -184,7 +234,8 @@ ClaimResult EvaluateC1(const FitnessGrid& best, double threshold) {
     ok += v.value >= threshold;
     if (v.value < lowest->value) lowest = &v;
   }
-  r.verdict = ok == best.size() ? Verdict::kHolds : Verdict::kDoesNotHold;
+  // A statement about every cell, not an average: one cell below decides it.
+  r.verdict = ok == best.size() ? Verdict::kSupported : Verdict::kContradicted;
   r.numbers = std::to_string(ok) + " of " + std::to_string(best.size()) +
               " cloth x light x lux cells reach fitness >= " + Fmt(threshold) + " (lowest " +
               Fmt(lowest->value) + ": " + lowest->cloth + ", " + lowest->light_source + ", " +
@@ -195,14 +246,11 @@ ClaimResult EvaluateC1(const FitnessGrid& best, double threshold) {
 ClaimResult EvaluateC2(const FitnessGrid& grid) {
   ClaimResult r;
   r.id = "C2";
-  std::vector<double> fluorescent, led, differences;
+  std::vector<double> differences;
   for (const auto& v : grid) {
     if (!SameLight(v.light_source, "fluorescent")) continue;
     const auto other = GridLookup(grid, "led", v.cloth, v.lux);
-    if (!other) continue;
-    fluorescent.push_back(v.value);
-    led.push_back(*other);
-    differences.push_back(v.value - *other);
+    if (other) differences.push_back(v.value - *other);
   }
   if (differences.empty()) {
     r.numbers = "needs the same cloth x lux cells under both fluorescent and LED light";
@@ -210,52 +258,109 @@ ClaimResult EvaluateC2(const FitnessGrid& grid) {
   }
   const size_t higher =
       std::count_if(differences.begin(), differences.end(), [](double d) { return d > 0; });
-  const TestResult t = WelchTTest(led, fluorescent);
-  r.verdict = Mean(differences) > 0 ? Verdict::kHolds : Verdict::kDoesNotHold;
-  r.numbers = "over " + std::to_string(differences.size()) + " matched cells: mean " +
-              Fmt(Mean(fluorescent)) + " (fluorescent) vs " + Fmt(Mean(led)) +
-              " (LED), difference " + Fmt(Mean(differences)) + "; fluorescent higher in " +
-              std::to_string(higher) + " cells; Welch t = " + Fmt(t.statistic, 2) +
-              ", p = " + Fmt(t.p_value, 4);
+  const TestResult w = WilcoxonSignedRankTest(differences);
+  const TestResult sign = SignTest(differences);
+  const Interval mean = MeanInterval(differences, DeriveSeed(kClaimsSeed, "C2"));
+  const bool significant = w.p_value < kAlpha;
+  r.verdict = !significant          ? Verdict::kInconclusive
+              : mean.estimate > 0 ? Verdict::kSupported
+                                  : Verdict::kContradicted;
+  r.numbers = "paired over " + std::to_string(differences.size()) +
+              " matched cloth x lux cells: fluorescent - LED = " + FormatInterval(mean) +
+              " (mean, 95% bootstrap interval over cells); fluorescent higher in " +
+              std::to_string(higher) + "; Wilcoxon signed-rank p = " + Fmt(w.p_value, 4) +
+              (w.exact ? " (exact)" : "") + ", sign test p = " + Fmt(sign.p_value, 4);
   return r;
 }
 
 ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const std::string& light,
-                          int sign, const std::vector<std::string>& exceptions) {
+                          int sign, const std::vector<std::string>& exceptions,
+                          const std::vector<CellSamples>& samples) {
   ClaimResult r;
   r.id = id;
-  size_t tested = 0, following = 0;
-  std::vector<std::string> against, excepted;
+  struct ClothTrend {
+    std::string cloth;
+    std::vector<double> lux, values;
+    double rho;
+  };
+  std::vector<ClothTrend> tested;
+  std::vector<std::string> excepted, texts;
+  size_t following = 0;
   for (const auto& cloth : GridCloths(grid, light)) {
     const auto lux = GridLux(grid, light, cloth);
     if (lux.size() < 2) continue;
     std::vector<double> values;
     for (double l : lux) values.push_back(*GridLookup(grid, light, cloth, l));
     const double rho = SpearmanRho(lux, values);
-    const std::string text = cloth + " (rho " + Fmt(rho, 2) + ")";
+    // The per-cloth interval over trials: resample each lux level's trials (GA-seed spread).
+    std::vector<const CellSamples*> cells;
+    for (double l : lux) cells.push_back(FindSamples(samples, light, cloth, l));
+    std::string text = cloth + " " + Fmt(rho, 2);
+    if (std::all_of(cells.begin(), cells.end(), [](const CellSamples* s) { return s && !s->values.empty(); })) {
+      Rng rng(DeriveSeed(kClaimsSeed, id + "/" + cloth));
+      std::vector<double> draws;
+      for (int b = 0; b < kBootstrapResamples; ++b) {
+        std::vector<double> means;
+        for (const auto* s : cells) {
+          double sum = 0;
+          for (size_t i = 0; i < s->values.size(); ++i) sum += s->values[rng.Below(s->values.size())];
+          means.push_back(sum / static_cast<double>(s->values.size()));
+        }
+        const double v = SpearmanRho(lux, means);
+        if (!std::isnan(v)) draws.push_back(v);
+      }
+      if (!draws.empty()) {
+        std::sort(draws.begin(), draws.end());
+        text += " [" + Fmt(draws[draws.size() / 40], 2) + ", " +
+                Fmt(draws[draws.size() - 1 - draws.size() / 40], 2) + "]";
+      }
+    }
     if (std::find(exceptions.begin(), exceptions.end(), cloth) != exceptions.end()) {
       excepted.push_back(text);
       continue;
     }
-    ++tested;
-    if (!std::isnan(rho) && rho * sign > 0)
-      ++following;
-    else
-      against.push_back(text);
+    texts.push_back(text);
+    if (!std::isnan(rho) && rho * sign > 0) ++following;
+    tested.push_back({cloth, lux, values, std::isnan(rho) ? 0.0 : rho});
   }
-  if (tested == 0) {
+  if (tested.empty()) {
     r.numbers = "needs a non-excepted cloth under " + light + " light at two or more lux levels";
     return r;
   }
-  r.verdict = following == tested ? Verdict::kHolds : Verdict::kDoesNotHold;
+  // Permutation test of the mean rho: under "no trend", every order of a cloth's values over its
+  // lux levels is equally likely.
+  double observed = 0;
+  for (const auto& t : tested) observed += t.rho;
+  observed /= static_cast<double>(tested.size());
+  Rng rng(DeriveSeed(kClaimsSeed, id + "/permutation"));
+  size_t as_extreme = 0, as_opposite = 0;
+  for (int k = 0; k < kPermutations; ++k) {
+    double mean = 0;
+    for (const auto& t : tested) {
+      std::vector<double> v = t.values;
+      for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[rng.Below(i)]);
+      const double rho = SpearmanRho(t.lux, v);
+      mean += std::isnan(rho) ? 0.0 : rho;
+    }
+    mean /= static_cast<double>(tested.size());
+    as_extreme += mean * sign >= observed * sign - 1e-12;
+    as_opposite += mean * sign <= observed * sign + 1e-12;
+  }
+  const double p_claimed = (1.0 + static_cast<double>(as_extreme)) / (1.0 + kPermutations);
+  const double p_opposite = (1.0 + static_cast<double>(as_opposite)) / (1.0 + kPermutations);
+  r.verdict = p_claimed < kAlpha    ? Verdict::kSupported
+              : p_opposite < kAlpha ? Verdict::kContradicted
+                                    : Verdict::kInconclusive;
   std::string list;
-  for (const auto& a : against) list += (list.empty() ? "" : ", ") + a;
+  for (const auto& t : texts) list += (list.empty() ? "" : ", ") + t;
   std::string except_list;
   for (const auto& e : excepted) except_list += (except_list.empty() ? "" : ", ") + e;
-  r.numbers = std::to_string(following) + " of " + std::to_string(tested) + " cloths " +
-              (sign < 0 ? "fall" : "rise") + " with lux (Spearman's rho " +
-              (sign < 0 ? "< 0" : "> 0") + ")" + (list.empty() ? "" : "; against: " + list) +
-              (except_list.empty() ? "" : "; the paper's exceptions: " + except_list);
+  r.numbers = "mean Spearman rho over " + std::to_string(tested.size()) + " cloths " +
+              Fmt(observed, 2) + ", permutation p = " + Fmt(p_claimed, 4) + " (one-sided, rho " +
+              (sign < 0 ? "< 0" : "> 0") + "); " + std::to_string(following) + " of " +
+              std::to_string(tested.size()) + " cloths " + (sign < 0 ? "fall" : "rise") +
+              ". Per cloth rho" + (samples.empty() ? "" : " [95% bootstrap over trials]") + ": " +
+              list + (except_list.empty() ? "" : "; the paper's exceptions: " + except_list);
   return r;
 }
 
@@ -264,11 +369,19 @@ std::vector<ClaimResult> EvaluateClaims(const ReportContext& c, const std::strin
       Select(c.run->trials, [&](const TrialRecord& t) { return t.setting == setting; });
   const auto cells = FitnessCells(trials, c.recognition_threshold);
   const FitnessGrid means = GridOfMeans(cells), best = GridOfBest(cells);
+  std::vector<CellSamples> samples;
+  for (const auto& cell : cells) {
+    CellSamples s{cell.light_source, cell.cloth, cell.lux, {}};
+    for (const auto* t : trials)
+      if (t->light_source == cell.light_source && t->cloth == cell.cloth && SameLux(t->lux, cell.lux))
+        s.values.push_back(t->fitness);
+    samples.push_back(std::move(s));
+  }
   std::vector<ClaimResult> claims = {
       EvaluateC1(best, c.recognition_threshold),
       EvaluateC2(means),
-      EvaluateTrend(means, "C3", "fluorescent", -1, {"No.2", "No.6"}),
-      EvaluateTrend(means, "C4", "led", +1, {"No.11"}),
+      EvaluateTrend(means, "C3", "fluorescent", -1, {"No.2", "No.6"}, samples),
+      EvaluateTrend(means, "C4", "led", +1, {"No.11"}, samples),
       EvaluateC5(c, trials),
       EvaluateC6(c)};
   if (c.paper) {
@@ -294,12 +407,16 @@ std::vector<ClaimResult> EvaluateClaims(const ReportContext& c, const std::strin
 Section BuildClaimsSection(const ReportContext& c) {
   Section s("claims", "The paper's claims C1-C6 on this run");
   s.Add(Paragraph{
-      "C1 uses the best of trials per cell (as the paper reports one GA result per cell); C2-C4 "
-      "use the mean over trials. C3/C4 count a cloth as following the trend when Spearman's rho "
-      "between lux and fitness has the claimed sign. C5 uses the x-y distribution peaks when the "
-      "run has distributions, else the recognised trials' median positions. C1-C4 are also "
-      "evaluated on the paper's own Tables 1 and 2, which shows how strictly the paper's wording "
-      "holds for its own numbers."});
+      "Verdicts: **supported** (a test significant at 0.05 in the claim's direction, or an "
+      "interval inside the claim's bound), **contradicted** (the opposite), **inconclusive** "
+      "(neither); docs/statistics.md. C1 uses the best of trials per cell (the paper reports one "
+      "GA result per cell) and holds only if every cell does. C2 pairs the cloth x lux cells "
+      "(mean over trials) under both lights: Wilcoxon signed-rank and sign test of the "
+      "differences. C3/C4: Spearman's rho over lux per cloth, with a bootstrap interval over the "
+      "trials, and a permutation test of the mean rho across cloths. C5 uses the trials' "
+      "recognised positions. C6 counts a peak at a declared symmetric turn of the truth as at the "
+      "truth. Intervals over trials show GA-seed spread on one frame per condition, not the "
+      "spread between frames. C1-C4 are also evaluated on the paper's own Tables 1 and 2."});
   for (const auto& setting : Settings(c.run->trials)) {
     Table t;
     t.id = "claims" + (Settings(c.run->trials).size() > 1 ? "_" + FileStem(setting) : "");

@@ -1,5 +1,6 @@
-// The paper's claims C1-C6 (reports/data/paper_tables.json) evaluated on a run: a verdict and
-// the numbers behind it. C1-C4 are also evaluated on the paper's own Tables 1 and 2.
+// The paper's claims C1-C6 (reports/data/paper_tables.json) evaluated on a run: a verdict with
+// the test and interval behind it (docs/statistics.md). C1-C4 are also evaluated on the paper's
+// own Tables 1 and 2.
 #pragma once
 
 #include <string>
@@ -11,8 +12,18 @@
 
 namespace photomodel {
 
-enum class Verdict { kHolds, kDoesNotHold, kNotTestable };
-std::string ToString(Verdict verdict);  // "holds", "does not hold", "not testable on this run"
+// supported: the data show the claim (a significant test in its direction, or an interval inside
+// its bound); contradicted: they show the opposite; inconclusive: neither.
+enum class Verdict { kSupported, kContradicted, kInconclusive, kNotTestable };
+// "supported", "contradicted", "inconclusive", "not testable on this run"
+std::string ToString(Verdict verdict);
+
+// Per-trial fitness of each (light, cloth, lux) cell, for intervals over trials (GA-seed spread).
+struct CellSamples {
+  std::string light_source, cloth;
+  double lux = 0;
+  std::vector<double> values;
+};
 
 struct ClaimResult {
   std::string id;    // "C1"
@@ -25,12 +36,16 @@ struct ClaimResult {
 
 // C1: every cell's best fitness >= threshold.
 ClaimResult EvaluateC1(const FitnessGrid& best, double threshold);
-// C2: mean fitness under fluorescent > under LED over the cells present under both.
+// C2: fitness under fluorescent > under LED, paired over the cloth x lux cells present under
+// both: Wilcoxon signed-rank of the differences, their mean with a bootstrap interval over cells.
 ClaimResult EvaluateC2(const FitnessGrid& grid);
-// C3 / C4: fitness falls (C3, fluorescent) or rises (C4, LED) with lux for every cloth except
-// the paper's exceptions (Spearman's rho over lux < 0 / > 0).
+// C3 / C4: fitness falls (C3, fluorescent) or rises (C4, LED) with lux, the paper's exceptions
+// left out: Spearman's rho over lux per cloth (with a bootstrap interval over trials when
+// `samples` has them), and a permutation test of the mean rho across cloths (lux order shuffled
+// within each cloth), one-sided in the claimed direction.
 ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const std::string& light,
-                          int sign, const std::vector<std::string>& exceptions);
+                          int sign, const std::vector<std::string>& exceptions,
+                          const std::vector<CellSamples>& samples = {});
 
 std::vector<ClaimResult> EvaluateClaims(const ReportContext& context, const std::string& setting);
 Section BuildClaimsSection(const ReportContext& context);

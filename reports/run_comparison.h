@@ -1,48 +1,73 @@
-// `photomodel report --compare RUN_A RUN_B`: success rate, fitness and time of a candidate run B
-// against a baseline run A, with significance tests, for CI.
+// `photomodel report --compare RUN_A RUN_B`: a CI gate of candidate run B against baseline A.
+// It decides on the deterministic results (success, fitness, evaluations) with paired tests over
+// the trials both runs share (same pairing key: same frame, same seed), overall and per cell
+// (cloth x light x lux x setting), Holm-corrected; time only on request (--gate-time). The
+// comparability table (run_comparability.h) opens it. Methods: docs/statistics.md.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "reports/bootstrap.h"
+#include "reports/run_comparability.h"
 #include "reports/run_reader.h"
 #include "reports/statistics.h"
 
 namespace photomodel {
 
-// A difference is a regression when it is worse than the tolerance AND significant (p < alpha).
+// A change is a regression when it is significant (Holm-adjusted p < alpha) AND worse than the
+// tolerance, the smallest change that matters.
 struct ComparisonTolerances {
-  double success_rate = 0.05;  // absolute drop of the success rate (0..1)
-  double fitness = 0.05;       // absolute drop of the mean fitness
-  double time = 0.25;          // relative increase of the mean wall time per trial
-  double alpha = 0.05;         // significance level of the two-sided tests
+  double success_rate = 0.02;  // absolute drop of the success rate (0..1)
+  double fitness = 0.01;       // absolute drop of the mean fitness
+  double evaluations = 0.10;   // relative increase of the mean evaluations per trial
+  double time = 0.25;  // --gate-time: noise margin, relative increase of CPU seconds per evaluation
+  double alpha = 0.05;  // family-wise significance level (per family: overall, cells)
 
-  // "success=0.02,fitness=0.1,time=0.5,alpha=0.01" (any subset); throws InputError naming `where`.
+  // "success=0.02,fitness=0.01,evaluations=0.1,time=0.5,alpha=0.01" (any subset); throws
+  // InputError naming `where`.
   void Parse(const std::string& text, const std::string& where);
   void Validate(const std::string& where) const;
 };
 
+struct ComparisonOptions {
+  ComparisonTolerances tolerances;
+  bool gate_time = false;        // gate CPU seconds per evaluation too
+  bool allow_different = false;  // compare runs that are not comparable (with a warning)
+};
+
 struct MetricComparison {
-  std::string scope;   // "all" or "setting <name>"
-  std::string metric;  // "success rate", "fitness", "wall seconds"
+  std::string scope;   // "all" or "No.3 led 400 lx default"
+  std::string metric;  // "success rate", "fitness", "evaluations", "CPU s / evaluation", ...
+  bool paired = true;
   size_t n_a = 0, n_b = 0;
-  double a = 0, b = 0;  // the two runs' values (rates or means)
-  std::string test;     // "two-proportion z", "Welch t", "Mann-Whitney U"
+  size_t pairs = 0;        // paired: trials both runs have
+  size_t informative = 0;  // paired: pairs that differ (discordant, non-zero difference)
+  double a = 0, b = 0;     // the two runs' values (rates or means) over the compared trials
+  // B against A with its 95% bootstrap interval: B - A for success and fitness, B / A - 1 for
+  // evaluations and time.
+  Interval effect{0, 0, 0};
+  std::string test;  // "exact McNemar", "Wilcoxon signed-rank", ... ("unpaired" when unpaired)
   TestResult result;
+  double adjusted_p = 1;  // Holm within its family
+  bool gated = true;      // false: listed only (time without --gate-time)
   bool regression = false;
-  std::string verdict;  // "better", "worse", "no significant change", "regression"
+  std::string verdict;  // "identical", "better", "worse (within tolerance)", "regression",
+                        // "no significant change", "too few samples to decide"
 };
 
 struct RunComparison {
   std::string run_a, run_b;
   std::string success_definition;  // "correct pose" or "recognized (fitness >= threshold)"
-  ComparisonTolerances tolerances;
-  std::vector<MetricComparison> metrics;
+  ComparisonOptions options;
+  Comparability comparability;
+  std::vector<MetricComparison> overall;  // one Holm family
+  std::vector<MetricComparison> cells;    // another Holm family
   bool regression = false;
 };
 
-RunComparison CompareRuns(const RunData& a, const RunData& b, const ComparisonTolerances& tol);
-// Compact Markdown fit for a CI job summary.
+RunComparison CompareRuns(const RunData& a, const RunData& b, const ComparisonOptions& options);
+// Compact Markdown fit for a CI job summary: the comparability table first.
 std::string ComparisonMarkdown(const RunComparison& comparison);
 
 }  // namespace photomodel

@@ -1,6 +1,9 @@
 #include "reports/statistics.h"
 
 #include <algorithm>
+#include <boost/math/distributions/binomial.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -10,41 +13,9 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-// Continued fraction of the incomplete beta function (modified Lentz's method).
-double BetaContinuedFraction(double a, double b, double x) {
-  constexpr int kMaxIterations = 300;
-  constexpr double kEpsilon = 1e-15;
-  constexpr double kTiny = 1e-300;
-  double c = 1.0;
-  double d = 1.0 - (a + b) * x / (a + 1.0);
-  if (std::abs(d) < kTiny) d = kTiny;
-  d = 1.0 / d;
-  double result = d;
-  for (int m = 1; m <= kMaxIterations; ++m) {
-    const double m2 = 2.0 * m;
-    // Even step.
-    double numerator = m * (b - m) * x / ((a + m2 - 1.0) * (a + m2));
-    d = 1.0 + numerator * d;
-    if (std::abs(d) < kTiny) d = kTiny;
-    c = 1.0 + numerator / c;
-    if (std::abs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    result *= d * c;
-    // Odd step.
-    numerator = -(a + m) * (a + b + m) * x / ((a + m2) * (a + m2 + 1.0));
-    d = 1.0 + numerator * d;
-    if (std::abs(d) < kTiny) d = kTiny;
-    c = 1.0 + numerator / c;
-    if (std::abs(c) < kTiny) c = kTiny;
-    d = 1.0 / d;
-    const double delta = d * c;
-    result *= delta;
-    if (std::abs(delta - 1.0) < kEpsilon) break;
-  }
-  return result;
-}
+}  // namespace
 
-std::vector<double> Ranks(const std::vector<double>& v) {
+std::vector<double> AverageRanks(const std::vector<double>& v) {
   std::vector<size_t> order(v.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return v[i] < v[j]; });
@@ -58,8 +29,6 @@ std::vector<double> Ranks(const std::vector<double>& v) {
   }
   return ranks;
 }
-
-}  // namespace
 
 double Mean(const std::vector<double>& v) {
   if (v.empty()) return kNan;
@@ -92,23 +61,18 @@ double Min(const std::vector<double>& v) {
   return v.empty() ? kNan : *std::min_element(v.begin(), v.end());
 }
 
-double NormalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
-
-double RegularizedIncompleteBeta(double a, double b, double x) {
-  if (x <= 0) return 0;
-  if (x >= 1) return 1;
-  const double log_front =
-      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
-  const double front = std::exp(log_front);
-  // The continued fraction converges fast for x < (a + 1) / (a + b + 2); use symmetry otherwise.
-  if (x < (a + 1.0) / (a + b + 2.0)) return front * BetaContinuedFraction(a, b, x) / a;
-  return 1.0 - front * BetaContinuedFraction(b, a, 1.0 - x) / b;
+double NormalCdf(double z) {
+  return boost::math::cdf(boost::math::normal_distribution<double>(0.0, 1.0), z);
 }
 
 double StudentTCdf(double t, double df) {
-  const double x = df / (df + t * t);
-  const double tail = 0.5 * RegularizedIncompleteBeta(0.5 * df, 0.5, x);
-  return t >= 0 ? 1.0 - tail : tail;
+  return boost::math::cdf(boost::math::students_t_distribution<double>(df), t);
+}
+
+double BinomialCdf(size_t k, size_t n, double p) {
+  if (k >= n) return 1.0;
+  return boost::math::cdf(
+      boost::math::binomial_distribution<double>(static_cast<double>(n), p), static_cast<double>(k));
 }
 
 TestResult WelchTTest(const std::vector<double>& a, const std::vector<double>& b) {
@@ -137,7 +101,7 @@ TestResult MannWhitneyTest(const std::vector<double>& a, const std::vector<doubl
   if (a.empty() || b.empty()) return r;
   std::vector<double> all(a);
   all.insert(all.end(), b.begin(), b.end());
-  const std::vector<double> ranks = Ranks(all);
+  const std::vector<double> ranks = AverageRanks(all);
   const double na = static_cast<double>(a.size()), nb = static_cast<double>(b.size());
   double rank_sum_b = 0;
   for (size_t i = a.size(); i < all.size(); ++i) rank_sum_b += ranks[i];
@@ -187,7 +151,7 @@ TestResult TwoProportionZTest(size_t k_a, size_t n_a, size_t k_b, size_t n_b) {
 
 double SpearmanRho(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size() || x.size() < 2) return kNan;
-  const std::vector<double> rx = Ranks(x), ry = Ranks(y);
+  const std::vector<double> rx = AverageRanks(x), ry = AverageRanks(y);
   const double mx = Mean(rx), my = Mean(ry);
   double sxy = 0, sxx = 0, syy = 0;
   for (size_t i = 0; i < rx.size(); ++i) {

@@ -76,8 +76,10 @@ set_tests_properties(batch_slurm_test PROPERTIES SKIP_RETURN_CODE 77)
 
 # Reports: run directory reader, statistics, the full report of a synthetic run, comparison.
 add_executable(reports_tests
+  reports/bootstrap_test.cc
   reports/bop_export_test.cc
   reports/model_pose_errors_test.cc
+  reports/paired_tests_test.cc
   reports/report_test.cc
   reports/run_comparison_test.cc
   reports/run_reader_test.cc
@@ -86,6 +88,13 @@ add_executable(reports_tests
 )
 target_link_libraries(reports_tests PRIVATE photomodel_reports photomodel_warnings GTest::gtest_main)
 gtest_discover_tests(reports_tests DISCOVERY_TIMEOUT 60)
+# The CI gate on real runs of one small spec (issue 18): identical results under load with another
+# --jobs -> exit 0; a weaker GA on the same dataset, trial ids and seeds -> exit 3.
+foreach(mode same-results weaker-ga)
+  add_test(NAME reports_compare_gate_${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reports/compare_gate_test.sh $<TARGET_FILE:photomodel>
+                   ${CMAKE_CURRENT_BINARY_DIR}/compare_gate_${mode} ${mode})
+endforeach()
 # The smoke run's report in headless Chromium: every image loaded, a screenshot in
 # html_render/screenshot.png of the build tree; skipped (77) without chromium.
 add_test(NAME reports_html_render_test

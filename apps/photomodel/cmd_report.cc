@@ -19,16 +19,25 @@ constexpr int kRegressionExitCode = 3;
 int RunCompare(const Args& args) {
   if (args.Positional().size() != 2)
     throw InputError("report --compare", "expected two run directories: RUN_A (baseline) RUN_B");
-  ComparisonTolerances tolerances;
-  for (const auto& t : args.GetAll("tolerance")) tolerances.Parse(t, "--tolerance");
+  ComparisonOptions options;
+  for (const auto& t : args.GetAll("tolerance")) options.tolerances.Parse(t, "--tolerance");
+  options.gate_time = args.Has("gate-time");
+  options.allow_different = args.Has("allow-different");
   const RunData a = ReadRun(args.Positional()[0]);
   const RunData b = ReadRun(args.Positional()[1]);
-  const RunComparison comparison = CompareRuns(a, b, tolerances);
+  const RunComparison comparison = CompareRuns(a, b, options);
   const std::string markdown = ComparisonMarkdown(comparison);
   if (args.Has("out"))
     WriteText(args.Get("out"), markdown);
   else
     std::cout << markdown;
+  const Comparability& k = comparison.comparability;
+  if (!k.comparable && !options.allow_different) {
+    std::string why;
+    for (const auto& p : k.problems) why += (why.empty() ? "" : "; ") + p;
+    throw InputError(comparison.run_b, "not comparable with " + comparison.run_a + ": " + why +
+                                           " (--allow-different compares them anyway)");
+  }
   if (comparison.regression && args.Has("fail-on-regression")) {
     std::fprintf(stderr, "photomodel report: regression of %s against %s\n",
                  comparison.run_b.c_str(), comparison.run_a.c_str());
@@ -46,21 +55,32 @@ int RunReport(int argc, char** argv) {
             "(docs/run_directory.md) -> DIR/index.html, report.md, tables/*.csv, "
             "figures/*.{png,svg,dat,gp}, bop_results.csv (DIR defaults to RUN_DIR/report).\n"
             "photomodel report --compare RUN_A RUN_B [--fail-on-regression] [--tolerance ...]: "
-            "success rate, fitness and time of B against baseline A with significance tests; "
-            "Markdown to stdout (or --out FILE); exit 3 on regression with --fail-on-regression.",
+            "a CI gate of B against baseline A: a comparability table, then success, fitness and "
+            "evaluations compared by paired tests over the shared trial ids, overall and per cell, "
+            "Holm-corrected (docs/statistics.md); Markdown to stdout (or --out FILE); exit 2 when "
+            "the runs are not comparable (other dataset, no shared trial id) without "
+            "--allow-different, 3 on regression with --fail-on-regression.",
             {{"out", "DIR", "report directory (default RUN_DIR/report); with --compare a file"},
              {"compare", "", "compare two runs instead of reporting one"},
              {"fail-on-regression", "", "with --compare: exit 3 when B regresses against A"},
              {"tolerance", "KEY=V[,KEY=V]",
-              "with --compare: success=0.05 fitness=0.05 time=0.25 alpha=0.05", true}},
+              "with --compare: success=0.02 fitness=0.01 evaluations=0.1 time=0.25 alpha=0.05",
+              true},
+             {"gate-time", "",
+              "with --compare: also gate CPU seconds per evaluation (noise margin: time=)"},
+             {"allow-different", "",
+              "with --compare: compare runs of other frames or without shared trial ids (warns)"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
     return 0;
   }
   if (args.Has("compare")) return RunCompare(args);
-  if (args.Has("fail-on-regression") || args.Has("tolerance"))
-    throw InputError("report", "--fail-on-regression and --tolerance need --compare");
+  if (args.Has("fail-on-regression") || args.Has("tolerance") || args.Has("gate-time") ||
+      args.Has("allow-different"))
+    throw InputError("report",
+                     "--fail-on-regression, --tolerance, --gate-time and --allow-different need "
+                     "--compare");
   if (args.Positional().size() != 1)
     throw InputError("report", "expected one run directory: photomodel report RUN_DIR [--out DIR]");
   const std::string run_dir = args.Positional()[0];

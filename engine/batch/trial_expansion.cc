@@ -64,12 +64,15 @@ std::vector<TrialSpec> ExpandTrials(const ExperimentSpec& spec, const std::vecto
             for (int t = 0; t < spec.trials; ++t) {
               TrialSpec trial;
               trial.index = static_cast<int>(trials.size());
-              trial.trial_id = frame_id + "/t" + std::to_string(t);
+              trial.pair_key = frame_id + "/t" + std::to_string(t);
+              trial.trial_id = trial.pair_key;
               if (!spec.sweep.empty() || !spec.optimizers.empty()) trial.trial_id += "/" + points[p].name;
               trial.frame = key;
               trial.trial = t;
               trial.sweep_point = static_cast<int>(p);
-              trial.seed = DeriveSeed(spec.seed, trial.trial_id);
+              // Not the setting's name: common random numbers across settings (and, without a
+              // sweep, the seeds runs before pair keys existed had).
+              trial.seed = DeriveSeed(spec.seed, trial.pair_key);
               trials.push_back(std::move(trial));
             }
         }

@@ -1,6 +1,8 @@
 // Trial expansion: the resolved spec -> the ordered list of trials, each with a unique key
-// (docs/run_directory.md) and a seed derived from the spec seed and that key only, so a trial's
-// result never depends on thread count, shard or order.
+// (docs/run_directory.md) and a seed derived from the spec seed and its pairing key (frame and
+// trial index) only, so a trial's result never depends on thread count, shard or order, and every
+// setting of a sweep and every run of the same spec sees the same frames and seeds (common random
+// numbers: comparisons between settings or runs can be paired by the key).
 #pragma once
 
 #include <cstdint>
@@ -21,6 +23,7 @@ struct SweepPoint {
 struct TrialSpec {
   int index = 0;         // position in the full expansion (all shards)
   std::string trial_id;  // "<cloth>/<light>/<lux>lx/r<repeat>/t<trial>[/<setting>]"
+  std::string pair_key;  // "<cloth>/<light>/<lux>lx/r<repeat>/t<trial>": the same in every setting
   FrameKey frame;
   int trial = 0;
   int sweep_point = 0;  // index into ExpandSweep()

@@ -80,6 +80,7 @@ bool HasEstimate(const TrialRecord& record) {
 OrderedJson TrialRecordToJson(const TrialRecord& t) {
   OrderedJson r;
   r["trial_id"] = t.trial_id;
+  r["pair_key"] = t.pair_key;
   r["cloth"] = t.cloth;
   r["light_source"] = t.light_source;
   r["lux"] = t.lux;
@@ -132,6 +133,10 @@ TrialRecord TrialRecordFromJson(const JsonReader& r) {
   t.lux = r.NumberIn("lux", 0, NAN);
   t.repeat = r.IntegerIn("repeat", 0, 1 << 30, 0);
   t.trial = r.IntegerIn("trial", 0, 1 << 30, 0);
+  // Records written before pair keys existed: the key is the frame and the trial index.
+  t.pair_key = r.String("pair_key", t.cloth + "/" + t.light_source + "/" + LuxName(t.lux) +
+                                         "lx/r" + std::to_string(t.repeat) + "/t" +
+                                         std::to_string(t.trial));
   t.setting = r.String("setting", "default");
   if (r.Has("setting_values")) t.setting_values = r.Child("setting_values").json();
   t.seed = Seed(r);
@@ -181,6 +186,7 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
   const OptimizerSummary& s = result.summary;
   TrialRecord r;
   r.trial_id = trial.trial_id;
+  r.pair_key = trial.pair_key;
   r.cloth = trial.frame.cloth_id;
   r.light_source = trial.frame.condition.light_source;
   r.lux = trial.frame.condition.lux;

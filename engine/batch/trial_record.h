@@ -37,6 +37,9 @@ struct TrialModelInfo {
 
 struct TrialRecord {
   std::string trial_id;
+  // The frame and trial index without the setting: the records of two settings or two runs with
+  // the same pair_key searched the same frame from the same seed (TrialSpec::pair_key).
+  std::string pair_key;
   std::string cloth;
   std::string light_source;
   double lux = 0;

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "reports/claims.h"
 #include "reports/statistics.h"
 #include "tests/reports/synthetic_run.h"
 
@@ -277,14 +278,47 @@ TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
   const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "claims.csv");
   std::map<std::string, std::string> verdict;
   for (size_t r = 1; r < rows.size(); ++r) verdict[rows[r][0]] = rows[r][2];
-  // Synthetic: fluorescent falls with lux, LED rises; LED is lower at 100 lx but higher at
-  // 1300 lx, on average lower (0.2 offset) -> C2 holds only if the mean difference is > 0.
-  EXPECT_EQ(verdict["C1"], "holds");
-  EXPECT_EQ(verdict["C3"], "holds");
-  EXPECT_EQ(verdict["C4"], "holds");
-  EXPECT_EQ(verdict["C5"], "holds");
-  EXPECT_EQ(verdict["C6"], "holds");
-  EXPECT_FALSE(verdict["C2"].empty());
+  // Synthetic: fluorescent falls with lux, LED rises. C3: both cloths fall over 3 lux, the
+  // permutation p of the mean rho is 1/36. C4: No.11 is the paper's exception, and one cloth
+  // over 3 lux cannot reach p < 0.05 (1/6): inconclusive, not "holds".
+  EXPECT_EQ(verdict["C1"], "supported");
+  EXPECT_EQ(verdict["C3"], "supported");
+  EXPECT_EQ(verdict["C4"], "inconclusive");
+  EXPECT_EQ(verdict["C5"], "supported");  // recognised positions do not move with lux
+  EXPECT_EQ(verdict["C6"], "supported");
+  // fluorescent - LED = 0.2 - 2 lux / 3000 in both cloths: +0.133 at 100 lx, -0.267 at 700,
+  // -0.667 at 1300: on 6 cells the paired test is not significant.
+  EXPECT_EQ(verdict["C2"], "inconclusive");
+}
+
+// C2 is decided by a paired test over matched cells; C6 does not pass by symmetry.
+TEST(Claims, C2IsPairedOverMatchedCells) {
+  // Large cloth-to-cloth spread, a small consistent fluorescent advantage: an unpaired test
+  // would see nothing, the paired one sees 12 of 12 cells higher.
+  FitnessGrid grid;
+  for (int c = 0; c < 12; ++c) {
+    const std::string cloth = "No." + std::to_string(c + 1);
+    grid.push_back({"fluorescent", cloth, 700, 0.3 + 0.05 * c + 0.01 + 0.001 * c});
+    grid.push_back({"led", cloth, 700, 0.3 + 0.05 * c});
+  }
+  const ClaimResult r = EvaluateC2(grid);
+  EXPECT_EQ(r.verdict, Verdict::kSupported) << r.numbers;
+  EXPECT_NE(r.numbers.find("Wilcoxon signed-rank p = 0.0005 (exact)"), std::string::npos)
+      << r.numbers;  // 2 / 2^12
+  for (auto& v : grid)
+    if (v.light_source == "led") v.value += 0.02;  // now LED is higher everywhere
+  EXPECT_EQ(EvaluateC2(grid).verdict, Verdict::kContradicted);
+}
+
+// The paper's own tables: C2 and C3/C4 are decided on them by the same tests.
+TEST(Claims, OnThePaperTables) {
+  const PaperTables paper = ReadPaperTables(PaperTablesPath());
+  const FitnessGrid grid = GridOfPaper(paper);
+  const ClaimResult c2 = EvaluateC2(grid);
+  EXPECT_NE(c2.verdict, Verdict::kNotTestable);
+  EXPECT_NE(c2.numbers.find("paired over 60 matched"), std::string::npos) << c2.numbers;
+  const ClaimResult c3 = EvaluateTrend(grid, "C3", "fluorescent", -1, {"No.2", "No.6"});
+  EXPECT_NE(c3.numbers.find("over 10 cloths"), std::string::npos) << c3.numbers;
 }
 
 // The feature peer spends no fitness evaluations: no aRT and no rank, but success rates and CPU

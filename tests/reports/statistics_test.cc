@@ -24,7 +24,15 @@ TEST(StatisticsTest, StudentTMatchesTables) {
   EXPECT_NEAR(StudentTCdf(12.706, 1), 0.975, 1e-3);
   EXPECT_NEAR(StudentTCdf(1.96, 1e6), NormalCdf(1.96), 1e-4);
   EXPECT_NEAR(StudentTCdf(0, 3), 0.5, 1e-12);
-  EXPECT_NEAR(RegularizedIncompleteBeta(2, 3, 0.4), 0.5248, 1e-4);
+  // t table, two-sided 0.01 at 5 df: 4.032.
+  EXPECT_NEAR(StudentTCdf(4.032, 5), 0.995, 1e-4);
+}
+
+TEST(StatisticsTest, BinomialCdf) {
+  // P(X <= 2), X ~ Bin(10, 1/2) = (1 + 10 + 45) / 1024.
+  EXPECT_NEAR(BinomialCdf(2, 10, 0.5), 56.0 / 1024, 1e-15);
+  EXPECT_NEAR(BinomialCdf(0, 3, 0.2), 0.512, 1e-15);
+  EXPECT_DOUBLE_EQ(BinomialCdf(5, 5, 0.3), 1.0);
 }
 
 TEST(StatisticsTest, WelchTTest) {

@@ -71,6 +71,7 @@ TEST_F(BatchRunner, WritesTheDocumentedRunDirectory) {
   const std::string text = testing::ReadText(Dir("a") + "/trials.jsonl");
   const std::string first_line = text.substr(0, text.find('\n'));
   const std::vector<std::string> order = {"trial_id",
+                                          "pair_key",
                                           "cloth",
                                           "light_source",
                                           "lux",

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "engine/error.h"
@@ -30,7 +31,8 @@ TEST(TrialExpansion, KeysOrderAndSeeds) {
   std::set<uint64_t> seeds;
   for (size_t i = 0; i < trials.size(); ++i) {
     EXPECT_EQ(trials[i].index, static_cast<int>(i));
-    EXPECT_EQ(trials[i].seed, DeriveSeed(11, trials[i].trial_id));
+    EXPECT_EQ(trials[i].pair_key, trials[i].trial_id);  // no sweep: the key is the id
+    EXPECT_EQ(trials[i].seed, DeriveSeed(11, trials[i].pair_key));
     ids.insert(trials[i].trial_id);
     seeds.insert(trials[i].seed);
   }
@@ -68,6 +70,33 @@ TEST(TrialExpansion, SweepIsACartesianProduct) {
   const auto trials = ExpandTrials(s, source.Keys());
   EXPECT_EQ(trials.size(), 12u * 6);
   EXPECT_EQ(trials[0].trial_id, "No.1/fluorescent/400lx/r0/t0/mutation_rate=0.01,population=10");
+}
+
+// Common random numbers: every sweep point searches frame f, trial t from the same seed, and the
+// records say so by their pair key; trials of one point still have distinct seeds.
+TEST(TrialExpansion, SweepPointsShareSeedsByPairKey) {
+  SyntheticFrameSource source(testing::SmallSourceOptions());
+  Json j = testing::SmallSpecJson();
+  j["sweep"] = {{"population", {10, 20, 30}}};
+  const auto trials = ExpandTrials(Resolved(j, source), source.Keys());
+  std::map<std::string, std::set<uint64_t>> seeds_by_key;
+  std::map<std::string, std::set<std::string>> ids_by_key;
+  for (const auto& t : trials) {
+    seeds_by_key[t.pair_key].insert(t.seed);
+    ids_by_key[t.pair_key].insert(t.trial_id);
+    EXPECT_EQ(t.trial_id.rfind(t.pair_key + "/population=", 0), 0u) << t.trial_id;
+  }
+  ASSERT_EQ(seeds_by_key.size(), trials.size() / 3);
+  std::set<uint64_t> distinct;
+  for (const auto& [key, seeds] : seeds_by_key) {
+    EXPECT_EQ(seeds.size(), 1u) << key;
+    EXPECT_EQ(ids_by_key[key].size(), 3u) << key;
+    distinct.insert(*seeds.begin());
+  }
+  EXPECT_EQ(distinct.size(), seeds_by_key.size());
+  // Without the sweep the same frames and trials get the same seeds.
+  const auto plain = ExpandTrials(Resolved(testing::SmallSpecJson(), source), source.Keys());
+  for (const auto& t : plain) EXPECT_EQ(*seeds_by_key.at(t.pair_key).begin(), t.seed);
 }
 
 TEST(TrialExpansion, ShardsPartitionTheTrials) {

@@ -12,7 +12,8 @@ namespace {
 TrialRecord RecordOf(const Pose& estimate, const Pose& truth, const std::vector<double>& symmetries) {
   const ExperimentSpec spec = ParseExperimentSpec(testing::SmallSpecJson(), "small.json");
   TrialSpec trial;
-  trial.trial_id = "No.11/led/100lx/r0/t0";
+  trial.trial_id = "No.11/led/100lx/r0/t0/population=30";
+  trial.pair_key = "No.11/led/100lx/r0/t0";
   trial.frame = FrameKey{"No.11", Condition{"led", 100}, 0};
   SweepPoint point;
   EstimateResult result;
@@ -50,6 +51,18 @@ TEST(TrialRecord, ErrorsAreAgainstTheNearestSymmetricTurnOfTheTruth) {
   const TrialRecord near = RecordOf(PoseFromEulerDeg(5, 0, 685, 22), truth, {180});
   EXPECT_EQ(*near.symmetry_deg, 0);
   EXPECT_NEAR(*near.rotation_error_deg, 2, 1e-6);
+}
+
+// The pair key is written and read back; a record written before it existed gets the frame and
+// trial index as its key.
+TEST(TrialRecord, CarriesThePairKey) {
+  const Pose truth = PoseFromEulerDeg(5, 0, 685, 20);
+  EXPECT_EQ(RecordOf(truth, truth, {}).pair_key, "No.11/led/100lx/r0/t0");
+  Json old = Json::parse(R"({"trial_id": "No.2/fluorescent/700lx/r1/t4/population=30",
+      "cloth": "No.2", "light_source": "fluorescent", "lux": 700, "repeat": 1, "trial": 4,
+      "best_pose": {"x_mm": 0, "y_mm": 0, "z_mm": 600, "e1": 0, "e2": 0, "e3": 0},
+      "fitness": 0.5})");
+  EXPECT_EQ(TrialRecordFromJson(JsonReader(old, "old")).pair_key, "No.2/fluorescent/700lx/r1/t4");
 }
 
 TEST(TrialRecord, SymmetriesOfTheWrongTypeNameTheField) {

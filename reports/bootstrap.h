@@ -1,0 +1,41 @@
+// Seeded percentile-bootstrap confidence intervals (docs/statistics.md): the same data and seed
+// give the same interval on every machine (photomodel::Rng, not <random>).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace photomodel {
+
+constexpr int kBootstrapResamples = 2000;
+constexpr double kIntervalLevel = 0.95;
+
+struct Interval {
+  double estimate;  // the statistic of the data themselves
+  double low;       // NaN when there are no data
+  double high;
+};
+
+// Percentile bootstrap: `resamples` draws of n indices with replacement; the statistic of each
+// draw (it receives the drawn indices into the caller's data); the interval is the
+// (1 - level) / 2 and (1 + level) / 2 order statistics (nearest rank) of the draws, so infinite
+// statistics (aRT without a success) are kept, not averaged.
+Interval BootstrapInterval(size_t n, const std::function<double(const std::vector<size_t>&)>& statistic,
+                           uint64_t seed, int resamples = kBootstrapResamples,
+                           double level = kIntervalLevel);
+
+// The mean of `values`, by the bootstrap above.
+Interval MeanInterval(const std::vector<double>& values, uint64_t seed);
+Interval MedianInterval(const std::vector<double>& values, uint64_t seed);
+
+// Clustered data (trials nested in frames): resamples whole clusters, so the interval reflects
+// the spread between clusters, not only within them. statistic receives the pooled values.
+Interval ClusterMeanInterval(const std::vector<std::vector<double>>& clusters, uint64_t seed);
+
+// "0.637 [0.581, 0.690]"; "-" without data.
+std::string FormatInterval(const Interval& interval, int digits = 3);
+
+}  // namespace photomodel
