@@ -7,6 +7,7 @@ add_library(photomodel_reports
   convergence.cc
   distribution_figures.cc
   distribution_file.cc
+  findings.cc
   fitness_cells.cc
   fitness_tables.cc
   gnuplot.cc
@@ -24,6 +25,7 @@ add_library(photomodel_reports
   run_comparability.cc
   run_comparison.cc
   run_reader.cc
+  settings_ranking.cc
   settings_section.cc
   statistics.cc
   table.cc

@@ -169,7 +169,7 @@ ClaimResult EvaluateC6(const ReportContext& c) {
   for (const auto* d : scans) {
     const double step = d->angle_deg.size() > 1 ? std::abs(d->angle_deg[1] - d->angle_deg[0]) : 1;
     const double peak = d->PeakX();
-    const bool off = OffTruth(peak, symmetries) > 0.5 * step;
+    const bool off = OffTruth(peak, symmetries) > std::max(c.rotation_tolerance_deg, 0.5 * step);
     const bool expected = std::any_of(paper_off.begin(), paper_off.end(), [&](const auto& p) {
       return SameLight(p.first, d->light_source) && SameLux(p.second, d->lux);
     });
@@ -196,8 +196,8 @@ ClaimResult EvaluateC6(const ReportContext& c) {
   std::string turns;
   for (double s : symmetries) turns += (turns.empty() ? "" : ", ") + Fmt(s, 0);
   r.numbers = std::to_string(expected_off) + " of " + std::to_string(expected_tested) +
-              " conditions the paper names have the No.11 peak off the truth (more than half a "
-              "grid step from it" +
+              " conditions the paper names have the No.11 peak off the truth (more than the " +
+              Fmt(c.rotation_tolerance_deg, 0) + " deg pose tolerance from it" +
               (turns.empty() ? std::string(")") : " and from its symmetric turns " + turns + " deg)") +
               ", and " + std::to_string(others_off) + " of " + std::to_string(others) +
               " where the paper has it at the truth (supported: at least half the named "

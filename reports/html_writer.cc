@@ -1,23 +1,26 @@
 #include "reports/html_writer.h"
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
 namespace photomodel {
 namespace {
 
+constexpr size_t kMaxHtmlColumns = 12;
+
 constexpr const char* kStyle = R"(
 body { font-family: sans-serif; margin: 2em auto; max-width: 1200px; color: #222; line-height: 1.4; }
 h1 { border-bottom: 2px solid #444; } h2 { border-bottom: 1px solid #bbb; margin-top: 2em; }
-table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.85em; }
-th, td { border: 1px solid #ccc; padding: 2px 6px; text-align: right; }
+table { border-collapse: collapse; margin: 0.5em 0; font-size: 0.85em; max-width: 100%; }
+th, td { border: 1px solid #ccc; padding: 2px 6px; text-align: right; overflow-wrap: anywhere; }
 th { background: #eee; } td:first-child, th:first-child { text-align: left; }
 caption { caption-side: top; text-align: left; font-weight: bold; padding: 4px 0; }
 .note { color: #555; font-size: 0.85em; } figure { margin: 1em 0; }
 figure img { max-width: 100%; border: 1px solid #ddd; } figcaption { font-size: 0.9em; color: #444; }
 .missing { background: #fff4e5; border: 1px solid #f0b060; padding: 0.5em; }
 nav a { margin-right: 1em; } code { background: #f4f4f4; padding: 0 2px; }
-.scroll { overflow-x: auto; }
+#findings ul { background: #eef5ff; border: 1px solid #9bb8e0; padding: 0.6em 0.6em 0.6em 2em; }
 )";
 
 // Escapes, then maps the little Markdown the document uses: **bold** and `code`.
@@ -36,18 +39,25 @@ struct BlockWriter {
     for (const auto& item : l.items) out << "<li>" << Inline(item) << "</li>\n";
     out << "</ul>\n";
   }
+  // A page shows at most kMaxHtmlColumns columns of a table (no sideways scrolling at 1400 px);
+  // the CSV keeps them all, and the note says so.
   void operator()(const Table& t) const {
-    out << "<div class=\"scroll\"><table id=\"" << HtmlEscape(t.id) << "\"><caption>"
-        << Inline(t.title) << " <a href=\"tables/" << HtmlEscape(t.id)
-        << ".csv\">CSV</a></caption>\n<tr>";
-    for (const auto& c : t.columns) out << "<th>" << HtmlEscape(c) << "</th>";
+    const size_t shown = std::min(t.columns.size(), kMaxHtmlColumns);
+    out << "<table id=\"" << HtmlEscape(t.id) << "\"><caption>" << Inline(t.title)
+        << " <a href=\"tables/" << HtmlEscape(t.id) << ".csv\">CSV</a></caption>\n<tr>";
+    for (size_t c = 0; c < shown; ++c) out << "<th>" << HtmlEscape(t.columns[c]) << "</th>";
     out << "</tr>\n";
     for (const auto& row : t.rows) {
       out << "<tr>";
-      for (const auto& cell : row) out << "<td>" << Inline(cell.text) << "</td>";
+      for (size_t c = 0; c < row.size() && c < shown; ++c)
+        out << "<td>" << Inline(row[c].text) << "</td>";
       out << "</tr>\n";
     }
-    out << "</table></div>\n";
+    out << "</table>\n";
+    if (shown < t.columns.size())
+      out << "<p class=\"note\">The first " << shown << " of " << t.columns.size()
+          << " columns; all of them are in <a href=\"tables/" << HtmlEscape(t.id)
+          << ".csv\">tables/" << HtmlEscape(t.id) << ".csv</a>.</p>\n";
     if (!t.note.empty()) out << "<p class=\"note\">" << Inline(t.note) << "</p>\n";
   }
   void operator()(const Figure& f) const {

@@ -1,5 +1,6 @@
 #include "reports/report.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -8,6 +9,7 @@
 #include "reports/claims.h"
 #include "reports/convergence.h"
 #include "reports/distribution_figures.h"
+#include "reports/findings.h"
 #include "reports/fitness_tables.h"
 #include "reports/gnuplot.h"
 #include "reports/html_writer.h"
@@ -78,6 +80,7 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
   d.summary.push_back(std::to_string(run.trials.size()) + " trials, state " + run.status.state);
   if (!gnuplot) d.summary.push_back("Figures skipped: gnuplot is not installed");
   for (const auto& w : run.warnings) d.summary.push_back("Warning: " + w);
+  d.sections.push_back(BuildFindingsSection(c));
   d.sections.push_back(OverviewSection(run, c, gnuplot));
   d.sections.push_back(BuildFitnessSection(c));
   d.sections.push_back(BuildClaimsSection(c));
@@ -101,7 +104,8 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
   return d;
 }
 
-void WriteReport(const std::string& run_dir, const std::string& out_dir_arg) {
+void WriteReport(const std::string& run_dir, const std::string& out_dir_arg,
+                 const std::vector<std::string>& sections) {
   const RunData run = ReadRun(run_dir);
   std::optional<PaperTables> paper;
   const std::string paper_path = PaperTablesPath();
@@ -111,6 +115,17 @@ void WriteReport(const std::string& run_dir, const std::string& out_dir_arg) {
   if (!paper)
     d.summary.push_back("Paper's values not found at " + paper_path +
                         " (set PHOTOMODEL_DATA_DIR to the source tree)");
+  if (!sections.empty()) {
+    std::string known;
+    for (const auto& s : d.sections) known += (known.empty() ? "" : ", ") + s.id;
+    for (const auto& id : sections)
+      if (std::none_of(d.sections.begin(), d.sections.end(),
+                       [&](const Section& s) { return s.id == id; }))
+        throw InputError("--sections", "unknown section \"" + id + "\", expected some of " + known);
+    std::erase_if(d.sections, [&](const Section& s) {
+      return std::find(sections.begin(), sections.end(), s.id) == sections.end();
+    });
+  }
 
   const fs::path out = out_dir_arg.empty() ? fs::path(run_dir) / "report" : fs::path(out_dir_arg);
   std::error_code ec;

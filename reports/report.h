@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "reports/paper_tables.h"
 #include "reports/report_document.h"
@@ -16,7 +17,10 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
 
 // Reads `run_dir`, writes the report into `out_dir` (empty: RUN_DIR/report). Figures are drawn
 // when gnuplot runs; otherwise the report says they were skipped and keeps their data and
-// scripts. Throws InputError on a malformed run directory or an unwritable output.
-void WriteReport(const std::string& run_dir, const std::string& out_dir);
+// scripts. `sections` (section ids, e.g. {"findings", "claims"}; empty: all) chooses what the
+// report includes. Throws InputError on a malformed run directory, an unknown section id or an
+// unwritable output.
+void WriteReport(const std::string& run_dir, const std::string& out_dir,
+                 const std::vector<std::string>& sections = {});
 
 }  // namespace photomodel

@@ -26,6 +26,7 @@ ReportContext MakeReportContext(const RunData& run, const PaperTables* paper) {
       c.position_tolerance_mm = *t;
       break;
     }
+  if (auto t = FindNumber(run.spec, "rotation_deg")) c.rotation_tolerance_deg = *t;
   return c;
 }
 

@@ -18,6 +18,9 @@ struct ReportContext {
   // C5: largest spread of recognised positions over illuminance that still counts as "does not
   // change": the spec's pose tolerance in mm, else 10 mm.
   double position_tolerance_mm = 10;
+  // C6: a distribution peak this close to the truth (or a symmetric turn of it) is at the truth:
+  // the spec's pose tolerance in degrees, else 10.
+  double rotation_tolerance_deg = 10;
   bool gnuplot = false;  // figures are drawn
 };
 

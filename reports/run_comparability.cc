@@ -31,11 +31,33 @@ std::string SettingList(const std::vector<TrialRecord>& trials) {
   return text.empty() ? "-" : text;
 }
 
-std::string OptimizerText(const Json& spec) {
-  if (spec.contains("optimizers")) return spec["optimizers"].dump();
-  std::string text = spec.contains("optimizer") ? spec["optimizer"].dump() : "?";
-  if (spec.contains("sweep")) text += " sweep " + spec["sweep"].dump();
-  return text;
+Json OptimizerJson(const Json& spec) {
+  Json j = Json::object();
+  for (const char* key : {"optimizer", "optimizers", "sweep"})
+    if (spec.contains(key) && !(spec[key].is_object() && spec[key].empty())) j[key] = spec[key];
+  return j;
+}
+
+// The optimizer settings where the two specs differ, "key=value, ..." ("-" when none differ).
+std::pair<std::string, std::string> OptimizerDifference(const Json& a, const Json& b) {
+  const Json flat_a = OptimizerJson(a).flatten(), flat_b = OptimizerJson(b).flatten();
+  std::string text_a, text_b;
+  const auto add = [](std::string& text, const std::string& key, const Json& flat) {
+    const std::string value = flat.contains(key) ? flat[key].dump() : "(unset)";
+    text += (text.empty() ? "" : ", ") + key.substr(1) + "=" + value;
+  };
+  for (const auto& item : flat_a.items())
+    if (!flat_b.contains(item.key()) || flat_b[item.key()] != item.value()) {
+      add(text_a, item.key(), flat_a);
+      add(text_b, item.key(), flat_b);
+    }
+  for (const auto& item : flat_b.items())
+    if (!flat_a.contains(item.key())) {
+      add(text_a, item.key(), flat_a);
+      add(text_b, item.key(), flat_b);
+    }
+  if (text_a.empty()) return {"same", "same"};
+  return {text_a, text_b};
 }
 
 }  // namespace
@@ -59,7 +81,8 @@ Comparability CheckComparability(const RunData& a, const RunData& b, size_t shar
       false);
   add("host", ManifestText(a.manifest, "host"), ManifestText(b.manifest, "host"), false);
   add("jobs", Jobs(a.manifest), Jobs(b.manifest), false);
-  add("optimizer", OptimizerText(a.spec), OptimizerText(b.spec), false);
+  const auto [optimizer_a, optimizer_b] = OptimizerDifference(a.spec, b.spec);
+  add("optimizer settings that differ", optimizer_a, optimizer_b, false);
   add("settings", SettingList(a.trials), SettingList(b.trials), false);
   add("trials", std::to_string(a.trials.size()), std::to_string(b.trials.size()), false);
   c.rows.push_back({"shared trial ids", std::to_string(shared_trials), std::to_string(shared_trials),

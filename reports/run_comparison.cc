@@ -205,6 +205,13 @@ std::string EffectText(const MetricComparison& m) {
   return FormatInterval(percent, 1) + " %";
 }
 
+// A p-value with 4 decimals, "< 0.0001" below (the exact value stays in the cell's number).
+Cell PValue(double p) {
+  Cell cell = Cell::Number(p, 4);
+  if (p < 1e-4) cell.text = "< 0.0001";
+  return cell;
+}
+
 void AddRows(Table& t, const std::vector<MetricComparison>& list, bool with_scope) {
   for (const auto& m : list) {
     const int digits = m.metric == "CPU s / evaluation" ? 8 : m.metric == "wall s / trial" ? 4 : 3;
@@ -218,8 +225,8 @@ void AddRows(Table& t, const std::vector<MetricComparison>& list, bool with_scop
     row.push_back(Cell::Number(m.b, digits));
     row.push_back(EffectText(m));
     row.push_back(m.test);
-    row.push_back(Cell::Number(m.result.valid ? m.result.p_value : NAN, 4));
-    row.push_back(m.gated ? Cell::Number(m.adjusted_p, 4) : Cell("-"));
+    row.push_back(PValue(m.result.valid ? m.result.p_value : NAN));
+    row.push_back(m.gated ? PValue(m.adjusted_p) : Cell("-"));
     row.push_back(m.regression ? "**regression**" : m.verdict);
     t.AddRow(std::move(row));
   }

@@ -83,6 +83,7 @@ add_executable(reports_tests
   reports/report_test.cc
   reports/run_comparison_test.cc
   reports/run_reader_test.cc
+  reports/settings_ranking_test.cc
   reports/statistics_test.cc
   reports/synthetic_run.cc
 )

@@ -2,6 +2,8 @@
 // --compare RUN_A RUN_B for CI (non-zero exit on regression with --fail-on-regression).
 #include <cstdio>
 #include <iostream>
+#include <sstream>
+#include <vector>
 
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/cli_common.h"
@@ -62,6 +64,9 @@ int RunReport(int argc, char** argv) {
             "--allow-different, 3 on regression with --fail-on-regression.",
             {{"out", "DIR", "report directory (default RUN_DIR/report); with --compare a file"},
              {"compare", "", "compare two runs instead of reporting one"},
+             {"sections", "ID[,ID]",
+              "only these sections: findings, overview, fitness, claims, distributions, "
+              "pose_accuracy, recognition, convergence, timing, settings, files"},
              {"fail-on-regression", "", "with --compare: exit 3 when B regresses against A"},
              {"tolerance", "KEY=V[,KEY=V]",
               "with --compare: success=0.02 fitness=0.01 evaluations=0.1 time=0.25 alpha=0.05",
@@ -85,7 +90,14 @@ int RunReport(int argc, char** argv) {
     throw InputError("report", "expected one run directory: photomodel report RUN_DIR [--out DIR]");
   const std::string run_dir = args.Positional()[0];
   const std::string out_dir = args.Get("out", "");
-  WriteReport(run_dir, out_dir);
+  std::vector<std::string> sections;
+  if (args.Has("sections")) {
+    std::stringstream list(args.Get("sections"));
+    for (std::string id; std::getline(list, id, ',');)
+      if (!id.empty()) sections.push_back(id);
+    if (sections.empty()) throw InputError("--sections", "expected a comma-separated list of section ids");
+  }
+  WriteReport(run_dir, out_dir, sections);
   std::printf("report written to %s\n", (out_dir.empty() ? run_dir + "/report" : out_dir).c_str());
   return 0;
 }

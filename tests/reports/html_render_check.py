@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Opens a report's index.html in headless Chromium (Debian's chromium + chromium-driver, driven by
-python3-selenium) and checks that every <img> loaded and decoded, and that every local link
-(figures' SVG, data and script, tables' CSV) names an existing file. Saves a screenshot of the
-whole page (its first 30000 px for longer pages).
+python3-selenium) in a 1400 px wide window and checks that every <img> loaded and decoded, that
+every local link (figures' SVG, data and script, tables' CSV) names an existing file, and that no
+table is wider than the page's text column (nobody should have to scroll a table sideways). Saves
+a screenshot of the whole page (its first 30000 px for longer pages).
 
 Usage: html_render_check.py INDEX_HTML SCREENSHOT_PNG
 Exit 0: all images loaded; 1: an image is missing or broken, or a link is dangling (each named);
@@ -22,7 +23,7 @@ CHROMEDRIVER = "/usr/bin/chromedriver"
 CHROMIUM_SWITCHES = [
     "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    "--window-size=1280,1000",
+    "--window-size=1400,1000",
 ]
 
 # Reads, for every image, whether the browser finished fetching it and could decode it.
@@ -30,6 +31,15 @@ IMAGES_JS = """
 return Array.from(document.images).map(img => ({
   src: img.getAttribute('src'), complete: img.complete, width: img.naturalWidth,
   height: img.naturalHeight}));
+"""
+
+
+# Every table wider than the element that holds it (the page's text column).
+WIDE_TABLES_JS = """
+return Array.from(document.querySelectorAll('table')).map(t => ({
+  id: t.id, width: t.getBoundingClientRect().width,
+  column: t.closest('section, body').getBoundingClientRect().width}))
+  .filter(t => t.width > t.column + 0.5);
 """
 
 
@@ -66,6 +76,7 @@ def main():
         driver.set_page_load_timeout(60)
         driver.get("file://" + urllib.parse.quote(index_html))  # returns after the load event
         images = driver.execute_script(IMAGES_JS)
+        wide_tables = driver.execute_script(WIDE_TABLES_JS)
         links = driver.execute_script(
             "return Array.from(document.querySelectorAll('a[href]')).map(a => "
             "a.getAttribute('href'));")
@@ -89,6 +100,9 @@ def main():
         if not img["complete"] or img["width"] == 0 or img["height"] == 0:
             problems.append(f"image {img['src']}: not loaded or not decodable "
                             f"(complete={img['complete']}, {img['width']}x{img['height']} px)")
+    for t in wide_tables:
+        problems.append(f"table {t['id']}: {t['width']:.0f} px wide, wider than the page's "
+                        f"{t['column']:.0f} px text column at a 1400 px window")
     base = os.path.dirname(index_html)
     for href in links:
         parsed = urllib.parse.urlparse(href)

@@ -35,4 +35,17 @@ for name in "${pngs[0]}" "${pngs[1]}"; do
   grep -q "image figures/$name: not loaded" "$out/damaged.log" ||
     { echo "FAIL: the check did not name figures/$name"; cat "$out/damaged.log"; exit 1; }
 done
-echo "ok: every image of the report loaded; the damaged copy was rejected naming both figures"
+
+# ... and a table wider than the page: a row of 40 long cells that may not wrap.
+cp -r "$out/run/report" "$out/wide"
+wide_row="<tr>$(for i in $(seq 40); do printf '<td>wide_table_cell_%02d_unbreakable</td>' "$i"; done)</tr>"
+sed -i "0,/<\/section>/s|</section>|<table id=\"too_wide\" style=\"white-space: nowrap\">$wide_row</table></section>|" \
+  "$out/wide/index.html"
+if /usr/bin/python3 "$check" "$out/wide/index.html" "$out/wide_screenshot.png" >"$out/wide.log"; then
+  echo "FAIL: a report with a table wider than the page passed the check"
+  exit 1
+fi
+grep -q "table too_wide: .* wider than the page" "$out/wide.log" ||
+  { echo "FAIL: the check did not name the wide table"; cat "$out/wide.log"; exit 1; }
+echo "ok: every image of the report loaded, no table is wider than the page; the damaged and the"
+echo "    too-wide copies were rejected naming the figures and the table"

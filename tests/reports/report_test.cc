@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "engine/error.h"
 #include "reports/claims.h"
 #include "reports/statistics.h"
 #include "tests/reports/synthetic_run.h"
@@ -291,6 +292,22 @@ TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
   EXPECT_EQ(verdict["C2"], "inconclusive");
 }
 
+// The report opens with the findings box; --sections keeps only the named sections.
+TEST_F(ReportTest, FindingsComeFirstAndSectionsChoose) {
+  WriteReport(dir_, dir_ + "/out");
+  const std::string html = ReadText(fs::path(dir_) / "out" / "index.html");
+  ASSERT_NE(html.find("<section id=\"findings\">"), std::string::npos);
+  EXPECT_LT(html.find("<section id=\"findings\">"), html.find("<section id=\"overview\">"));
+  const std::string md = ReadText(fs::path(dir_) / "out" / "report.md");
+  EXPECT_NE(md.find("Correct pose: 1.000 [1.000, 1.000]"), std::string::npos);  // all correct
+  EXPECT_NE(md.find("C2 inconclusive"), std::string::npos);
+  WriteReport(dir_, dir_ + "/only", {"findings", "claims"});
+  const std::string only = ReadText(fs::path(dir_) / "only" / "index.html");
+  EXPECT_NE(only.find("<section id=\"claims\">"), std::string::npos);
+  EXPECT_EQ(only.find("<section id=\"overview\">"), std::string::npos);
+  EXPECT_THROW(WriteReport(dir_, dir_ + "/bad", {"nope"}), InputError);
+}
+
 // C2 is decided by a paired test over matched cells; C6 does not pass by symmetry.
 TEST(Claims, C2IsPairedOverMatchedCells) {
   // Large cloth-to-cloth spread, a small consistent fluorescent advantage: an unpaired test
@@ -308,6 +325,38 @@ TEST(Claims, C2IsPairedOverMatchedCells) {
   for (auto& v : grid)
     if (v.light_source == "led") v.value += 0.02;  // now LED is higher everywhere
   EXPECT_EQ(EvaluateC2(grid).verdict, Verdict::kContradicted);
+}
+
+// No.11 is a plain towel: a peak at its half turn (+-178..180 deg) is at the truth, not off it.
+TEST(Claims, C6CountsASymmetricTurnAsTheTruth) {
+  RunData run;
+  TrialRecord towel;
+  towel.cloth = "No.11";
+  towel.symmetries_deg = {180};
+  run.trials.push_back(towel);
+  for (const auto& [light, lux] : std::vector<std::pair<std::string, double>>{
+           {"fluorescent", 1300}, {"led", 100}, {"led", 400}, {"led", 1000}, {"led", 1300}}) {
+    Distribution d;
+    d.kind = Distribution::Kind::kAngle;
+    d.cloth = "No.11";
+    d.axis = "z";
+    d.light_source = light;
+    d.lux = lux;
+    for (int a = -180; a <= 180; a += 2) {
+      d.angle_deg.push_back(a);
+      d.fitness.resize(1);
+      d.fitness[0].push_back(a == 178 ? 1.0 : 0.5);  // the peak 2 deg off the half turn
+    }
+    run.distributions.push_back(d);
+  }
+  ReportContext c = MakeReportContext(run, nullptr);
+  const auto claims = EvaluateClaims(c, "default");
+  EXPECT_EQ(claims[5].id, "C6");
+  EXPECT_EQ(claims[5].verdict, Verdict::kContradicted) << claims[5].numbers;  // 0 of 5 off
+  run.trials[0].symmetries_deg.clear();  // a patterned cloth: 178 deg is far off the truth
+  // (the default rotation tolerance, 10 deg, applies: the run has no spec)
+  c = MakeReportContext(run, nullptr);
+  EXPECT_EQ(EvaluateClaims(c, "default")[5].verdict, Verdict::kSupported);
 }
 
 // The paper's own tables: C2 and C3/C4 are decided on them by the same tests.
