@@ -15,6 +15,8 @@ namespace photomodel {
 namespace {
 
 std::string Fmt(double v, int digits = 3) { return FormatNumber(v, digits); }
+// A p-value: 4 decimals, "< 0.0001" below.
+std::string PText(double p) { return p < 1e-4 ? "< 0.0001" : "= " + FormatNumber(p, 4); }
 
 std::vector<double> GridLux(const FitnessGrid& grid, const std::string& light,
                             const std::string& cloth) {
@@ -268,8 +270,8 @@ ClaimResult EvaluateC2(const FitnessGrid& grid) {
   r.numbers = "paired over " + std::to_string(differences.size()) +
               " matched cloth x lux cells: fluorescent - LED = " + FormatInterval(mean) +
               " (mean, 95% bootstrap interval over cells); fluorescent higher in " +
-              std::to_string(higher) + "; Wilcoxon signed-rank p = " + Fmt(w.p_value, 4) +
-              (w.exact ? " (exact)" : "") + ", sign test p = " + Fmt(sign.p_value, 4);
+              std::to_string(higher) + "; Wilcoxon signed-rank p " + PText(w.p_value) +
+              (w.exact ? " (exact)" : "") + ", sign test p " + PText(sign.p_value);
   return r;
 }
 
@@ -356,7 +358,7 @@ ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const 
   std::string except_list;
   for (const auto& e : excepted) except_list += (except_list.empty() ? "" : ", ") + e;
   r.numbers = "mean Spearman rho over " + std::to_string(tested.size()) + " cloths " +
-              Fmt(observed, 2) + ", permutation p = " + Fmt(p_claimed, 4) + " (one-sided, rho " +
+              Fmt(observed, 2) + ", permutation p " + PText(p_claimed) + " (one-sided, rho " +
               (sign < 0 ? "< 0" : "> 0") + "); " + std::to_string(following) + " of " +
               std::to_string(tested.size()) + " cloths " + (sign < 0 ? "fall" : "rise") +
               ". Per cloth rho" + (samples.empty() ? "" : " [95% bootstrap over trials]") + ": " +

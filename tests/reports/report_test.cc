@@ -279,11 +279,11 @@ TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
   const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "claims.csv");
   std::map<std::string, std::string> verdict;
   for (size_t r = 1; r < rows.size(); ++r) verdict[rows[r][0]] = rows[r][2];
-  // Synthetic: fluorescent falls with lux, LED rises. C3: both cloths fall over 3 lux, the
-  // permutation p of the mean rho is 1/36. C4: No.11 is the paper's exception, and one cloth
-  // over 3 lux cannot reach p < 0.05 (1/6): inconclusive, not "holds".
+  // Synthetic: fluorescent falls with lux, LED rises, but of the two cloths each claim excepts
+  // one (C3: No.2, C4: No.11), and one cloth over 3 lux cannot reach p < 0.05 (its smallest
+  // permutation p is 1/6): inconclusive, not "holds".
   EXPECT_EQ(verdict["C1"], "supported");
-  EXPECT_EQ(verdict["C3"], "supported");
+  EXPECT_EQ(verdict["C3"], "inconclusive");
   EXPECT_EQ(verdict["C4"], "inconclusive");
   EXPECT_EQ(verdict["C5"], "supported");  // recognised positions do not move with lux
   EXPECT_EQ(verdict["C6"], "supported");
@@ -357,6 +357,25 @@ TEST(Claims, C6CountsASymmetricTurnAsTheTruth) {
   // (the default rotation tolerance, 10 deg, applies: the run has no spec)
   c = MakeReportContext(run, nullptr);
   EXPECT_EQ(EvaluateClaims(c, "default")[5].verdict, Verdict::kSupported);
+}
+
+// C3/C4: a permutation test of the mean rho across cloths, one-sided in the claimed direction.
+TEST(Claims, TrendsArePermutationTestedAcrossCloths) {
+  FitnessGrid falling, mixed;
+  for (int c = 0; c < 8; ++c)
+    for (int l = 0; l < 5; ++l) {
+      const std::string cloth = "No." + std::to_string(c + 1);
+      const double lux = 100 + 300 * l;
+      falling.push_back({"fluorescent", cloth, lux, 0.9 - 0.01 * l - 0.02 * c});
+      // Cloth c's order over lux is a rotation: mean rho 0 over the 8 cloths.
+      mixed.push_back({"fluorescent", cloth, lux, 0.5 + 0.01 * ((l + c) % 5)});
+    }
+  const ClaimResult down = EvaluateTrend(falling, "C3", "fluorescent", -1, {});
+  EXPECT_EQ(down.verdict, Verdict::kSupported) << down.numbers;
+  EXPECT_NE(down.numbers.find("mean Spearman rho over 8 cloths -1.00"), std::string::npos)
+      << down.numbers;
+  EXPECT_EQ(EvaluateTrend(falling, "C4", "fluorescent", +1, {}).verdict, Verdict::kContradicted);
+  EXPECT_EQ(EvaluateTrend(mixed, "C3", "fluorescent", -1, {}).verdict, Verdict::kInconclusive);
 }
 
 // The paper's own tables: C2 and C3/C4 are decided on them by the same tests.

@@ -66,7 +66,9 @@ TEST_F(RunComparisonTest, LowerFitnessRegressesAndTimeOnlyWhenGated) {
   EXPECT_FALSE(Overall(c, "CPU s / evaluation").regression);
   // Cells of 3 pairs each cannot decide after Holm over 36 tests.
   for (const auto& m : c.cells)
-    if (m.metric == "fitness") EXPECT_EQ(m.verdict, "too few samples to decide") << m.scope;
+    if (m.metric == "fitness") {
+      EXPECT_EQ(m.verdict, "too few samples to decide") << m.scope;
+    }
   EXPECT_NE(ComparisonMarkdown(c).find("REGRESSION"), std::string::npos);
 
   ComparisonOptions timed;
