@@ -115,26 +115,32 @@ Section BuildFindingsSection(const ReportContext& c) {
                   std::to_string(LuxLevels(all).size()) +
                   " lux levels). Intervals are 95% bootstrap intervals that resample frames, "
                   "the unit of replication (docs/statistics.md).");
-  const std::string& main_setting = settings.front();
-  const auto main_trials = Select(all, [&](const TrialRecord& t) { return t.setting == main_setting; });
-  const bool has_truth = std::any_of(all.begin(), all.end(), [](const TrialRecord& t) { return t.correct.has_value(); });
-  const Interval success = ClusterMeanInterval(ByFrame(main_trials, SuccessOf), DeriveSeed(kFindingsSeed, "success"));
-  lines.push_back(std::string(has_truth ? "Correct pose" : "Recognised") +
-                  (settings.size() > 1 ? " (setting " + main_setting + ")" : "") + ": " +
-                  FormatInterval(success) + " of the trials.");
-  std::string by_light;
-  for (const auto& light : LightSources(all)) {
-    const auto trials = Select(all, [&](const TrialRecord& t) { return t.setting == main_setting && t.light_source == light; });
-    by_light += (by_light.empty() ? "" : ", ") + light + " " +
-                FormatInterval(ClusterMeanInterval(ByFrame(trials, FitnessOf), DeriveSeed(kFindingsSeed, light)));
+  Section ranking_holder;
+  if (settings.size() > 1) {
+    // A settings benchmark: the ranking is the finding; per-setting numbers are in its table.
+    AddRanking(ranking_holder, c, lines);
+  } else {
+    const auto& trials = all;
+    std::vector<const TrialRecord*> main_trials;
+    for (const auto& t : trials) main_trials.push_back(&t);
+    const bool has_truth = std::any_of(all.begin(), all.end(), [](const TrialRecord& t) { return t.correct.has_value(); });
+    const Interval success = ClusterMeanInterval(ByFrame(main_trials, SuccessOf), DeriveSeed(kFindingsSeed, "success"));
+    lines.push_back(std::string(has_truth ? "Correct pose" : "Recognised") + ": " +
+                    FormatInterval(success) + " of the trials.");
+    std::string by_light;
+    for (const auto& light : LightSources(all)) {
+      const auto lit = Select(all, [&](const TrialRecord& t) { return t.light_source == light; });
+      by_light += (by_light.empty() ? "" : ", ") + light + " " +
+                  FormatInterval(ClusterMeanInterval(ByFrame(lit, FitnessOf), DeriveSeed(kFindingsSeed, light)));
+    }
+    lines.push_back("Mean fitness by light source: " + by_light + ".");
+    if (const std::string agreement = PaperAgreement(c, main_trials); !agreement.empty())
+      lines.push_back(agreement);
+    std::string verdicts;
+    for (const auto& claim : EvaluateClaims(c, settings.front()))
+      verdicts += (verdicts.empty() ? "" : ", ") + claim.id + " " + ToString(claim.verdict);
+    lines.push_back("The paper's claims on this run: " + verdicts + " (numbers in the claims section).");
   }
-  lines.push_back("Mean fitness by light source: " + by_light + ".");
-  if (const std::string agreement = PaperAgreement(c, main_trials); !agreement.empty())
-    lines.push_back(agreement);
-  std::string verdicts;
-  for (const auto& claim : EvaluateClaims(c, main_setting))
-    verdicts += (verdicts.empty() ? "" : ", ") + claim.id + " " + ToString(claim.verdict);
-  lines.push_back("The paper's claims on this run: " + verdicts + " (numbers in the claims section).");
   std::map<std::string, std::set<int>> repeats;
   for (const auto& t : all) repeats[t.cloth + "/" + t.light_source + "/" + LuxText(t.lux)].insert(t.repeat);
   size_t single = 0;
@@ -143,8 +149,6 @@ Section BuildFindingsSection(const ReportContext& c) {
     lines.push_back("**Replication:** " + std::to_string(single) + " of " + std::to_string(repeats.size()) +
                     " conditions have one frame: their spread over trials is GA-seed spread on one "
                     "image, not the spread of the condition.");
-  Section ranking_holder;
-  if (settings.size() > 1) AddRanking(ranking_holder, c, lines);
   s.Add(BulletList{lines});
   for (auto& b : ranking_holder.blocks) s.Add(std::move(b));
   return s;
