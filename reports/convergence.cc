@@ -128,9 +128,11 @@ Figure EcdfFigure(const std::vector<TrialRecord>& all, const std::vector<double>
       runtimes.push_back(r);
       sizes.push_back(trials.size());
     }
+  // Budgets log-spaced over three decades below the largest (COCO draws runtime ECDFs on a log
+  // axis: a method twice as fast is the same shift everywhere).
   constexpr int kSteps = 100;
   for (int i = 0; i <= kSteps; ++i) {
-    const double budget = max_evaluations * i / kSteps;
+    const double budget = max_evaluations * std::pow(10.0, -3.0 + 3.0 * i / kSteps);
     data << DatNumber(budget);
     for (size_t k = 0; k < runtimes.size(); ++k) {
       const size_t reached = std::count_if(runtimes[k].begin(), runtimes[k].end(),
@@ -140,7 +142,8 @@ Figure EcdfFigure(const std::vector<TrialRecord>& all, const std::vector<double>
     data << "\n";
   }
   gp << "set title 'Success rate against evaluations (ECDF of the runtime to a fitness target)'\n"
-     << "set xlabel 'fitness evaluations'\nset ylabel 'fraction of trials at target'\n"
+     << "set xlabel 'fitness evaluations (log scale)'\nset ylabel 'fraction of trials at target'\n"
+     << (max_evaluations > 0 ? "set logscale x\n" : "")
      << "set yrange [0:1.02]\nset grid\nset key outside right top\n";
   if (names.empty()) {
     gp << EmptyPlotScript("no trials");
@@ -155,7 +158,9 @@ Figure EcdfFigure(const std::vector<TrialRecord>& all, const std::vector<double>
       "convergence_ecdf", "Settings benchmark: success rate against evaluations",
 
       "Fraction of trials whose best fitness reached each target within a budget of "
-      "evaluations (COCO-style runtime ECDF); one colour per setting, one dash per target.",
+      "evaluations (COCO-style runtime ECDF, log evaluations axis); one colour per setting, one "
+      "dash per target. Targets are absolute fitness values: a problem whose true pose scores "
+      "below a target can never reach it.",
       data.str(), gp.str());
 }
 

@@ -31,8 +31,25 @@ double TrueAngle(const Distribution& d, const Truth& truth) {
   return InPlaneErrorDeg(truth.pose, d.base_pose);
 }
 
+// One colour scale for every lux level of a cloth under a light source, so the change of peak
+// height with lux (the point of Figs. 12-23) shows as a change of colour.
+std::pair<double, double> SharedFitnessRange(const ReportContext& c, const Distribution& d) {
+  double low = 1e300, high = -1e300;
+  for (const auto& other : c.run->distributions)
+    if (other.kind == Distribution::Kind::kXy && other.cloth == d.cloth &&
+        SameLight(other.light_source, d.light_source))
+      for (const auto& row : other.fitness)
+        for (double v : row) {
+          low = std::min(low, v);
+          high = std::max(high, v);
+        }
+  if (low > high) return {0, 1};
+  return {low, high > low ? high : low + 1e-9};
+}
+
 Figure XyFigure(const ReportContext& c, const Distribution& d) {
   const Truth truth = TruePose(c, d);
+  const auto [low, high] = SharedFitnessRange(c, d);
   const std::string id =
       "dist_" + FileStem(d.cloth + "_" + d.light_source + "_" + LuxText(d.lux)) + "lx_xy";
   std::ostringstream data, gp;
@@ -51,7 +68,10 @@ Figure XyFigure(const ReportContext& c, const Distribution& d) {
                      LuxText(d.lux) + " lx")
      << "\n"
      << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset cblabel 'fitness'\n"
-     << "set size ratio -1\nset palette rgb 33,13,10\nset autoscale fix\n"
+     << "set size ratio -1\nset autoscale fix\n"
+     // viridis (perceptually uniform, colour-blind safe) at five of its stops
+     << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
+     << "set cbrange [" << DatNumber(low) << ":" << DatNumber(high) << "]\n"
      << "set key outside bottom center horizontal\nset bmargin 6\n"  // room for key and label
      << "plot '" << id << ".dat' index 0 using 1:2:3 with image notitle, \\\n"
      << "  '' index 1 using 1:2 with points pt 2 ps 3 lw 3 lc rgb 'black' title "
@@ -62,7 +82,8 @@ Figure XyFigure(const ReportContext& c, const Distribution& d) {
                LuxText(d.lux) + " lx",
            "Full search over x and y through the scan's base pose (distributions/" + d.file +
                "); cross: " + (truth.from_ground_truth ? "true pose" : "base pose") +
-               ", circle: peak.",
+               ", circle: peak. Colour scale (viridis) shared by every lux level of " + d.cloth +
+               " under " + d.light_source + ", so peak heights compare across lux.",
            data.str(), gp.str());
   f.width = 700;
   f.height = 560;
