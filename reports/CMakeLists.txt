@@ -1,6 +1,7 @@
 # photomodel_reports: run directory (docs/run_directory.md) -> tables, figures, Markdown/HTML
 # report, run comparison, BOP export. Reads only the run directory format.
 add_library(photomodel_reports
+  bootstrap.cc
   bop_export.cc
   bop_layout.cc
   bop_models.cc
@@ -10,6 +11,7 @@ add_library(photomodel_reports
   convergence.cc
   distribution_figures.cc
   distribution_file.cc
+  findings.cc
   fitness_cells.cc
   fitness_tables.cc
   gnuplot.cc
@@ -18,16 +20,24 @@ add_library(photomodel_reports
   paper_tables.cc
   model_pose_accuracy.cc
   model_pose_errors.cc
+  multiple_testing.cc
+  paired_tests.cc
   pose_accuracy.cc
   recognition.cc
   report.cc
   report_context.cc
+  run_comparability.cc
   run_comparison.cc
   run_reader.cc
+  settings_ranking.cc
   settings_section.cc
   statistics.cc
   table.cc
   timing.cc
   trial_groups.cc
+  trial_pairs.cc
 )
-target_link_libraries(photomodel_reports PUBLIC photomodel_engine PRIVATE photomodel_warnings)
+# Boost.Math (header-only, Debian libboost-math-dev): the distributions and quantiles of the tests.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(photomodel_reports PUBLIC photomodel_engine PRIVATE photomodel_warnings
+                      Boost::headers)

@@ -11,6 +11,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "engine/error.h"
+#include "reports/claims.h"
 #include "reports/statistics.h"
 #include "tests/reports/synthetic_run.h"
 
@@ -279,14 +281,114 @@ TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
   const auto rows = ReadCsv(fs::path(dir_) / "out" / "tables" / "claims.csv");
   std::map<std::string, std::string> verdict;
   for (size_t r = 1; r < rows.size(); ++r) verdict[rows[r][0]] = rows[r][2];
-  // Synthetic: fluorescent falls with lux, LED rises; LED is lower at 100 lx but higher at
-  // 1300 lx, on average lower (0.2 offset) -> C2 holds only if the mean difference is > 0.
-  EXPECT_EQ(verdict["C1"], "holds");
-  EXPECT_EQ(verdict["C3"], "holds");
-  EXPECT_EQ(verdict["C4"], "holds");
-  EXPECT_EQ(verdict["C5"], "holds");
-  EXPECT_EQ(verdict["C6"], "holds");
-  EXPECT_FALSE(verdict["C2"].empty());
+  // Synthetic: fluorescent falls with lux, LED rises, but of the two cloths each claim excepts
+  // one (C3: No.2, C4: No.11), and one cloth over 3 lux cannot reach p < 0.05 (its smallest
+  // permutation p is 1/6): inconclusive, not "holds".
+  EXPECT_EQ(verdict["C1"], "supported");
+  EXPECT_EQ(verdict["C3"], "inconclusive");
+  EXPECT_EQ(verdict["C4"], "inconclusive");
+  EXPECT_EQ(verdict["C5"], "supported");  // recognised positions do not move with lux
+  EXPECT_EQ(verdict["C6"], "supported");
+  // fluorescent - LED = 0.2 - 2 lux / 3000 in both cloths: +0.133 at 100 lx, -0.267 at 700,
+  // -0.667 at 1300: on 6 cells the paired test is not significant.
+  EXPECT_EQ(verdict["C2"], "inconclusive");
+}
+
+// The report opens with the findings box; --sections keeps only the named sections.
+TEST_F(ReportTest, FindingsComeFirstAndSectionsChoose) {
+  WriteReport(dir_, dir_ + "/out");
+  const std::string html = ReadText(fs::path(dir_) / "out" / "index.html");
+  ASSERT_NE(html.find("<section id=\"findings\">"), std::string::npos);
+  EXPECT_LT(html.find("<section id=\"findings\">"), html.find("<section id=\"overview\">"));
+  const std::string md = ReadText(fs::path(dir_) / "out" / "report.md");
+  EXPECT_NE(md.find("Correct pose: 1.000 [1.000, 1.000]"), std::string::npos);  // all correct
+  EXPECT_NE(md.find("C2 inconclusive"), std::string::npos);
+  WriteReport(dir_, dir_ + "/only", {"findings", "claims"});
+  const std::string only = ReadText(fs::path(dir_) / "only" / "index.html");
+  EXPECT_NE(only.find("<section id=\"claims\">"), std::string::npos);
+  EXPECT_EQ(only.find("<section id=\"overview\">"), std::string::npos);
+  EXPECT_THROW(WriteReport(dir_, dir_ + "/bad", {"nope"}), InputError);
+}
+
+// C2 is decided by a paired test over matched cells; C6 does not pass by symmetry.
+TEST(Claims, C2IsPairedOverMatchedCells) {
+  // Large cloth-to-cloth spread, a small consistent fluorescent advantage: an unpaired test
+  // would see nothing, the paired one sees 12 of 12 cells higher.
+  FitnessGrid grid;
+  for (int c = 0; c < 12; ++c) {
+    const std::string cloth = "No." + std::to_string(c + 1);
+    grid.push_back({"fluorescent", cloth, 700, 0.3 + 0.05 * c + 0.01 + 0.001 * c});
+    grid.push_back({"led", cloth, 700, 0.3 + 0.05 * c});
+  }
+  const ClaimResult r = EvaluateC2(grid);
+  EXPECT_EQ(r.verdict, Verdict::kSupported) << r.numbers;
+  EXPECT_NE(r.numbers.find("Wilcoxon signed-rank p = 0.0005 (exact)"), std::string::npos)
+      << r.numbers;  // 2 / 2^12
+  for (auto& v : grid)
+    if (v.light_source == "led") v.value += 0.02;  // now LED is higher everywhere
+  EXPECT_EQ(EvaluateC2(grid).verdict, Verdict::kContradicted);
+}
+
+// No.11 is a plain towel: a peak at its half turn (+-178..180 deg) is at the truth, not off it.
+TEST(Claims, C6CountsASymmetricTurnAsTheTruth) {
+  RunData run;
+  TrialRecord towel;
+  towel.cloth = "No.11";
+  towel.symmetries_deg = {180};
+  run.trials.push_back(towel);
+  for (const auto& [light, lux] : std::vector<std::pair<std::string, double>>{
+           {"fluorescent", 1300}, {"led", 100}, {"led", 400}, {"led", 1000}, {"led", 1300}}) {
+    Distribution d;
+    d.kind = Distribution::Kind::kAngle;
+    d.cloth = "No.11";
+    d.axis = "z";
+    d.light_source = light;
+    d.lux = lux;
+    for (int a = -180; a <= 180; a += 2) {
+      d.angle_deg.push_back(a);
+      d.fitness.resize(1);
+      d.fitness[0].push_back(a == 178 ? 1.0 : 0.5);  // the peak 2 deg off the half turn
+    }
+    run.distributions.push_back(d);
+  }
+  ReportContext c = MakeReportContext(run, nullptr);
+  const auto claims = EvaluateClaims(c, "default");
+  EXPECT_EQ(claims[5].id, "C6");
+  EXPECT_EQ(claims[5].verdict, Verdict::kContradicted) << claims[5].numbers;  // 0 of 5 off
+  run.trials[0].symmetries_deg.clear();  // a patterned cloth: 178 deg is far off the truth
+  // (the default rotation tolerance, 10 deg, applies: the run has no spec)
+  c = MakeReportContext(run, nullptr);
+  EXPECT_EQ(EvaluateClaims(c, "default")[5].verdict, Verdict::kSupported);
+}
+
+// C3/C4: a permutation test of the mean rho across cloths, one-sided in the claimed direction.
+TEST(Claims, TrendsArePermutationTestedAcrossCloths) {
+  FitnessGrid falling, mixed;
+  for (int c = 0; c < 8; ++c)
+    for (int l = 0; l < 5; ++l) {
+      const std::string cloth = "No." + std::to_string(c + 1);
+      const double lux = 100 + 300 * l;
+      falling.push_back({"fluorescent", cloth, lux, 0.9 - 0.01 * l - 0.02 * c});
+      // Cloth c's order over lux is a rotation: mean rho 0 over the 8 cloths.
+      mixed.push_back({"fluorescent", cloth, lux, 0.5 + 0.01 * ((l + c) % 5)});
+    }
+  const ClaimResult down = EvaluateTrend(falling, "C3", "fluorescent", -1, {});
+  EXPECT_EQ(down.verdict, Verdict::kSupported) << down.numbers;
+  EXPECT_NE(down.numbers.find("mean Spearman rho over 8 cloths -1.00"), std::string::npos)
+      << down.numbers;
+  EXPECT_EQ(EvaluateTrend(falling, "C4", "fluorescent", +1, {}).verdict, Verdict::kContradicted);
+  EXPECT_EQ(EvaluateTrend(mixed, "C3", "fluorescent", -1, {}).verdict, Verdict::kInconclusive);
+}
+
+// The paper's own tables: C2 and C3/C4 are decided on them by the same tests.
+TEST(Claims, OnThePaperTables) {
+  const PaperTables paper = ReadPaperTables(PaperTablesPath());
+  const FitnessGrid grid = GridOfPaper(paper);
+  const ClaimResult c2 = EvaluateC2(grid);
+  EXPECT_NE(c2.verdict, Verdict::kNotTestable);
+  EXPECT_NE(c2.numbers.find("paired over 60 matched"), std::string::npos) << c2.numbers;
+  const ClaimResult c3 = EvaluateTrend(grid, "C3", "fluorescent", -1, {"No.2", "No.6"});
+  EXPECT_NE(c3.numbers.find("over 10 cloths"), std::string::npos) << c3.numbers;
 }
 
 // The feature peer spends no fitness evaluations: no aRT and no rank, but success rates and CPU
