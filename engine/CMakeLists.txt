@@ -17,6 +17,7 @@ add_library(photomodel_engine
   estimator.cc
   fitness.cc
   fitness_kernel.cc
+  continuous_fitness_kernel.cc
   feature_pose.cc
   fitness_options.cc
   frame_source.cc

@@ -1,5 +1,6 @@
 #include "engine/fitness.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/error.h"
@@ -16,18 +17,43 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
   t_in_background_ = options_.ThresholdTenths(options_.threshold_in_background);
   t_out_background_ = options_.ThresholdTenths(options_.threshold_out_background);
 
-  for (const auto& p : model_.points) {
-    if (p.inner) {
-      in_x_.push_back(p.x_mm);
-      in_y_.push_back(p.y_mm);
-      in_hue_.push_back(std::isfinite(p.hue_deg)
-                            ? static_cast<int32_t>(std::lround(p.hue_deg * 10.0)) % kHueTenthsPerTurn
-                            : kNoModelHue);
-    } else {
-      out_x_.push_back(p.x_mm);
-      out_y_.push_back(p.y_mm);
-    }
+  for (size_t i = 0; i < model_.points.size(); ++i) (model_.points[i].inner ? in_order_ : out_order_).push_back(i);
+  // The coarse-to-fine order: every 16th point first, then the rest of every 4th, then the others,
+  // each group in the model's own (raster) order, so that every prefix covers the whole cloth and
+  // neighbouring slots stay neighbours in the image. Counting does not depend on the order.
+  for (auto* order : {&in_order_, &out_order_}) {
+    std::vector<size_t> by_level;
+    for (int level = 0; level < 3; ++level)
+      for (size_t k = 0; k < order->size(); ++k)
+        if ((k % 16 == 0 ? 0 : k % 4 == 0 ? 1 : 2) == level) by_level.push_back((*order)[k]);
+    *order = std::move(by_level);
   }
+  for (size_t i : in_order_) {
+    const ModelPoint& p = model_.points[i];
+    in_x_.push_back(p.x_mm);
+    in_y_.push_back(p.y_mm);
+    in_hue_.push_back(std::isfinite(p.hue_deg)
+                          ? static_cast<int32_t>(std::lround(p.hue_deg * 10.0)) % kHueTenthsPerTurn
+                          : kNoModelHue);
+  }
+  for (size_t i : out_order_) {
+    out_x_.push_back(model_.points[i].x_mm);
+    out_y_.push_back(model_.points[i].y_mm);
+  }
+  const float soft_width_tenths =
+      static_cast<float>(options_.soft_width * DegreesPerUnit(options_.hue_scale) * 10.0);
+  auto soft = [&](int threshold_tenths) {
+    return SoftThreshold{static_cast<float>(threshold_tenths) + soft_width_tenths, 0.5f / soft_width_tenths};
+  };
+  soft_.match = soft(t_match_);
+  soft_.in_background = soft(t_in_background_);
+  soft_.out_background = soft(t_out_background_);
+  soft_.background_hue = background_tenths_;
+  soft_.in_other = static_cast<float>(options_.vote_in_other);
+  soft_.in_background_minus_other = static_cast<float>(options_.vote_in_background - options_.vote_in_other);
+  soft_.in_match = static_cast<float>(options_.vote_in_match);
+  soft_.out_other = static_cast<float>(options_.vote_out_other);
+  soft_.out_background_minus_other = static_cast<float>(options_.vote_out_background - options_.vote_out_other);
   in_count_ = in_x_.size();
   out_count_ = out_x_.size();
   // Pad to whole SIMD vectors with points that are never inside (NaN fails every comparison).
@@ -79,14 +105,28 @@ PlaneHomography FitnessEvaluator::Homography(int side, const Pose& hand_from_mod
   return out;
 }
 
-double FitnessEvaluator::Score(const VoteCounts& n) const {
-  const FitnessOptions& o = options_;
-  const bool otherwise = o.out_of_image == OutOfImageRule::kOtherwise;
-  double sum = n.in_match * o.vote_in_match + n.in_background * o.vote_in_background +
-               (n.in_other + (otherwise ? n.in_outside : 0)) * o.vote_in_other +
-               n.out_background * o.vote_out_background +
-               (n.out_other + (otherwise ? n.out_outside : 0)) * o.vote_out_other;
-  switch (o.normalization) {
+namespace {
+
+size_t PaddedCount(size_t n) { return (n + kKernelPadding - 1) / kKernelPadding * kKernelPadding; }
+
+}  // namespace
+
+ModelSubset FitnessEvaluator::Subset(int divisor) const {
+  if (divisor < 1) throw InputError("model subset", "expected a divisor >= 1");
+  auto part = [&](size_t n) {
+    const size_t wanted = PaddedCount((n + static_cast<size_t>(divisor) - 1) / static_cast<size_t>(divisor));
+    return std::min(wanted, n);
+  };
+  return ModelSubset{part(in_count_), part(out_count_)};
+}
+
+double FitnessEvaluator::Normalize(double sum_in, double sum_out, const ModelSubset& subset) const {
+  const bool whole = subset.in == in_count_ && subset.out == out_count_;
+  // A coarse model estimates the whole model's sum: each kind of point scaled up to its count.
+  const double sum = whole ? sum_in + sum_out
+                           : sum_in * static_cast<double>(in_count_) / static_cast<double>(subset.in) +
+                                 sum_out * static_cast<double>(out_count_) / static_cast<double>(subset.out);
+  switch (options_.normalization) {
     case Normalization::kModelPoints: return sum / static_cast<double>(model_.points.size());
     case Normalization::kInnerPoints: return sum / static_cast<double>(in_count_);
     case Normalization::kNone: return sum;
@@ -94,15 +134,33 @@ double FitnessEvaluator::Score(const VoteCounts& n) const {
   return sum;
 }
 
-VoteCounts FitnessEvaluator::CountFast(int side, const PlaneHomography& h) const {
+double FitnessEvaluator::Score(const VoteCounts& n, const ModelSubset& subset) const {
+  const FitnessOptions& o = options_;
+  const bool otherwise = o.out_of_image == OutOfImageRule::kOtherwise;
+  const double sum_in = n.in_match * o.vote_in_match + n.in_background * o.vote_in_background +
+                        (n.in_other + (otherwise ? n.in_outside : 0)) * o.vote_in_other;
+  const double sum_out = n.out_background * o.vote_out_background +
+                         (n.out_other + (otherwise ? n.out_outside : 0)) * o.vote_out_other;
+  if (subset.in == in_count_ && subset.out == out_count_) {
+    // The whole model: the paper's sum in its original order (bit for bit as before subsets).
+    return Normalize(n.in_match * o.vote_in_match + n.in_background * o.vote_in_background +
+                         (n.in_other + (otherwise ? n.in_outside : 0)) * o.vote_in_other +
+                         n.out_background * o.vote_out_background +
+                         (n.out_other + (otherwise ? n.out_outside : 0)) * o.vote_out_other,
+                     0.0, subset);
+  }
+  return Normalize(sum_in, sum_out, subset);
+}
+
+VoteCounts FitnessEvaluator::CountFast(int side, const PlaneHomography& h, const ModelSubset& subset) const {
   KernelInput in;
   in.in_x = in_x_.data();
   in.in_y = in_y_.data();
   in.in_hue = in_hue_.data();
-  in.in_padded = in_x_.size();
+  in.in_padded = PaddedCount(subset.in);
   in.out_x = out_x_.data();
   in.out_y = out_y_.data();
-  in.out_padded = out_x_.size();
+  in.out_padded = PaddedCount(subset.out);
   in.homography = h;
   in.width = frame_.hue[side].cols;
   in.height = frame_.hue[side].rows;
@@ -114,29 +172,36 @@ VoteCounts FitnessEvaluator::CountFast(int side, const PlaneHomography& h) const
   n.in_match = static_cast<int>(k.match);
   n.in_background = static_cast<int>(k.background_in);
   n.in_other = static_cast<int>(k.inside_in - k.match - k.background_in);
-  n.in_outside = static_cast<int>(in_count_ - k.inside_in);
+  n.in_outside = static_cast<int>(subset.in - k.inside_in);
   n.out_background = static_cast<int>(k.background_out);
   n.out_other = static_cast<int>(k.inside_out - k.background_out);
-  n.out_outside = static_cast<int>(out_count_ - k.inside_out);
+  n.out_outside = static_cast<int>(subset.out - k.inside_out);
   return n;
 }
 
-FitnessResult FitnessEvaluator::Evaluate(const Pose& hand_from_model) const {
+FitnessResult FitnessEvaluator::Evaluate(const Pose& hand_from_model, const ModelSubset& subset) const {
   FitnessResult r;
-  for (int side = 0; side < 2; ++side) r.counts[side] = CountFast(side, Homography(side, hand_from_model));
-  r.f_left = Score(r.counts[0]);
-  r.f_right = Score(r.counts[1]);
+  for (int side = 0; side < 2; ++side)
+    r.counts[side] = CountFast(side, Homography(side, hand_from_model), subset);
+  r.f_left = Score(r.counts[0], subset);
+  r.f_right = Score(r.counts[1], subset);
   r.f = 0.5 * (r.f_left + r.f_right);
   return r;
 }
 
-FitnessResult FitnessEvaluator::EvaluateReference(const Pose& hand_from_model) const {
+double FitnessEvaluator::F(const Pose& hand_from_model) const {
+  return options_.form == FitnessForm::kContinuous ? EvaluateContinuous(hand_from_model).f
+                                                   : Evaluate(hand_from_model).f;
+}
+
+FitnessResult FitnessEvaluator::EvaluateReference(const Pose& hand_from_model, const ModelSubset& subset) const {
   FitnessResult r;
   for (int side = 0; side < 2; ++side) {
     const PlaneHomography h = Homography(side, hand_from_model);
     const cv::Mat& hue = frame_.hue[side];
     VoteCounts& n = r.counts[side];
-    for (const ModelPoint& p : model_.points) {
+    for (size_t k = 0; k < subset.in + subset.out; ++k) {
+      const ModelPoint& p = model_.points[k < subset.in ? in_order_[k] : out_order_[k - subset.in]];
       int column = 0, row = 0;
       if (!ProjectToPixel(h, p.x_mm, p.y_mm, hue.cols, hue.rows, &column, &row)) {
         (p.inner ? n.in_outside : n.out_outside)++;
@@ -168,8 +233,90 @@ FitnessResult FitnessEvaluator::EvaluateReference(const Pose& hand_from_model) c
       }
     }
   }
-  r.f_left = Score(r.counts[0]);
-  r.f_right = Score(r.counts[1]);
+  r.f_left = Score(r.counts[0], subset);
+  r.f_right = Score(r.counts[1], subset);
+  r.f = 0.5 * (r.f_left + r.f_right);
+  return r;
+}
+
+double FitnessEvaluator::SoftVotesFast(int side, const PlaneHomography& h, const ModelSubset& subset) const {
+  ContinuousKernelInput in;
+  in.in_x = in_x_.data();
+  in.in_y = in_y_.data();
+  in.in_hue = in_hue_.data();
+  in.in_count = PaddedCount(subset.in);
+  in.out_x = out_x_.data();
+  in.out_y = out_y_.data();
+  in.out_count = PaddedCount(subset.out);
+  in.homography = h;
+  in.width = frame_.hue[side].cols;
+  in.height = frame_.hue[side].rows;
+  in.codes = pixel_code_[side].data();
+  in.params = soft_;
+  ContinuousKernelSums k;
+  SumSoftVotes(in, &k);
+  double sum_in = k.votes_in, sum_out = k.votes_out;
+  if (options_.out_of_image == OutOfImageRule::kOtherwise) {
+    sum_in += static_cast<double>(subset.in - static_cast<size_t>(k.inside_in)) * options_.vote_in_other;
+    sum_out += static_cast<double>(subset.out - static_cast<size_t>(k.inside_out)) * options_.vote_out_other;
+  }
+  return Normalize(sum_in, sum_out, subset);
+}
+
+namespace {
+
+void RequireBilinearSize(const cv::Mat& hue) {
+  if (hue.cols < 2 || hue.rows < 2)
+    throw InputError("hue image", "the continuous fitness needs at least 2 x 2 pixels");
+}
+
+}  // namespace
+
+ContinuousFitnessResult FitnessEvaluator::EvaluateContinuous(const Pose& hand_from_model,
+                                                             const ModelSubset& subset) const {
+  ContinuousFitnessResult r;
+  double* f[2] = {&r.f_left, &r.f_right};
+  for (int side = 0; side < 2; ++side) {
+    RequireBilinearSize(frame_.hue[side]);
+    *f[side] = SoftVotesFast(side, Homography(side, hand_from_model), subset);
+  }
+  r.f = 0.5 * (r.f_left + r.f_right);
+  return r;
+}
+
+ContinuousFitnessResult FitnessEvaluator::EvaluateContinuousReference(const Pose& hand_from_model,
+                                                                      const ModelSubset& subset) const {
+  ContinuousFitnessResult r;
+  double* f[2] = {&r.f_left, &r.f_right};
+  const bool otherwise = options_.out_of_image == OutOfImageRule::kOtherwise;
+  for (int side = 0; side < 2; ++side) {
+    const cv::Mat& hue = frame_.hue[side];
+    RequireBilinearSize(hue);
+    const PlaneHomography h = Homography(side, hand_from_model);
+    // The pixel's hue as the kernel's code sees it: valid or not, 12-bit tenths.
+    auto code_at = [&](int row, int column) {
+      const int16_t v = hue.at<int16_t>(row, column);
+      return v == kNoHue ? PixelCode{0} : static_cast<PixelCode>(static_cast<uint32_t>(v) | kCodeValidBit);
+    };
+    double sum[2] = {0, 0};  // S_in, S_out
+    for (size_t k = 0; k < subset.in + subset.out; ++k) {
+      const bool inner = k < subset.in;
+      const ModelPoint& p = model_.points[inner ? in_order_[k] : out_order_[k - subset.in]];
+      float c = 0, rr = 0;
+      if (!ProjectToLookup(h, static_cast<float>(p.x_mm), static_cast<float>(p.y_mm), hue.cols, hue.rows, &c, &rr)) {
+        if (otherwise) sum[inner ? 0 : 1] += inner ? options_.vote_in_other : options_.vote_out_other;
+        continue;
+      }
+      const BilinearSample b = BilinearAt(c, rr, hue.cols, hue.rows);
+      const PixelCode codes[4] = {code_at(b.row, b.column), code_at(b.row, b.column + 1),
+                                  code_at(b.row + 1, b.column), code_at(b.row + 1, b.column + 1)};
+      float votes[4];
+      for (int q = 0; q < 4; ++q)
+        votes[q] = inner ? InnerPixelVote(codes[q], in_hue_[k], soft_) : OuterPixelVote(codes[q], soft_);
+      sum[inner ? 0 : 1] += BilinearBlend(votes[0], votes[1], votes[2], votes[3], b.fx, b.fy);
+    }
+    *f[side] = Normalize(sum[0], sum[1], subset);
+  }
   r.f = 0.5 * (r.f_left + r.f_right);
   return r;
 }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/continuous_fitness_kernel.h"
 #include "engine/fitness_kernel.h"
 #include "engine/fitness_options.h"
 #include "engine/photo_model.h"
@@ -34,6 +35,18 @@ struct FitnessResult {
   std::array<VoteCounts, 2> counts;  // [0] left, [1] right
 };
 
+// A coarse model for the first stages of a search: the first `in` S_in and `out` S_out points of a
+// fixed order that spreads every prefix over the whole cloth (docs/fitness.md). Whole SIMD vectors:
+// the counts are multiples of kKernelPadding, or all points.
+struct ModelSubset {
+  size_t in = 0, out = 0;
+};
+
+// The continuous fitness at a pose: F = (F_L + F_R) / 2 of the blended soft votes.
+struct ContinuousFitnessResult {
+  double f = 0, f_left = 0, f_right = 0;
+};
+
 class FitnessEvaluator {
  public:
   // Keeps references to nothing: copies what the hot loop needs. Throws InputError on an empty or
@@ -41,19 +54,39 @@ class FitnessEvaluator {
   FitnessEvaluator(const PhotoModel& model, const PreparedFrame& frame,
                    const FitnessOptions& options);
 
+  // The whole model, or about 1/divisor of its points (divisor >= 1).
+  ModelSubset Subset(int divisor = 1) const;
+
   // Fast path.
-  FitnessResult Evaluate(const Pose& hand_from_model) const;
-  double F(const Pose& hand_from_model) const { return Evaluate(hand_from_model).f; }
+  FitnessResult Evaluate(const Pose& hand_from_model) const { return Evaluate(hand_from_model, Subset()); }
+  FitnessResult Evaluate(const Pose& hand_from_model, const ModelSubset& subset) const;
+  // What optimizers maximize: the paper's F, or the continuous one with form "continuous".
+  double F(const Pose& hand_from_model) const;
   // Plain reference implementation: per point, per branch, as the equations read.
-  FitnessResult EvaluateReference(const Pose& hand_from_model) const;
+  FitnessResult EvaluateReference(const Pose& hand_from_model) const {
+    return EvaluateReference(hand_from_model, Subset());
+  }
+  FitnessResult EvaluateReference(const Pose& hand_from_model, const ModelSubset& subset) const;
+
+  // The continuous fitness (docs/fitness.md): fast path and its plain reference, equal within
+  // float summation error (tests: |difference| <= 1e-5 max(1, |F|)).
+  ContinuousFitnessResult EvaluateContinuous(const Pose& hand_from_model) const {
+    return EvaluateContinuous(hand_from_model, Subset());
+  }
+  ContinuousFitnessResult EvaluateContinuous(const Pose& hand_from_model, const ModelSubset& subset) const;
+  ContinuousFitnessResult EvaluateContinuousReference(const Pose& hand_from_model,
+                                                      const ModelSubset& subset) const;
 
   // Point-evaluations per call (model points x 2 cameras): the unit of the speed benchmarks.
   int64_t PointEvaluationsPerCall() const { return 2 * static_cast<int64_t>(model_.points.size()); }
   const FitnessOptions& options() const { return options_; }
 
  private:
-  double Score(const VoteCounts& c) const;
-  VoteCounts CountFast(int side, const PlaneHomography& homography) const;
+  // Normalises the S_in and S_out vote sums over `subset` (a coarse one scaled up to the model).
+  double Normalize(double sum_in, double sum_out, const ModelSubset& subset) const;
+  double Score(const VoteCounts& c, const ModelSubset& subset) const;
+  VoteCounts CountFast(int side, const PlaneHomography& homography, const ModelSubset& subset) const;
+  double SoftVotesFast(int side, const PlaneHomography& homography, const ModelSubset& subset) const;
   PlaneHomography Homography(int side, const Pose& hand_from_model) const;
 
   PhotoModel model_;
@@ -66,6 +99,8 @@ class FitnessEvaluator {
   std::vector<float> in_x_, in_y_, out_x_, out_y_;
   std::vector<int32_t> in_hue_;  // tenths, or kNoModelHue: achromatic model point, never matches
   size_t in_count_ = 0, out_count_ = 0;
+  std::vector<size_t> in_order_, out_order_;  // model_.points index of each array slot
+  SoftVoteParams soft_;
   std::array<std::vector<PixelCode>, 2> pixel_code_;
 };
 

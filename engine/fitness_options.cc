@@ -33,6 +33,14 @@ OutOfImageRule OutOfImageRuleFromString(const std::string& name, const std::stri
   throw InputError(where, "unknown out-of-image rule \"" + name + "\", expected ignore or otherwise");
 }
 
+std::string ToString(FitnessForm f) { return f == FitnessForm::kPaper ? "paper" : "continuous"; }
+
+FitnessForm FitnessFormFromString(const std::string& name, const std::string& where) {
+  if (name == "paper") return FitnessForm::kPaper;
+  if (name == "continuous") return FitnessForm::kContinuous;
+  throw InputError(where, "unknown fitness form \"" + name + "\", expected paper or continuous");
+}
+
 int FitnessOptions::ThresholdTenths(double threshold) const {
   return static_cast<int>(std::lround(threshold * DegreesPerUnit(hue_scale) * 10.0));
 }
@@ -51,11 +59,14 @@ void FitnessOptions::Validate(const std::string& where) const {
       throw InputError(where + "." + name,
                        "expected 0 <= threshold <= half a turn on hue scale " + ToString(hue_scale));
   }
+  if (!(soft_width > 0) || soft_width * DegreesPerUnit(hue_scale) > 90.0)
+    throw InputError(where + ".soft_width", "expected 0 < soft_width <= a quarter turn on hue scale " +
+                                                ToString(hue_scale));
   hue.Validate(where + ".hue");
 }
 
 Json FitnessOptionsToJson(const FitnessOptions& o) {
-  return Json{{"vote_in_match", o.vote_in_match},
+  Json j{{"vote_in_match", o.vote_in_match},
               {"vote_in_background", o.vote_in_background},
               {"vote_in_other", o.vote_in_other},
               {"threshold_in_match", o.threshold_in_match},
@@ -69,13 +80,19 @@ Json FitnessOptionsToJson(const FitnessOptions& o) {
               {"min_value", o.hue.min_value},
               {"normalization", ToString(o.normalization)},
               {"out_of_image", ToString(o.out_of_image)}};
+  // Written only when set, so the resolved specs of runs made before they existed stay the same.
+  const FitnessOptions defaults;
+  if (o.form != defaults.form) j["form"] = ToString(o.form);
+  if (o.soft_width != defaults.soft_width) j["soft_width"] = o.soft_width;
+  return j;
 }
 
 FitnessOptions FitnessOptionsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"vote_in_match", "vote_in_background", "vote_in_other",
                        "threshold_in_match", "threshold_in_background", "vote_out_background",
                        "vote_out_other", "threshold_out_background", "hue_scale", "achromatic",
-                       "min_saturation", "min_value", "normalization", "out_of_image"});
+                       "min_saturation", "min_value", "normalization", "out_of_image", "form",
+                       "soft_width"});
   FitnessOptions o;
   o.vote_in_match = r.Number("vote_in_match", o.vote_in_match);
   o.vote_in_background = r.Number("vote_in_background", o.vote_in_background);
@@ -94,6 +111,8 @@ FitnessOptions FitnessOptionsFromJson(const JsonReader& r) {
     o.normalization = NormalizationFromString(r.String("normalization"), r.Where("normalization"));
   if (r.Has("out_of_image"))
     o.out_of_image = OutOfImageRuleFromString(r.String("out_of_image"), r.Where("out_of_image"));
+  if (r.Has("form")) o.form = FitnessFormFromString(r.String("form"), r.Where("form"));
+  o.soft_width = r.NumberIn("soft_width", 1e-6, 256, o.soft_width);
   o.Validate(r.Where());
   return o;
 }

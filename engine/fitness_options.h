@@ -26,6 +26,14 @@ enum class OutOfImageRule {
 std::string ToString(OutOfImageRule r);
 OutOfImageRule OutOfImageRuleFromString(const std::string& name, const std::string& where);
 
+// Which F the optimizers maximize (FitnessEvaluator::F); vote counts are always the paper's.
+enum class FitnessForm {
+  kPaper,       // Eq. (2)-(4) on the nearest pixel (default)
+  kContinuous,  // soft votes blended bilinearly: smooth in the pose (docs/fitness.md)
+};
+std::string ToString(FitnessForm f);
+FitnessForm FitnessFormFromString(const std::string& name, const std::string& where);
+
 struct FitnessOptions {
   // Eq. (3), S_in points.
   double vote_in_match = 2.0;           // image hue within `threshold_in_match` of the model hue
@@ -41,6 +49,9 @@ struct FitnessOptions {
   HueOptions hue;                              // how frames' hue images are made
   Normalization normalization = Normalization::kModelPoints;
   OutOfImageRule out_of_image = OutOfImageRule::kIgnore;
+  FitnessForm form = FitnessForm::kPaper;
+  // The continuous fitness's half-width of each soft threshold, on `hue_scale` (docs/fitness.md).
+  double soft_width = 10.0;
 
   // Thresholds in the hue images' storage unit (tenths of a degree).
   int ThresholdTenths(double threshold) const;
