@@ -25,10 +25,12 @@ struct Sequence {
   std::vector<StereoFrame> frames;
 };
 
+// range(0): GA generations per frame; range(1): 1 to refine each frame on the continuous fitness.
 void TrackSequence(benchmark::State& state, const Sequence& s) {
   TrackingOptions options;
   options.generations_per_frame = static_cast<int>(state.range(0));
-  double error_sum = 0, angle_sum = 0;
+  options.refine = state.range(1) != 0;
+  double error_sum = 0, angle_sum = 0, te_sum = 0, re_sum = 0;
   int64_t measured = 0, steps = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -41,6 +43,8 @@ void TrackSequence(benchmark::State& state, const Sequence& s) {
         const Pose& truth = *s.frames[i].meta.ground_truth;
         error_sum += std::hypot(step.pose.x_mm - truth.x_mm, step.pose.y_mm - truth.y_mm);
         angle_sum += std::abs(InPlaneErrorDeg(step.pose, truth));
+        te_sum += TranslationErrorMm(step.pose, truth);
+        re_sum += RotationErrorDeg(step.pose, truth);
         ++measured;
       }
     }
@@ -48,6 +52,8 @@ void TrackSequence(benchmark::State& state, const Sequence& s) {
   state.counters["frames/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["xy_error_mm"] = error_sum / static_cast<double>(measured);
   state.counters["in_plane_error_deg"] = angle_sum / static_cast<double>(measured);
+  state.counters["te_mm"] = te_sum / static_cast<double>(measured);
+  state.counters["re_deg"] = re_sum / static_cast<double>(measured);
 }
 
 void BM_TrackingIdeal(benchmark::State& state) {
@@ -59,7 +65,7 @@ void BM_TrackingIdeal(benchmark::State& state) {
   }();
   TrackSequence(state, s);
 }
-BENCHMARK(BM_TrackingIdeal)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 // The simulator's cloth moving along MovingClothPose, one noise draw per frame.
 const Sequence& SimulatedSequence(const std::string& cloth, const std::string& light, double lux) {
@@ -87,11 +93,11 @@ void BM_TrackingSimulated(benchmark::State& state, const char* cloth, const char
   TrackSequence(state, SimulatedSequence(cloth, light, lux));
 }
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_fluorescent_700lx, "No.3", "fluorescent", 700)
-    ->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_led_100lx, "No.3", "led", 100)
-    ->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No10_led_100lx, "No.10", "led", 100)
-    ->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace photomodel

@@ -13,6 +13,7 @@ add_library(photomodel_engine
   batch/trial_method.cc
   batch/trial_expansion.cc
   batch/trial_record.cc
+  accurate_estimator.cc
   camera.cc
   estimator.cc
   fitness.cc
@@ -27,6 +28,7 @@ add_library(photomodel_engine
   opencv_calibration.cc
   optim/coarse_to_fine.cc
   optim/genetic_algorithm.cc
+  optim/local_refinement.cc
   optim/optimizer.cc
   optim/optimizer_factory.cc
   optim/pagmo_optimizer.cc
@@ -47,10 +49,11 @@ target_include_directories(photomodel_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_
 add_dependencies(photomodel_engine photomodel_git_commit)
 find_package(hwy REQUIRED)
 find_package(pagmo REQUIRED)
+find_package(NLopt REQUIRED)  # the local refinement's derivative-free methods; nlopt.hpp (libnlopt-cxx-dev) wraps the C API
 # Bit-identical fast and reference fitness need the same float operations in the same order:
 # no fused multiply-add contraction anywhere in the engine.
 target_compile_options(photomodel_engine PRIVATE -ffp-contract=off)
 target_link_libraries(photomodel_engine
   PUBLIC opencv_core opencv_imgproc opencv_calib3d opencv_features2d Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE hwy::hwy Pagmo::pagmo
+  PRIVATE hwy::hwy Pagmo::pagmo NLopt::nlopt
   PRIVATE photomodel_warnings)

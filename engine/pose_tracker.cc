@@ -1,5 +1,6 @@
 #include "engine/pose_tracker.h"
 
+#include "engine/accurate_estimator.h"
 #include "engine/error.h"
 #include "engine/rng.h"
 
@@ -7,6 +8,7 @@ namespace photomodel {
 
 void TrackingOptions::Validate(const std::string& where) const {
   ga.Validate(where + ".ga");
+  refine_options.Validate(where + ".refine_options");
   if (generations_per_frame < 1) throw InputError(where + ".generations_per_frame", "expected value >= 1");
 }
 
@@ -33,7 +35,10 @@ TrackingStep PoseTracker::Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb
   const OptimizerSummary summary =
       ga.Maximize([&](const Pose& p) { return fitness.F(p); }, space_, seed);
   population_ = ga.FinalPopulation();
-  return TrackingStep{summary.best_pose, summary.best_fitness, summary.evaluations};
+  if (!options_.refine) return TrackingStep{summary.best_pose, summary.best_fitness, summary.evaluations};
+  const RefineResult refined = RefineBest(fitness, {summary.best_pose}, options_.refine_options);
+  if (!population_.empty()) population_.front() = refined.pose;  // the fittest slot (sorted)
+  return TrackingStep{refined.pose, fitness.Evaluate(refined.pose).f, summary.evaluations + refined.evaluations};
 }
 
 }  // namespace photomodel

@@ -9,6 +9,7 @@
 
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
+#include "engine/optim/local_refinement.h"
 
 namespace photomodel {
 
@@ -22,9 +23,23 @@ inline GaOptions TrackingGaDefaults() {
   return o;
 }
 
+// The accurate pipeline's refinement with a per-frame budget: the carried population is already
+// near the cloth, so a short climb from the GA's best suffices.
+inline RefineOptions TrackingRefineDefaults() {
+  RefineOptions o;
+  o.step_mm = 1.0;
+  o.step_deg = 0.5;
+  o.max_evaluations = 80;
+  return o;
+}
+
 struct TrackingOptions {
   GaOptions ga = TrackingGaDefaults();  // population, operators; max_generations is ignored
   int generations_per_frame = 8;  // GA generations run on each new frame
+  // Not the paper's: refine the GA's best on the continuous fitness each frame (kind "accurate"'s
+  // refinement, docs/ga.md); the refined pose is reported and joins the carried population.
+  bool refine = false;
+  RefineOptions refine_options = TrackingRefineDefaults();
   void Validate(const std::string& where) const;
 };
 

@@ -10,6 +10,7 @@ packages=(
   libopenimageio-dev openimageio-tools   # the tools are needed: OIIO's CMake config references them
   libhwy-dev                             # run-time SIMD dispatch of the fitness hot loop
   libpagmo-dev                           # CMA-ES, DE, PSO, SGA peers of the paper's GA
+  libnlopt-cxx-dev                       # BOBYQA / Nelder-Mead local refinement (kind "accurate")
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                            # report figures
   gstreamer1.0-plugins-base              # videotestsrc/appsink for the live-capture tests (hw/)

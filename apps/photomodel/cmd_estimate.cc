@@ -6,6 +6,7 @@
 #include "engine/error.h"
 #include "apps/photomodel/commands.h"
 #include "apps/photomodel/live_input.h"
+#include "engine/accurate_estimator.h"
 #include "engine/estimator.h"
 #include "engine/optim/summary_json.h"
 #include "engine/pose_json.h"
@@ -38,6 +39,10 @@ int RunEstimate(int argc, char** argv) {
   auto specs = StereoInputSpecs();
   specs.push_back(FitnessOptionsSpec());
   specs.push_back(OptimizerSpec());
+  specs.push_back({"method", "NAME",
+                   "ga (default: the paper's GA, or --optimizer) or accurate: coarse-to-fine GA, then local "
+                   "refinement on the continuous fitness (docs/ga.md; --optimizer may give its settings, "
+                   "{\"kind\": \"accurate\", ...})"});
   specs.push_back(SearchSpec());
   specs.push_back({"seed", "N", "random seed of the search (default 1)"});
   specs.push_back({"truth", "X,Y,Z,E1,E2,E3", "ground-truth pose, to report the pose error"});
@@ -55,7 +60,23 @@ int RunEstimate(int argc, char** argv) {
     return 0;
   }
   const FitnessOptions fitness_options = LoadFitnessOptions(args);
-  auto optimizer = LoadOptimizer(args);
+  const std::string method = args.Get("method", "ga");
+  if (method != "ga" && method != kAccurateMethodKind)
+    throw InputError("--method", "unknown method \"" + method + "\", expected ga or accurate");
+  const bool accurate = method == kAccurateMethodKind;
+  std::unique_ptr<Optimizer> optimizer;
+  AccurateOptions accurate_options;
+  if (accurate) {
+    if (args.Has("optimizer")) {
+      const Json json = ReadJsonFile(args.Get("optimizer"));
+      const JsonReader reader(json, args.Get("optimizer"));
+      if (reader.String("kind", kAccurateMethodKind) != kAccurateMethodKind)
+        reader.Fail("kind", "with --method accurate, expected \"accurate\" or no kind");
+      accurate_options = AccurateOptionsFromJson(reader);
+    }
+  } else {
+    optimizer = LoadOptimizer(args);
+  }
   const SearchSpace space = LoadSearchSpace(args);
   const uint64_t seed = static_cast<uint64_t>(args.GetInt("seed", 1));
   std::optional<Pose> truth;
@@ -92,12 +113,18 @@ int RunEstimate(int argc, char** argv) {
       return CallbackResult::kContinue;
     };
   }
-  const EstimateResult result = EstimatePose(in.model, in.rig, in.left_rgb, in.right_rgb,
-                                             fitness_options, *optimizer, space, seed, progress);
+  EstimateResult result;
+  if (accurate) {
+    const PreparedFrame frame = PrepareFrame(in.rig, in.left_rgb, in.right_rgb, fitness_options.hue);
+    result = EstimateAccurate(FitnessEvaluator(in.model, frame, fitness_options), space, accurate_options, seed);
+  } else {
+    result = EstimatePose(in.model, in.rig, in.left_rgb, in.right_rgb, fitness_options, *optimizer, space, seed,
+                          progress);
+  }
   if (args.Has("json")) {
     Json j = OptimizerSummaryToJson(result.summary, true);
     j["fitness"] = FitnessResultToJson(result.best);
-    j["optimizer"] = optimizer->SettingsJson();
+    j["optimizer"] = accurate ? AccurateOptionsToJson(accurate_options) : optimizer->SettingsJson();
     if (truth) {
       j["ground_truth"] = PoseToJson(*truth);
       j["translation_error_mm"] = TranslationErrorMm(result.summary.best_pose, *truth);

@@ -323,6 +323,10 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         if (IsFeatureMethod(point.optimizer)) {
           result = RunFeatureTrial({*feature_estimators.at({t->frame.cloth_id, t->sweep_point}), source.Rig(),
                                     *use.images, *use.fitness, spec.search, point.optimizer, t->seed});
+        } else if (IsAccurateMethod(point.optimizer)) {
+          result = EstimateAccurate(*use.fitness, spec.search,
+                                    AccurateOptionsFromJson(JsonReader(point.optimizer, "resolved spec", "optimizer")),
+                                    t->seed);
         } else {
           auto optimizer = MakeOptimizer(JsonReader(point.optimizer, "resolved spec", "optimizer"));
           result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); },

@@ -49,8 +49,9 @@ void ComputeDistribution(const ExperimentSpec& spec, const DistributionTask& tas
     base = *ground_truth;
     base_kind = "ground_truth";
   } else {
-    // The feature peer scores no fitness surface: its runs find the base with the default GA.
-    const Json settings = IsFeatureMethod(spec.optimizer) ? Json{{"kind", "ga"}} : spec.optimizer;
+    // The feature peer and the accurate pipeline are no Optimizer: their runs find the base with
+    // the default GA.
+    const Json settings = IsSearchOptimizer(spec.optimizer) ? spec.optimizer : Json{{"kind", "ga"}};
     auto optimizer = MakeOptimizer(JsonReader(settings, "resolved spec", "optimizer"));
     base = optimizer
                ->Maximize(objective, spec.search,

@@ -379,7 +379,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     }
     // The distributions' base search (frames without ground truth) takes the first searching one.
     for (const auto& named : spec.optimizers)
-      if (!IsFeatureMethod(named.settings)) {
+      if (IsSearchOptimizer(named.settings)) {
         spec.optimizer = named.settings;
         break;
       }

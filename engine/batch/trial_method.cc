@@ -10,6 +10,7 @@ namespace photomodel {
 std::vector<std::string> TrialMethodKinds() {
   std::vector<std::string> kinds = OptimizerKinds();
   kinds.push_back(kFeatureMethodKind);
+  kinds.push_back(kAccurateMethodKind);
   return kinds;
 }
 
@@ -53,6 +54,7 @@ Json ResolveTrialMethod(const JsonReader& r) {
     }
     return resolved;
   }
+  if (kind == kAccurateMethodKind) return AccurateOptionsToJson(AccurateOptionsFromJson(r));
   const std::vector<std::string> optimizers = OptimizerKinds();
   if (std::find(optimizers.begin(), optimizers.end(), kind) == optimizers.end()) {
     const std::vector<std::string> kinds = TrialMethodKinds();
@@ -65,6 +67,10 @@ Json ResolveTrialMethod(const JsonReader& r) {
 }
 
 bool IsFeatureMethod(const Json& resolved) { return resolved.value("kind", "ga") == kFeatureMethodKind; }
+
+bool IsAccurateMethod(const Json& resolved) { return resolved.value("kind", "ga") == kAccurateMethodKind; }
+
+bool IsSearchOptimizer(const Json& resolved) { return !IsFeatureMethod(resolved) && !IsAccurateMethod(resolved); }
 
 std::unique_ptr<FeaturePoseEstimator> MakeFeatureEstimator(const Json& resolved, const ModelImagePair& model_images,
                                                            const ModelCamera& model_camera,

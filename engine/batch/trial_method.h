@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/accurate_estimator.h"
 #include "engine/estimator.h"
 #include "engine/feature_pose.h"
 #include "engine/frame_source.h"
@@ -17,13 +18,16 @@ namespace photomodel {
 
 inline constexpr const char* kFeatureMethodKind = "features";
 
-// The optimizer kinds and "features".
+// The optimizer kinds, "features" and "accurate" (engine/accurate_estimator.h).
 std::vector<std::string> TrialMethodKinds();
 
 // Validates the settings (kind, unknown keys, ranges; InputError naming the field) and returns
 // them resolved with every default, "kind" included.
 Json ResolveTrialMethod(const JsonReader& settings);
 bool IsFeatureMethod(const Json& resolved);
+bool IsAccurateMethod(const Json& resolved);
+// One of engine/optim's optimizers on an Objective (not the peer, not the accurate pipeline).
+bool IsSearchOptimizer(const Json& resolved);
 
 FeaturePoseOptions FeaturePoseOptionsFromJson(const JsonReader& r);
 Json FeaturePoseOptionsToJson(const FeaturePoseOptions& o);

@@ -1,0 +1,84 @@
+// Local refinement (engine/optim/local_refinement.h) and the accurate pipeline
+// (engine/accurate_estimator.h).
+#include "engine/accurate_estimator.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "engine/error.h"
+#include "tests/engine/test_scene.h"
+
+namespace photomodel {
+namespace {
+
+using testing::SharedScene;
+
+// A smooth peak at a known pose: -(squared translation error) - (squared rotation error in deg).
+TEST(LocalRefinementTest, EveryMethodClimbsASmoothPeakFromAFewMillimetresAway) {
+  const Pose peak = PoseFromEulerDeg(12, -7, 690, 33, 2, -1);
+  const Objective objective = [&](const Pose& p) {
+    const double t = TranslationErrorMm(p, peak), r = RotationErrorDeg(p, peak);
+    return -(t * t) - r * r;
+  };
+  const Pose start = PoseFromEulerDeg(16, -4, 684, 30, 0, 0);
+  for (RefineMethod method : {RefineMethod::kBobyqa, RefineMethod::kNelderMead, RefineMethod::kSubplex}) {
+    RefineOptions options;
+    options.method = method;
+    options.max_evaluations = 2000;
+    const RefineResult r = RefinePose(objective, start, options);
+    std::printf("%s: %lld evaluations, %.4f mm, %.4f deg\n", ToString(method).c_str(),
+                static_cast<long long>(r.evaluations), TranslationErrorMm(r.pose, peak), RotationErrorDeg(r.pose, peak));
+    EXPECT_LT(TranslationErrorMm(r.pose, peak), 0.1) << ToString(method);
+    EXPECT_LT(RotationErrorDeg(r.pose, peak), 0.1) << ToString(method);
+    EXPECT_LE(r.evaluations, 2000);
+  }
+}
+
+TEST(LocalRefinementTest, NeverReturnsWorseThanTheStartAndKeepsTheBudget) {
+  const Pose start = PoseFromEulerDeg(0, 0, 700, 10);
+  const Objective flat = [](const Pose&) { return 1.0; };
+  RefineOptions options;
+  options.max_evaluations = 50;
+  const RefineResult r = RefinePose(flat, start, options);
+  EXPECT_EQ(r.fitness, 1.0);
+  EXPECT_LE(r.evaluations, 50);
+  EXPECT_LT(TranslationErrorMm(r.pose, start), 1e-9);
+}
+
+TEST(AccurateEstimatorTest, FindsTheRenderedShirtToAMillimetreAndAHalfDegree) {
+  const auto& s = SharedScene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  for (uint64_t seed : {1, 2, 3}) {
+    const EstimateResult r = EstimateAccurate(fitness, SearchSpace::PaperDefault(), AccurateOptions{}, seed);
+    const double te = TranslationErrorMm(r.summary.best_pose, s.truth), re = RotationErrorDeg(r.summary.best_pose, s.truth);
+    std::printf("seed %llu: te %.2f mm (depth %+.2f), re %.2f deg, %lld evaluations\n",
+                static_cast<unsigned long long>(seed), te, r.summary.best_pose.z_mm - s.truth.z_mm, re,
+                static_cast<long long>(r.summary.evaluations));
+    EXPECT_LT(te, 1.0) << seed;
+    EXPECT_LT(re, 0.5) << seed;
+    EXPECT_EQ(r.best.f, fitness.Evaluate(r.summary.best_pose).f);  // the record's F is the paper's
+    EXPECT_EQ(r.summary.best_fitness, fitness.EvaluateContinuous(r.summary.best_pose).f);
+  }
+}
+
+TEST(AccurateEstimatorTest, SettingsRoundTripAndBadFieldsAreNamed) {
+  AccurateOptions o;
+  o.candidates = 5;
+  o.refine.method = RefineMethod::kSubplex;
+  o.stages = {{8, 40, 10}, {1, 10, 4}};
+  const Json j = AccurateOptionsToJson(o);
+  EXPECT_EQ(AccurateOptionsToJson(AccurateOptionsFromJson(JsonReader(j, "test"))), j);
+  const Json bad_stage = {{"kind", "accurate"}, {"ga", {{"max_generations", 10}}}};
+  try {
+    AccurateOptionsFromJson(JsonReader(bad_stage, "spec.json"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_generations"), std::string::npos) << e.what();
+  }
+  const Json bad_method = {{"kind", "accurate"}, {"refine", {{"method", "newton"}}}};
+  EXPECT_THROW(AccurateOptionsFromJson(JsonReader(bad_method, "spec.json")), InputError);
+}
+
+}  // namespace
+}  // namespace photomodel
