@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "engine/accurate_estimator.h"
 #include "engine/build_info.h"
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
@@ -61,6 +62,38 @@ void BM_FitnessFast(benchmark::State& state) {
   SetCounters(state, fitness.PointEvaluationsPerCall());
 }
 BENCHMARK(BM_FitnessFast);
+
+// The continuous fitness's fast path (soft votes, four pixels per point) on the same poses: its
+// cost as a ratio to BM_FitnessFast in the same run.
+void BM_FitnessContinuousFast(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(fitness.EvaluateContinuous(s.poses[i++ % s.poses.size()]).f);
+  SetCounters(state, fitness.PointEvaluationsPerCall());
+}
+BENCHMARK(BM_FitnessContinuousFast);
+
+void BM_FitnessContinuousReference(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  const ModelSubset all = fitness.Subset();
+  size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(fitness.EvaluateContinuousReference(s.poses[i++ % s.poses.size()], all).f);
+  SetCounters(state, fitness.PointEvaluationsPerCall());
+}
+BENCHMARK(BM_FitnessContinuousReference);
+
+// The paper fitness on the coarse models the accurate kind starts with.
+void BM_FitnessFastSubset(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  const ModelSubset subset = fitness.Subset(static_cast<int>(state.range(0)));
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(fitness.Evaluate(s.poses[i++ % s.poses.size()], subset).f);
+}
+BENCHMARK(BM_FitnessFastSubset)->Arg(16)->Arg(4);
 
 namespace {
 
@@ -186,6 +219,18 @@ void BM_RecognitionPaperSettings(benchmark::State& state) {
   state.counters["median_wall_ms"] = wall_ms[wall_ms.size() / 2];
 }
 BENCHMARK(BM_RecognitionPaperSettings)->Unit(benchmark::kMillisecond);
+
+// A whole recognition by kind "accurate" with its defaults, on the same scene.
+void BM_RecognitionAccurate(benchmark::State& state) {
+  const auto& s = Scene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  uint64_t seed = 1;
+  int64_t evaluations = 0;
+  for (auto _ : state) evaluations += EstimateAccurate(fitness, SearchSpace::PaperDefault(), AccurateOptions{}, seed++).summary.evaluations;
+  state.counters["evaluations/recognition"] =
+      static_cast<double>(evaluations) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_RecognitionAccurate)->Unit(benchmark::kMillisecond);
 
 // One GA generation at the paper's settings (60 individuals, 6 genes x 12 bits), with the real
 // fitness and with a nearly free objective: the difference is what the fitness costs, the

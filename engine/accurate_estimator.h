@@ -25,8 +25,8 @@ struct AccurateStage {
 
 struct AccurateOptions {
   GaOptions ga;  // the GA's operators and population; generations and stall come from `stages`
-  std::vector<AccurateStage> stages{{16, 60, 12}, {4, 30, 8}, {1, 15, 5}};
-  int candidates = 3;              // distinct top poses of the GA refined (the best included)
+  std::vector<AccurateStage> stages{{16, 150, 30}, {4, 40, 10}, {1, 15, 5}};
+  int candidates = 4;              // distinct top poses of the GA refined (the best included)
   bool turned_candidate = true;    // also refine the best turned half a turn about the model's z
   double distinct_mm = 15.0;       // candidates differ by more than this...
   double distinct_deg = 8.0;       // ... or this rotation

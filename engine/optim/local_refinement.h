@@ -21,7 +21,7 @@ std::string ToString(RefineMethod m);
 RefineMethod RefineMethodFromString(const std::string& name, const std::string& where);
 
 struct RefineOptions {
-  RefineMethod method = RefineMethod::kBobyqa;
+  RefineMethod method = RefineMethod::kNelderMead;  // measured against the others: docs/ga.md
   double step_mm = 2.0;            // initial step in translation
   double step_deg = 1.0;           // initial step in rotation
   double range_mm = 25.0;          // the refinement stays within this of the start...
