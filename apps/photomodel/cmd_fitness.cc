@@ -40,6 +40,13 @@ int RunFitness(int argc, char** argv) {
   for (const Pose& p : poses) {
     Json r = FitnessResultToJson(args.Has("reference") ? fitness.EvaluateReference(p) : fitness.Evaluate(p));
     r["pose"] = PoseToJson(p);
+    if (options.form == FitnessForm::kContinuous) {
+      // The paper's votes above, and the F the optimizers maximize with this form.
+      const ContinuousFitnessResult c = args.Has("reference")
+                                            ? fitness.EvaluateContinuousReference(p, fitness.Subset())
+                                            : fitness.EvaluateContinuous(p);
+      r["continuous"] = Json{{"f", c.f}, {"f_left", c.f_left}, {"f_right", c.f_right}};
+    }
     results.push_back(r);
   }
   std::cout << Json{{"results", results}}.dump(2) << "\n";

@@ -23,6 +23,9 @@ expect_exit 0 "x_mm,y_mm,fitness" "scan xy" "$bin" scan "${common[@]}" --base 10
 expect_exit 0 "" "scan angle json" "$bin" scan "${common[@]}" --base 10,-5,690,0,0,0.2 --angle -10:10:5 --out "$work/angle.json"
 grep -q '"angle_deg"' "$work/angle.json" && pass "angle scan json" || fail "angle scan json"
 expect_exit 0 "error" "estimate --demo" "$bin" estimate --demo --seed 1
+expect_exit 0 '"kind": "accurate"' "estimate --method accurate" "$bin" estimate "${common[@]}" --method accurate --json --seed 2
+printf '{"form": "continuous"}\n' > "$work/continuous.json"
+expect_exit 0 '"continuous"' "fitness, continuous form" "$bin" fitness "${common[@]}" --fitness-options "$work/continuous.json" --pose 10,-5,690,0,0,0.2
 
 # Bad input.
 expect_exit 2 "image file not found" "missing image" "$bin" fitness --model "$work/model.json" \
