@@ -11,6 +11,7 @@ packages=(
   libhwy-dev                             # run-time SIMD dispatch of the fitness hot loop
   libpagmo-dev                           # CMA-ES, DE, PSO, SGA peers of the paper's GA
   libboost-math-dev                      # reports' statistics: distributions, quantiles (docs/statistics.md)
+  libnlopt-cxx-dev                       # BOBYQA / Nelder-Mead local refinement (kind "accurate")
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                            # report figures
   gstreamer1.0-plugins-base              # videotestsrc/appsink for the live-capture tests (hw/)
