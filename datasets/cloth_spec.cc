@@ -189,7 +189,7 @@ ClothSpec LoadClothSpec(const std::string& id_or_path, const std::string& base_d
     if (auto near = NearestName(id_or_path, ids)) message += " (did you mean \"" + *near + "\"?)";
     throw InputError("cloth", message + "; expected a catalog id No.1..No.12 or a cloth JSON path");
   }
-  const Json json = ReadJsonFile(path);
+  const Json json = ReadJsonFile(path, InputKind::kSpec);
   return ClothSpecFromJson(JsonReader(json, path));
 }
 

@@ -211,7 +211,7 @@ std::vector<std::string> CheckDataset(const std::string& dir, bool decode_images
   if (!fs::is_directory(dir, ec)) return {dir + ": not a directory"};
   const std::string manifest_path = (fs::path(dir) / "manifest.json").string();
   Json json;
-  if (!Collect(&problems, [&] { json = ReadJsonFile(manifest_path); })) return problems;
+  if (!Collect(&problems, [&] { json = ReadJsonFile(manifest_path, InputKind::kManifest); })) return problems;
   DatasetManifest m = ManifestFromJson(json, manifest_path, &problems);
   StereoRig rig;
   ModelCamera model_camera;

@@ -5,13 +5,15 @@
 #include <filesystem>
 
 #include "engine/error.h"
+#include "engine/input_file.h"
 
 namespace photomodel {
 
 cv::Mat ReadImageRaw(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "image file not found");
-  if (std::filesystem::file_size(path, ec) == 0) throw InputError(path, "image file is empty");
+  // A FIFO would block the decoder, /dev/zero never end (engine/input_file.h).
+  if (RequireRegularInput(path, InputKind::kImage) == 0) throw InputError(path, "image file is empty");
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     throw InputError(path, "cannot decode image (" + OIIO::geterror() + ")");
@@ -81,8 +83,14 @@ bool ProbeImage(const std::string& path, int* width, int* height, int* channels,
     *error = "image file not found";
     return false;
   }
-  if (std::filesystem::file_size(path, ec) == 0) {
-    *error = "image file is empty";
+  try {
+    if (RequireRegularInput(path, InputKind::kImage) == 0) {
+      *error = "image file is empty";
+      return false;
+    }
+  } catch (const InputError& e) {  // "PATH: what": the caller names the path
+    *error = e.what();
+    if (error->rfind(path + ": ", 0) == 0) error->erase(0, path.size() + 2);
     return false;
   }
   auto in = OIIO::ImageInput::open(path);

@@ -9,6 +9,7 @@
 
 #include "datasets/data_path.h"
 #include "engine/error.h"
+#include "engine/input_file.h"
 
 namespace photomodel {
 
@@ -84,8 +85,7 @@ double ParseNumber(const std::string& text, const std::string& where) {
 }  // namespace
 
 SpectralTable ReadSpectralCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open spectral CSV");
+  std::istringstream in(ReadInputFile(path, InputKind::kText));
   SpectralTable table;
   table.source = path;
   std::string line;

@@ -8,13 +8,25 @@
 
 namespace photomodel {
 
+// Messages longer than this are cut (a list of every problem of a huge input once reached 10 MB);
+// the cut says how much was left out.
+inline constexpr size_t kMaxMessageLength = 4000;
+
+inline std::string CappedMessage(std::string text) {
+  if (text.size() <= kMaxMessageLength) return text;
+  const size_t left_out = text.size() - kMaxMessageLength;
+  text.resize(kMaxMessageLength);
+  text.append(" ... (").append(std::to_string(left_out)).append(" more characters)");
+  return text;
+}
+
 class InputError : public std::runtime_error {
  public:
   // `where` names the file and/or field (e.g. "rig.json: left.camera.fx"); `what` says what is wrong
   // and what was expected.
   InputError(const std::string& where, const std::string& what)
-      : std::runtime_error(where.empty() ? what : where + ": " + what) {}
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
+      : std::runtime_error(CappedMessage(where.empty() ? what : where + ": " + what)) {}
+  explicit InputError(const std::string& what) : std::runtime_error(CappedMessage(what)) {}
 };
 
 }  // namespace photomodel

@@ -1,11 +1,15 @@
 #include "engine/json_reader.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "engine/error.h"
@@ -28,7 +32,81 @@ size_t EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// A SAX pass that stops at the first key given twice in one object and says where.
+class DuplicateKeyFinder : public nlohmann::json_sax<Json> {
+ public:
+  std::optional<std::string> duplicate;  // "path.key"
+
+  bool null() override { return Value(); }
+  bool boolean(bool) override { return Value(); }
+  bool number_integer(number_integer_t) override { return Value(); }
+  bool number_unsigned(number_unsigned_t) override { return Value(); }
+  bool number_float(number_float_t, const string_t&) override { return Value(); }
+  bool string(string_t&) override { return Value(); }
+  bool binary(binary_t&) override { return Value(); }
+  bool start_object(std::size_t) override {
+    stack_.push_back(Frame{true, {}, {}, 0});
+    return true;
+  }
+  bool key(string_t& key) override {
+    Frame& frame = stack_.back();
+    if (!frame.keys.insert(key).second) {
+      frame.key = key;
+      duplicate = Path();
+      return false;
+    }
+    frame.key = key;
+    return true;
+  }
+  bool end_object() override {
+    stack_.pop_back();
+    return Value();
+  }
+  bool start_array(std::size_t) override {
+    stack_.push_back(Frame{false, {}, {}, 0});
+    return true;
+  }
+  bool end_array() override {
+    stack_.pop_back();
+    return Value();
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::set<std::string> keys;
+    std::string key;   // the member being read (objects)
+    size_t count = 0;  // elements read so far (arrays)
+  };
+  bool Value() {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().count;
+    return true;
+  }
+  std::string Path() const {
+    std::string path;
+    for (const Frame& f : stack_) {
+      if (f.object) {
+        if (!path.empty()) path.append(".");
+        path.append(f.key);
+      } else {
+        path.append("[").append(std::to_string(f.count)).append("]");
+      }
+    }
+    return path;
+  }
+  std::vector<Frame> stack_;
+};
+
 }  // namespace
+
+std::string NumberText(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
 
 std::string JsonTypeName(const Json& j) {
   if (j.is_null()) return "null";
@@ -41,7 +119,13 @@ std::string JsonTypeName(const Json& j) {
 
 Json ParseJsonText(const std::string& text, const std::string& source) {
   try {
-    return Json::parse(text);
+    Json json = Json::parse(text);
+    DuplicateKeyFinder finder;
+    Json::sax_parse(text, &finder);
+    if (finder.duplicate)
+      throw InputError(source + ": " + *finder.duplicate,
+                       "key given twice in one object (only one value can be meant)");
+    return json;
   } catch (const Json::parse_error& e) {
     // nlohmann reports a byte offset; turn it into a line number people can find.
     const size_t offset = std::min<size_t>(e.byte, text.size());
@@ -54,17 +138,15 @@ Json ParseJsonText(const std::string& text, const std::string& source) {
   }
 }
 
-Json ReadJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open file (missing or unreadable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (buffer.str().empty()) throw InputError(path, "file is empty, expected JSON");
-  return ParseJsonText(buffer.str(), path);
+Json ReadJsonFile(const std::string& path, InputKind kind) {
+  const std::string text = ReadInputFile(path, kind);
+  if (text.empty()) throw InputError(path, "file is empty, expected JSON");
+  return ParseJsonText(text, path);
 }
 
 void WriteJsonFile(const std::string& path, const Json& json) {
-  const std::string tmp = path + ".tmp";
+  // Named for this process, so that two writers of one file never share a temporary file.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out)
@@ -197,13 +279,13 @@ double JsonReader::NumberIn(const std::string& key, double min, double max) cons
   const double v = Number(key);
   if ((!std::isnan(min) && v < min) || (!std::isnan(max) && v > max)) {
     std::ostringstream msg;
-    msg << "value " << v << " out of range, expected ";
+    msg << "value " << NumberText(v) << " out of range, expected ";
     if (!std::isnan(min) && !std::isnan(max)) {
-      msg << min << " <= value <= " << max;
+      msg << NumberText(min) << " <= value <= " << NumberText(max);
     } else if (!std::isnan(min)) {
-      msg << "value >= " << min;
+      msg << "value >= " << NumberText(min);
     } else {
-      msg << "value <= " << max;
+      msg << "value <= " << NumberText(max);
     }
     Fail(key, msg.str());
   }
@@ -217,7 +299,8 @@ double JsonReader::NumberIn(const std::string& key, double min, double max,
 
 int JsonReader::Integer(const std::string& key) const {
   const Json& j = Get(key);
-  if (!j.is_number_integer() && !(j.is_number() && std::floor(j.get<double>()) == j.get<double>()))
+  // A count written 20.0 is refused like everywhere else (spec "trials"): integers are integers.
+  if (!j.is_number_integer())
     Fail(key, "expected an integer, got " + (j.is_number() ? j.dump() : JsonTypeName(j)));
   const double v = j.get<double>();
   if (v < -2147483648.0 || v > 2147483647.0) Fail(key, "integer out of range");

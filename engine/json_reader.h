@@ -10,16 +10,24 @@
 #include <string>
 #include <vector>
 
+#include "engine/input_file.h"
+
 namespace photomodel {
 
 using Json = nlohmann::json;
 
-// Parses a JSON file; throws InputError naming the file (and line/column for syntax errors).
-Json ReadJsonFile(const std::string& path);
-// Parses JSON text; `source` names where it came from in error messages.
+// Parses a JSON file (a regular file within the cap of `kind`, engine/input_file.h); throws
+// InputError naming the file (and line for syntax errors, key and path for a duplicate key).
+Json ReadJsonFile(const std::string& path, InputKind kind = InputKind::kJson);
+// Parses JSON text; `source` names where it came from in error messages. A key given twice in one
+// object is refused (nlohmann would keep the last silently).
 Json ParseJsonText(const std::string& text, const std::string& source);
-// Writes JSON atomically (temporary file + rename), pretty-printed.
+// Writes JSON atomically (a temporary file named for this session + rename), pretty-printed.
 void WriteJsonFile(const std::string& path, const Json& json);
+
+// The shortest text that reads back as the same double ("400.0000000001", not "400"), for
+// messages.
+std::string NumberText(double value);
 
 // "a number", "an array", ...: the JSON type of a value, for messages.
 std::string JsonTypeName(const Json& value);

@@ -67,7 +67,7 @@ ModelCamera ModelCameraFromJson(const Json& json, const std::string& source) {
 }
 
 ModelCamera LoadModelCamera(const std::string& path) {
-  return ModelCameraFromJson(ReadJsonFile(path), path);
+  return ModelCameraFromJson(ReadJsonFile(path, InputKind::kRig), path);
 }
 
 void SaveModelCamera(const ModelCamera& m, const std::string& path) {
@@ -294,7 +294,7 @@ PhotoModel ModelFromJson(const Json& json, const std::string& source) {
   return model;
 }
 
-PhotoModel LoadModel(const std::string& path) { return ModelFromJson(ReadJsonFile(path), path); }
+PhotoModel LoadModel(const std::string& path) { return ModelFromJson(ReadJsonFile(path, InputKind::kModel), path); }
 
 void SaveModel(const PhotoModel& model, const std::string& path) {
   WriteJsonFile(path, ModelToJson(model));

@@ -84,7 +84,7 @@ StereoRig RigFromJson(const Json& json, const std::string& source) {
   return rig;
 }
 
-StereoRig LoadRig(const std::string& path) { return RigFromJson(ReadJsonFile(path), path); }
+StereoRig LoadRig(const std::string& path) { return RigFromJson(ReadJsonFile(path, InputKind::kRig), path); }
 
 void SaveRig(const StereoRig& rig, const std::string& path) { WriteJsonFile(path, RigToJson(rig)); }
 

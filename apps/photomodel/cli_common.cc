@@ -32,21 +32,21 @@ Pose ParsePose(const std::string& text, const std::string& where) {
 FitnessOptions LoadFitnessOptions(const Args& args) {
   if (!args.Has("fitness-options")) return FitnessOptions{};
   const std::string path = args.Get("fitness-options");
-  const Json json = ReadJsonFile(path);
+  const Json json = ReadJsonFile(path, InputKind::kSpec);
   return FitnessOptionsFromJson(JsonReader(json, path));
 }
 
 std::unique_ptr<Optimizer> LoadOptimizer(const Args& args) {
   if (!args.Has("optimizer")) return std::make_unique<GeneticAlgorithm>();
   const std::string path = args.Get("optimizer");
-  const Json json = ReadJsonFile(path);
+  const Json json = ReadJsonFile(path, InputKind::kSpec);
   return MakeOptimizer(JsonReader(json, path));
 }
 
 SearchSpace LoadSearchSpace(const Args& args) {
   if (!args.Has("search")) return SearchSpace::PaperDefault();
   const std::string path = args.Get("search");
-  const Json json = ReadJsonFile(path);
+  const Json json = ReadJsonFile(path, InputKind::kSpec);
   return SearchSpaceFromJson(JsonReader(json, path));
 }
 

@@ -29,7 +29,7 @@ int RunModel(int argc, char** argv) {
   const std::string out_path = args.Get("out");
   ModelOptions options;
   if (args.Has("options")) {
-    const Json json = ReadJsonFile(args.Get("options"));
+    const Json json = ReadJsonFile(args.Get("options"), InputKind::kSpec);
     options = ModelOptionsFromJson(JsonReader(json, args.Get("options")));
   }
   options.sampling_step_px = static_cast<int>(args.GetInt("sampling-step", options.sampling_step_px));

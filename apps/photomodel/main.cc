@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "photomodel %s: error: %s\n", c.name, e.what());
       return 2;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "photomodel %s: failure: %s\n", c.name, e.what());
+      std::fprintf(stderr, "photomodel %s: failure: %s\n", c.name,
+                   photomodel::CappedMessage(e.what()).c_str());
       return 1;
     }
   }

@@ -107,7 +107,7 @@ Pa10Config Pa10ConfigFromJson(const Json& json, const std::string& source) {
 }
 
 Pa10Config LoadPa10Config(const std::string& path) {
-  return Pa10ConfigFromJson(ReadJsonFile(path), path);
+  return Pa10ConfigFromJson(ReadJsonFile(path, InputKind::kRig), path);
 }
 
 }  // namespace photomodel

@@ -104,7 +104,7 @@ CaptureSessionSpec CaptureSessionFromJson(const JsonReader& r, const std::string
 }
 
 CaptureSessionSpec LoadCaptureSession(const std::string& path) {
-  const Json json = ReadJsonFile(path);
+  const Json json = ReadJsonFile(path, InputKind::kManifest);
   return CaptureSessionFromJson(JsonReader(json, path), fs::path(path).parent_path().string(),
                                 SessionUse::kCaptureFile);
 }

@@ -17,7 +17,7 @@ DatasetRecorder::DatasetRecorder(std::string dir, const std::string& description
   if (fs::exists(manifest_path)) {
     std::vector<std::string> problems;
     manifest_ =
-        ManifestFromJson(ReadJsonFile(manifest_path.string()), manifest_path.string(), &problems);
+        ManifestFromJson(ReadJsonFile(manifest_path.string(), InputKind::kManifest), manifest_path.string(), &problems);
     if (!problems.empty()) {
       throw InputError(manifest_path.string(), "cannot continue this dataset: " + problems.front());
     }
