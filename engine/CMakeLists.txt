@@ -4,8 +4,12 @@ add_library(photomodel_engine
   batch/distributions.cc
   batch/experiment_spec.cc
   batch/manifest.cc
+  batch/output_directory.cc
   batch/progress.cc
   batch/results_store.cc
+  batch/run_cost.cc
+  batch/run_directory.cc
+  batch/run_lock.cc
   batch/run_models.cc
   batch/run_merge.cc
   batch/synthetic_frame_source.cc
@@ -21,6 +25,7 @@ add_library(photomodel_engine
   fitness_options.cc
   frame_source.cc
   hue.cc
+  input_file.cc
   ideal_renderer.cc
   json_reader.cc
   opencv_calibration.cc

@@ -12,6 +12,8 @@
 #include "datasets/frame_source_factory.h"
 #include "engine/batch/batch_runner.h"
 #include "engine/batch/experiment_spec.h"
+#include "engine/batch/run_cost.h"
+#include "engine/batch/run_lock.h"
 #include "engine/batch/synthetic_frame_source.h"
 #include "engine/batch/thread_pool.h"
 #include "engine/error.h"
@@ -52,7 +54,8 @@ int RunRun(int argc, char** argv) {
        {"jobs", "N", "worker threads (default: hardware concurrency)"},
        {"shard", "K/N", "run only shard K of N (0 <= K < N); combine with photomodel merge"},
        {"resume", "", "continue an interrupted run in RUN_DIR (skips recorded trials)"},
-       {"check", "", "validate the spec and the dataset, print the trial count, run nothing"},
+       {"check", "", "validate the spec and the dataset, print the planned trials, fitness "
+                     "evaluations and CPU time, run nothing"},
        {"quiet", "", "no progress output"}},
       argc, argv, 2);
   if (args.HelpRequested()) {
@@ -87,17 +90,18 @@ int RunRun(int argc, char** argv) {
     options.terminal = false;  // a progress line would overwrite the operator's prompts
   }
 
-  if (args.Has("check")) {
-    ResolveConditions(spec, source->Keys());
-    const auto trials = ExpandTrials(spec, source->Keys());
-    std::printf("%s: valid; %zu trials (%zu sweep points), dataset: %s\n", spec_path.c_str(),
-                trials.size(), ExpandSweep(spec).size(), source->Describe().c_str());
-    return 0;
-  }
   {
     ExperimentSpec resolved =
         spec;  // reports a spec that does not fit the dataset before any output
     ResolveConditions(resolved, source->Keys());
+    const RunCost cost = EstimateRunCost(resolved, source->Keys());
+    RequirePlanWithinLimits(cost, resolved);
+    if (args.Has("check")) {
+      std::printf("%s: valid; %.0f trials (%zu sweep points), dataset: %s\nplanned: %s\n",
+                  spec_path.c_str(), cost.trials, ExpandSweep(resolved).size(),
+                  source->Describe().c_str(), DescribeRunCost(cost).c_str());
+      return 0;
+    }
   }
   if (options.log)
     std::fprintf(options.log, "run %s: dataset %s, %d jobs, out %s\n", spec.name.c_str(),
@@ -111,6 +115,7 @@ int RunRun(int argc, char** argv) {
       options.out_dir.c_str(), summary.total, summary.ran, summary.skipped, summary.distributions,
       summary.wall_seconds);
   if (want_report && options.shard.count == 1) {
+    const RunDirectoryLock lock(options.out_dir, "report");
     WriteReport(options.out_dir, "");
     std::printf("report written to %s/report (index.html, report.md)\n", options.out_dir.c_str());
   }

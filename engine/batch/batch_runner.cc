@@ -1,5 +1,7 @@
 #include "engine/batch/batch_runner.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -13,6 +15,7 @@
 #include "engine/batch/manifest.h"
 #include "engine/batch/progress.h"
 #include "engine/batch/results_store.h"
+#include "engine/batch/run_directory.h"
 #include "engine/batch/run_models.h"
 #include "engine/batch/thread_pool.h"
 #include "engine/batch/trial_method.h"
@@ -109,26 +112,6 @@ std::string ShardName(const Shard& s) {
   return std::to_string(s.index) + "/" + std::to_string(s.count);
 }
 
-bool DirectoryHasEntries(const std::string& dir) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return false;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir, "exists and is not a directory");
-  return fs::directory_iterator(dir) != fs::directory_iterator();
-}
-
-// Only what a start writes before its first manifest.json: spec.resolved.json (or its .tmp), the
-// manifest's .tmp and an empty distributions/.
-bool NothingRecorded(const std::string& dir) {
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "spec.resolved.json" || name == "spec.resolved.json.tmp" || name == "manifest.json.tmp")
-      continue;
-    if (name == "distributions" && entry.is_directory() && fs::is_empty(entry.path())) continue;
-    return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOptions& options) {
@@ -147,90 +130,38 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   const std::string dataset_hash =
       options.dataset_hash.empty() ? DefaultDatasetHash(spec, source, keys) : options.dataset_hash;
 
-  const std::string dir = options.out_dir;
-  const std::string trials_path = dir + "/trials.jsonl";
-  const std::string manifest_path = dir + "/manifest.json";
-  const std::string status_path = dir + "/status.json";
-  const std::string dist_dir = dir + "/distributions";
-
-  // The run directory: fresh, or an earlier session of the same spec and shard.
-  Json manifest;
-  bool existing = DirectoryHasEntries(dir);
-  if (existing && !options.resume)
-    throw InputError(dir,
-                     "run directory exists and is not empty (use --resume to continue it, "
-                     "or choose another --out)");
-  // A start interrupted between spec.resolved.json and the first manifest.json recorded nothing:
-  // resuming it is starting it again, provided the spec is the same.
-  if (existing && !fs::exists(manifest_path) && NothingRecorded(dir)) {
-    const std::string spec_path = dir + "/spec.resolved.json";
-    if (fs::exists(spec_path)) {
-      Json previous;
-      try {
-        previous = ReadJsonFile(spec_path);
-      } catch (const InputError&) {  // unreadable: not this spec either
-      }
-      if (previous != resolved)
-        throw InputError(dir, "the spec differs from the one this run was started with (an "
-                              "interrupted start: no manifest.json, another spec.resolved.json); "
-                              "start a new run directory");
-    }
-    // Only the files NothingRecorded accepted: nothing of value is removed.
-    for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
-    existing = false;
-  }
-  if (existing) {
-    if (!fs::exists(manifest_path) || !fs::exists(dir + "/spec.resolved.json"))
-      throw InputError(dir, "not a run directory (no manifest.json / spec.resolved.json)");
-    manifest = ReadJsonFile(manifest_path);
-    if (manifest.value("spec_hash", "") != spec_hash)
-      throw InputError(dir, "the spec differs from the one this run was started with (spec hash " +
-                                manifest.value("spec_hash", std::string("?")) + " there, " +
-                                spec_hash + " now); start a new run directory");
-    if (manifest.value("shard", "") != ShardName(options.shard))
-      throw InputError(dir, "this run directory is shard " +
-                                manifest.value("shard", std::string("?")) + ", not " +
-                                ShardName(options.shard));
-    if (manifest.value("dataset_hash", "") != dataset_hash)
-      throw InputError(dir, "the dataset differs from the one this run was started with");
-  } else {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw InputError(dir, "cannot create the run directory: " + ec.message());
-    WriteJsonFile(dir + "/spec.resolved.json", resolved);
-    manifest = ProvenanceJson();
-    manifest["format_version"] = 1;
-    manifest["experiment"] = spec.name;
-    manifest["spec_source"] = spec.source;
-    manifest["spec_hash"] = spec_hash;
-    manifest["dataset"] = source.Describe();
-    manifest["dataset_hash"] = dataset_hash;
-    manifest["shard"] = ShardName(options.shard);
-    manifest["total_trials"] = all_trials.size();
-    manifest["start_time"] = IsoTimeUtc();
-    manifest["end_time"] = nullptr;
-    manifest["sessions"] = Json::array();
-  }
-  fs::create_directories(dist_dir);
-
   std::vector<const TrialSpec*> trials;
   for (const auto& t : all_trials)
     if (options.shard.Contains(t.index)) trials.push_back(&t);
   std::vector<const DistributionTask*> distributions;
   for (const auto& d : all_distributions)
     if (options.shard.Contains(d.index)) distributions.push_back(&d);
-  manifest["shard_trials"] = trials.size();
 
-  // What an earlier session finished.
-  TrialLog log = ReadTrialLog(trials_path);
-  std::set<std::string> finished;
-  for (const auto& r : log.records) finished.insert(r["trial_id"].get<std::string>());
-  if (options.log && log.dropped_lines)
-    std::fprintf(options.log, "run: dropped %zu torn record(s) at the end of %s\n",
-                 log.dropped_lines, trials_path.c_str());
+  RunPlan plan;
+  plan.resolved_spec = resolved;
+  plan.spec_hash = spec_hash;
+  plan.dataset_hash = dataset_hash;
+  plan.shard = ShardName(options.shard);
+  for (const auto* t : trials) plan.trial_ids.push_back(t->trial_id);
+  plan.new_manifest = ProvenanceJson();
+  plan.new_manifest["format_version"] = 1;
+  plan.new_manifest["experiment"] = spec.name;
+  plan.new_manifest["spec_source"] = spec.source;
+  plan.new_manifest["spec_hash"] = spec_hash;
+  plan.new_manifest["dataset"] = source.Describe();
+  plan.new_manifest["dataset_hash"] = dataset_hash;
+  plan.new_manifest["shard"] = plan.shard;
+  plan.new_manifest["total_trials"] = all_trials.size();
+  plan.new_manifest["start_time"] = IsoTimeUtc();
+  plan.new_manifest["end_time"] = nullptr;
+  // Opened, locked and checked; earlier records recovered. Held until this function returns.
+  RunDirectory run(options.out_dir, options.resume, plan, options.warn);
+  const std::string dir = run.path();
+  const std::string dist_dir = run.DistributionsDir();
+
   std::vector<const TrialSpec*> pending;
   for (const auto* t : trials)
-    if (!finished.count(t->trial_id)) pending.push_back(t);
+    if (!run.Finished().count(t->trial_id)) pending.push_back(t);
   std::vector<const DistributionTask*> pending_distributions;
   for (const auto* d : distributions) {
     const auto names = d->FileNames(spec.distributions);
@@ -239,14 +170,11 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
       pending_distributions.push_back(d);
   }
 
-  Json session{{"start_time", IsoTimeUtc()},
-               {"jobs", options.jobs > 0 ? options.jobs : ThreadPool::DefaultThreads()},
-               {"host", HostName()},
-               {"skipped", trials.size() - pending.size()}};
-  manifest["state"] = "running";
-  manifest["sessions"].push_back(session);
-  WriteJsonFile(manifest_path, manifest);
-  WriteStatus(status_path, "running", trials.size(), trials.size() - pending.size());
+  run.BeginSession(Json{{"start_time", IsoTimeUtc()},
+                        {"jobs", options.jobs > 0 ? options.jobs : ThreadPool::DefaultThreads()},
+                        {"host", HostName()},
+                        {"pid", ::getpid()},
+                        {"skipped", trials.size() - pending.size()}});
 
   // Photo-models: once per cloth that has work, under the reference condition; so is the feature
   // peer's model view, per cloth and sweep point of kind "features".
@@ -277,7 +205,6 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   for (const auto* t : pending) cache.AddUse(t->frame);
   for (const auto* d : pending_distributions) cache.AddUse(d->frame);
 
-  TrialAppender appender(trials_path, static_cast<long long>(log.good_bytes));
   ProgressReporter progress(
       "run " + spec.name + (options.shard.count > 1 ? " shard " + ShardName(options.shard) : ""),
       trials.size() + distributions.size(),
@@ -336,14 +263,14 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         cache.Release(t->frame);
         const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth, use.symmetries_deg,
                                                    models.at(t->frame.cloth_id), timing);
-        appender.Append(record.dump());
+        run.Append(record.dump());
         progress.Step();
         std::lock_guard<std::mutex> lock(status_mutex);
         ++done;
         const auto now = std::chrono::steady_clock::now();
         if (std::chrono::duration<double>(now - last_status).count() >= 1.0) {
           last_status = now;
-          WriteStatus(status_path, "running", trials.size(), done);
+          run.UpdateStatus(done);
         }
       });
       if (i + 1 == pending.size() || !(pending[i + 1]->frame == t->frame))
@@ -356,31 +283,10 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   summary.ran = pending.size();
   summary.distributions = pending_distributions.size();
 
-  // Done: rewrite trials.jsonl in expansion order (atomically), so finished runs compare as files.
-  TrialLog final_log = ReadTrialLog(trials_path);
-  std::vector<std::pair<int, std::string>> ordered;
-  std::set<std::string> seen;
-  for (size_t i = 0; i < final_log.records.size(); ++i) {
-    const std::string id = final_log.records[i]["trial_id"].get<std::string>();
-    if (!seen.insert(id).second) continue;
-    ordered.emplace_back(final_log.records[i].value("index", 0), final_log.lines[i]);
-  }
-  std::stable_sort(ordered.begin(), ordered.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<std::string> lines;
-  for (auto& o : ordered) lines.push_back(std::move(o.second));
-  WriteTrialLog(trials_path, lines);
-  WriteStatus(status_path, "done", trials.size(), lines.size());
-
   summary.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  manifest["state"] = "done";
-  manifest["end_time"] = IsoTimeUtc();
-  Json& last = manifest["sessions"].back();
-  last["end_time"] = manifest["end_time"];
-  last["ran"] = summary.ran;
-  last["wall_seconds"] = summary.wall_seconds;
-  WriteJsonFile(manifest_path, manifest);
+  // Done: every planned trial exactly once, in expansion order, or a loud failure.
+  run.Finalize(Json{{"ran", summary.ran}, {"wall_seconds", summary.wall_seconds}});
   return summary;
 }
 

@@ -20,6 +20,7 @@ struct RunOptions {
   Shard shard;          // which 1/N of the trials (and distributions) this run does
   bool resume = false;  // continue an existing run directory; otherwise it must be empty or absent
   std::FILE* log = stderr;  // progress and messages; null: silent
+  std::FILE* warn = stderr;  // what --quiet does not silence: records moved to quarantine
   bool terminal = false;    // live progress line (stderr is a terminal) instead of log lines
   double log_interval_seconds = 10;
   // Identity of the dataset for the manifest; empty: a hash of the source's description, the
@@ -35,9 +36,10 @@ struct RunSummary {
   double wall_seconds = 0;
 };
 
-// `spec` as parsed (conditions may say "all"); it is resolved against `source` here. Throws
-// InputError on a spec that does not fit the dataset, a non-empty RUN_DIR without `resume`, or a
-// resume with a different spec or shard.
+// `spec` as parsed (conditions may say "all"); it is resolved against `source` here. The run
+// directory's rules (lock, resume, quarantine, final check) are RunDirectory's (run_directory.h).
+// Throws InputError on a spec that does not fit the dataset, a non-empty RUN_DIR without
+// `resume`, a directory in use by another session, or a resume with a different spec or shard.
 RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOptions& options);
 
 }  // namespace photomodel

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "engine/error.h"
+#include "engine/input_file.h"
 
 namespace photomodel {
 namespace {
@@ -33,41 +34,38 @@ void WriteAll(int fd, const std::string& data, const std::string& path) {
 
 TrialLog ReadTrialLog(const std::string& path) {
   TrialLog log;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return log;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  // The writer only ever leaves a torn last line (a crash mid-write). Should a bad line appear
-  // anywhere, everything from it on is treated as torn: those records are not counted as finished,
-  // and resuming truncates them away and runs their trials again (same results), so none is lost.
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return log;
+  const std::string text = ReadInputFile(path, InputKind::kTrialLog);
   size_t start = 0;
-  while (start < text.size()) {
+  for (size_t number = 1; start < text.size(); ++number) {
     const size_t end = text.find('\n', start);
-    bool good = false;
-    if (end != std::string::npos) {
-      const std::string line = text.substr(start, end - start);
-      try {
-        Json j = Json::parse(line);
-        if (j.is_object() && j.contains("trial_id") && j["trial_id"].is_string()) {
-          log.records.push_back(std::move(j));
-          log.lines.push_back(line);
-          good = true;
-        }
-      } catch (const Json::exception&) {
-      }
-    }
-    if (!good) {
-      for (size_t p = start; p < text.size();) {  // count the dropped lines
-        ++log.dropped_lines;
-        const size_t next = text.find('\n', p);
-        if (next == std::string::npos) break;
-        p = next + 1;
-      }
+    if (end == std::string::npos) {  // the writer was stopped mid-line
+      log.torn = TrialLogLine{number, text.substr(start), "torn (no newline: an interrupted write)"};
+      ++log.dropped_lines;
       break;
     }
-    log.good_bytes = end + 1;
+    std::string line = text.substr(start, end - start);
     start = end + 1;
+    log.good_bytes = start;
+    std::string problem;
+    try {
+      Json j = Json::parse(line);
+      if (!j.is_object()) {
+        problem = "not a JSON object";
+      } else if (!j.contains("trial_id") || !j["trial_id"].is_string()) {
+        problem = "no string \"trial_id\"";
+      } else {
+        log.records.push_back(std::move(j));
+        log.lines.push_back(std::move(line));
+        log.line_numbers.push_back(number);
+        continue;
+      }
+    } catch (const Json::exception& e) {
+      problem = std::string("malformed JSON (") + e.what() + ")";
+    }
+    log.corrupt.push_back(TrialLogLine{number, std::move(line), std::move(problem)});
+    ++log.dropped_lines;
   }
   return log;
 }
@@ -101,7 +99,7 @@ void TrialAppender::Append(const std::string& record) {
 }
 
 void WriteTrialLog(const std::string& path, const std::vector<std::string>& lines) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw InputError(tmp, SystemError("cannot write"));
   std::string data;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,16 +12,26 @@
 
 namespace photomodel {
 
-struct TrialLog {
-  std::vector<Json> records;       // every complete, parseable record, in file order
-  std::vector<std::string> lines;  // the same records as written (field order kept)
-  size_t good_bytes = 0;           // length of the file up to the end of the last good record
-  size_t dropped_lines = 0;        // torn or unparseable lines
+// A line of trials.jsonl that is not a record: its 1-based number, its text and what is wrong.
+struct TrialLogLine {
+  size_t number = 0;
+  std::string text;
+  std::string problem;
 };
 
-// Reads trials.jsonl. A missing file gives no records. A line without its newline or that does
-// not parse as a JSON object with a "trial_id" is a torn write: it and every line after it are
-// dropped (counted in `dropped_lines`), and `good_bytes` ends before it.
+struct TrialLog {
+  std::vector<Json> records;          // every complete, parseable record, in file order
+  std::vector<std::string> lines;     // the same records as written (field order kept)
+  std::vector<size_t> line_numbers;   // 1-based line of each record
+  std::vector<TrialLogLine> corrupt;  // complete lines (newline-terminated) that are not records
+  std::optional<TrialLogLine> torn;   // a last line without its newline: an interrupted write
+  size_t good_bytes = 0;              // length of the file without the torn last line
+  size_t dropped_lines = 0;           // corrupt lines + the torn one
+};
+
+// Reads trials.jsonl. A missing file gives no records. Only the last line can be torn (the writer
+// writes a line and its newline with one write); a complete line anywhere that does not parse as
+// a JSON object with a string "trial_id" is corrupt, and the records around it are still read.
 TrialLog ReadTrialLog(const std::string& path);
 
 // Appends records to trials.jsonl: each as one line, written with a single write() (looping only
@@ -44,7 +55,8 @@ class TrialAppender {
   std::mutex mutex_;
 };
 
-// Writes `records` as a complete trials.jsonl, atomically (temporary file, fsync, rename).
+// Writes `lines` as a complete trials.jsonl, atomically (a temporary file named for this session,
+// fsync, rename).
 void WriteTrialLog(const std::string& path, const std::vector<std::string>& lines);
 
 // status.json: {"state", "total", "done", "updated"}; written atomically.

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "engine/batch/manifest.h"
+#include "engine/batch/output_directory.h"
+#include "engine/batch/run_lock.h"
 #include "engine/batch/results_store.h"
 #include "engine/batch/run_models.h"
 #include "engine/batch/trial_record.h"
@@ -16,14 +19,33 @@ namespace photomodel {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Empty apart from the lock a refused or interrupted merge may have left.
+void RequireEmptyOutput(const std::string& out_dir) {
+  std::error_code ec;
+  if (!fs::exists(out_dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(out_dir))
+    if (entry.path().filename() != kRunLockName)
+      throw InputError(out_dir, "output directory exists and is not empty");
+}
+
+}  // namespace
+
 MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
   if (shard_dirs.empty()) throw InputError("merge", "no shard directories given");
-  std::error_code ec;
-  if (fs::exists(out_dir, ec) && fs::directory_iterator(out_dir) != fs::directory_iterator())
-    throw InputError(out_dir, "output directory exists and is not empty");
+  RequireEmptyOutput(out_dir);
+  // No shard may be written (a --resume) while it is read, and no second merge may write OUT.
+  std::vector<std::unique_ptr<RunDirectoryLock>> locks;
+  std::set<std::string> locked;
+  for (const auto& d : shard_dirs) {
+    if (!IsRunDirectory(d)) throw InputError(d, "not a run directory (no spec.resolved.json)");
+    if (locked.insert(fs::weakly_canonical(d).string()).second)
+      locks.push_back(std::make_unique<RunDirectoryLock>(d, "merge (reading)", true));
+  }
   std::vector<Json> manifests;
   for (const auto& d : shard_dirs) {
-    manifests.push_back(ReadJsonFile(d + "/manifest.json"));
+    manifests.push_back(ReadJsonFile(d + "/manifest.json", InputKind::kManifest));
     const Json status = ReadJsonFile(d + "/status.json");
     if (status.value("state", "") != "done")
       throw InputError(d, "shard is not finished (status.json state \"" +
@@ -87,6 +109,11 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
   std::stable_sort(ordered.begin(), ordered.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
 
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir, "cannot create the output directory: " + ec.message());
+  locks.push_back(std::make_unique<RunDirectoryLock>(out_dir, "merge"));
+  RequireEmptyOutput(out_dir);  // again, under the lock: another merge may have been first
   fs::create_directories(out_dir + "/distributions");
   fs::copy_file(shard_dirs[0] + "/spec.resolved.json", out_dir + "/spec.resolved.json");
   std::vector<std::string> lines;

@@ -1,0 +1,62 @@
+#include "engine/batch/run_lock.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "engine/batch/manifest.h"
+#include "engine/batch/results_store.h"
+#include "engine/error.h"
+
+namespace photomodel {
+namespace {
+
+// What the holder wrote: "pid 123 on host h since 2026-...: run". Bounded: the file is ours, but
+// a reader must not trust its size.
+std::string ReadHolder(int fd) {
+  char buffer[512] = {};
+  const ssize_t n = ::pread(fd, buffer, sizeof(buffer) - 1, 0);
+  std::string text = n > 0 ? std::string(buffer, static_cast<size_t>(n)) : std::string();
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\0')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+RunDirectoryLock::RunDirectoryLock(const std::string& dir, const std::string& purpose,
+                                   bool read_only_ok) {
+  const std::string path = dir + "/" + kRunLockName;
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd_ < 0 && errno == EROFS && read_only_ok) return;
+  if (fd_ < 0) throw InputError(path, std::string("cannot create the lock file: ") + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    const std::string holder = ReadHolder(fd_);
+    ::close(fd_);
+    fd_ = -1;
+    if (error != EWOULDBLOCK)
+      throw InputError(path, std::string("cannot lock: ") + std::strerror(error));
+    throw InputError(dir, "in use by another session (" +
+                              (holder.empty() ? std::string("starting up") : holder) +
+                              "); wait for it to finish or stop it, then try again");
+  }
+  const std::string holder = "pid " + std::to_string(::getpid()) + " on host " + HostName() +
+                             " since " + IsoTimeUtc() + ": " + purpose + "\n";
+  // Best effort: the lock itself is what protects; the text only names the holder.
+  if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, holder.data(), holder.size(), 0) > 0)
+    ::fsync(fd_);
+}
+
+RunDirectoryLock::~RunDirectoryLock() {
+  if (fd_ < 0) return;
+  if (::ftruncate(fd_, 0) != 0) {  // the next reader sees no stale holder; harmless if it fails
+  }
+  ::close(fd_);  // releases the flock
+}
+
+std::string SessionTempSuffix() { return ".tmp." + std::to_string(::getpid()); }
+
+}  // namespace photomodel
