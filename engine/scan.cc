@@ -4,25 +4,40 @@
 #include <sstream>
 
 #include "engine/error.h"
+#include "engine/json_reader.h"
 
 namespace photomodel {
 
+size_t Axis::Count() const {
+  return static_cast<size_t>(std::floor((stop - start) / step + 1e-9)) + 1;
+}
+
 std::vector<double> Axis::Values() const {
   std::vector<double> v;
-  const int n = static_cast<int>(std::floor((stop - start) / step + 1e-9)) + 1;
-  for (int i = 0; i < n; ++i) v.push_back(start + i * step);
+  const size_t n = Count();
+  for (size_t i = 0; i < n; ++i) v.push_back(start + static_cast<double>(i) * step);
   return v;
 }
 
 void Axis::Validate(const std::string& where) const {
-  if (!(step > 0) || !std::isfinite(start) || !std::isfinite(stop) || stop < start)
+  if (!(step > 0) || !std::isfinite(start) || !std::isfinite(stop) || !std::isfinite(step) ||
+      stop < start)
     throw InputError(where, "expected start <= stop and step > 0");
-  if ((stop - start) / step > 1e6) throw InputError(where, "more than a million samples");
+  if ((stop - start) / step > kMaxGridSamples) throw InputError(where, "more than a million samples");
+}
+
+void ValidateGrid(const Axis& x, const Axis& y, const std::string& where) {
+  x.Validate(where + " x axis");
+  y.Validate(where + " y axis");
+  const double samples = static_cast<double>(x.Count()) * static_cast<double>(y.Count());
+  if (samples > kMaxGridSamples)
+    throw InputError(where, std::to_string(x.Count()) + " x " + std::to_string(y.Count()) +
+                                " = " + NumberText(samples) +
+                                " grid points, expected at most a million");
 }
 
 XyScan ScanXy(const Objective& objective, const Pose& base, const Axis& x_mm, const Axis& y_mm) {
-  x_mm.Validate("scan x axis");
-  y_mm.Validate("scan y axis");
+  ValidateGrid(x_mm, y_mm, "scan grid");
   XyScan scan;
   scan.base = base;
   scan.x_mm = x_mm.Values();

@@ -12,8 +12,15 @@ namespace photomodel {
 struct Axis {
   double start = 0, stop = 0, step = 1;  // inclusive of stop when it falls on the grid
   std::vector<double> Values() const;
+  size_t Count() const;  // of Values(), without making them
   void Validate(const std::string& where) const;
 };
+
+// Each axis has at most a million samples, and so has an x-y grid: 952381 x 952381 points would
+// pass the per-axis cap and never end.
+inline constexpr double kMaxGridSamples = 1e6;
+// Validates both axes and their product.
+void ValidateGrid(const Axis& x, const Axis& y, const std::string& where);
 
 // values[iy][ix] = F(x = x_axis[ix], y = y_axis[iy], rest of `base`).
 struct XyScan {

@@ -4,6 +4,7 @@
 
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
+#include "engine/batch/output_directory.h"
 #include "engine/error.h"
 #include "hw/session/capture_session.h"
 
@@ -18,7 +19,8 @@ int RunCapture(int argc, char** argv) {
       "the dataset format (datasets/); the manifest is saved after every pair, so an "
       "interrupted session leaves a valid partial dataset and continues when run again.",
       {{"out", "DIR", "dataset folder to write (or continue)"},
-       {"no-prompt", "", "do not wait for Enter between steps (overrides the session's prompt)"}},
+       {"no-prompt", "", "do not wait for Enter between steps (overrides the session's prompt)"},
+       {"overwrite", "", "write into a non-empty --out that is not a dataset (never a run directory)"}},
       argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
@@ -26,6 +28,7 @@ int RunCapture(int argc, char** argv) {
   }
   if (args.Positional().size() != 1) throw InputError("capture", "expected one SESSION.json");
   CaptureSessionSpec spec = LoadCaptureSession(args.Positional()[0]);
+  RequireOwnOutput(args.Get("out"), OutputKind::kDataset, true, args.Has("overwrite"), "capture");
   if (args.Has("no-prompt")) spec.prompt = false;
   const CaptureSummary s = RunCaptureSession(spec, args.Get("out"), std::cin, std::cout);
   std::cout << "wrote " << args.Get("out") << ": " << s.model_images_written

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "apps/photomodel/cli_common.h"
+#include "engine/batch/output_directory.h"
 #include "engine/error.h"
 #include "apps/photomodel/commands.h"
 #include "datasets/image_io.h"
@@ -20,7 +21,9 @@ int RunRender(int argc, char** argv) {
              {"texture", "IMAGE", "RGBA cloth texture (alpha marks the cloth); default: the demo shirt"},
              {"mm-per-texel", "MM", "texture scale (default 1)"},
              {"rig", "FILE", "stereo rig JSON (default: the built-in FCB-IX11A-like rig)"},
-             {"out-dir", "DIR", "output directory (created)"}},
+             {"out-dir", "DIR", "output directory (created)"},
+             {"overwrite", "", "write into a non-empty --out-dir that is not a rendered scene "
+                               "(never a run directory)"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
@@ -37,6 +40,7 @@ int RunRender(int argc, char** argv) {
   if (!(cloth.mm_per_texel > 0)) throw InputError("--mm-per-texel", "expected a positive scale");
   const StereoRig rig = args.Has("rig") ? LoadRig(args.Get("rig")) : DefaultRig();
   const std::filesystem::path dir = args.Get("out-dir");
+  RequireOwnOutput(dir.string(), OutputKind::kScene, true, args.Has("overwrite"), "render");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir.string(), "cannot create directory: " + ec.message());

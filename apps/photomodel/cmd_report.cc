@@ -6,6 +6,8 @@
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/cli_common.h"
 #include "apps/photomodel/commands.h"
+#include "engine/batch/output_directory.h"
+#include "engine/batch/run_lock.h"
 #include "engine/error.h"
 #include "reports/report.h"
 #include "reports/run_comparison.h"
@@ -52,7 +54,8 @@ int RunReport(int argc, char** argv) {
              {"compare", "", "compare two runs instead of reporting one"},
              {"fail-on-regression", "", "with --compare: exit 3 when B regresses against A"},
              {"tolerance", "KEY=V[,KEY=V]",
-              "with --compare: success=0.05 fitness=0.05 time=0.25 alpha=0.05", true}},
+              "with --compare: success=0.05 fitness=0.05 time=0.25 alpha=0.05", true},
+             {"overwrite", "", "write into a non-empty --out DIR that is not a report"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
@@ -65,6 +68,13 @@ int RunReport(int argc, char** argv) {
     throw InputError("report", "expected one run directory: photomodel report RUN_DIR [--out DIR]");
   const std::string run_dir = args.Positional()[0];
   const std::string out_dir = args.Get("out", "");
+  if (!IsRunDirectory(run_dir))
+    throw InputError(run_dir, "not a run directory (no spec.resolved.json or manifest.json with a "
+                              "spec hash; docs/run_directory.md)");
+  RequireOwnOutput(out_dir.empty() ? run_dir + "/report" : out_dir, OutputKind::kReport, true,
+                   args.Has("overwrite"), "report");
+  // No session may be writing the run while it is read (the lock of `run` and `merge`).
+  const RunDirectoryLock lock(run_dir, "report", !out_dir.empty());
   WriteReport(run_dir, out_dir);
   std::printf("report written to %s\n", (out_dir.empty() ? run_dir + "/report" : out_dir).c_str());
   return 0;

@@ -11,6 +11,7 @@
 #include "datasets/image_io.h"
 #include "datasets/simulated_frame_source.h"
 #include "engine/build_info.h"
+#include "engine/batch/output_directory.h"
 #include "engine/error.h"
 
 namespace photomodel::cli {
@@ -27,7 +28,8 @@ int RunSimulate(int argc, char** argv) {
              {"contact-sheet", "PNG",
               "instead of a dataset: write a contact sheet of every cloth under every "
               "(light source, lux) of the spec (left images, repeat 0)"},
-             {"quiet", "", "no progress lines"}},
+             {"quiet", "", "no progress lines"},
+             {"overwrite", "", "write into a non-empty --out (never a run directory)"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
@@ -36,7 +38,7 @@ int RunSimulate(int argc, char** argv) {
   if (args.Positional().size() != 1 || (!args.Has("out") && !args.Has("contact-sheet")))
     throw InputError("simulate", "expected SPEC.json and --out DIR (or --contact-sheet PNG)");
   const std::string spec_path = args.Positional()[0];
-  const Json json = ReadJsonFile(spec_path);
+  const Json json = ReadJsonFile(spec_path, InputKind::kSpec);
   const std::string base_dir = std::filesystem::path(spec_path).parent_path().string();
   SimulationSettings settings = SimulationSettingsFromJson(JsonReader(json, spec_path), base_dir);
   if (args.Has("seed")) {
@@ -68,6 +70,7 @@ int RunSimulate(int argc, char** argv) {
   options.model_conditions = settings.ResolvedModelConditions();
   options.progress = !args.Has("quiet");
   const std::vector<FrameKey> keys = source.Keys();
+  RequireOwnOutput(args.Get("out"), OutputKind::kDataset, false, args.Has("overwrite"), "simulate");
   const DatasetManifest m = WriteDataset(source, keys, args.Get("out"), options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,10 +2,14 @@
 // dependent merge-and-report job, plus submit.sh that submits both.
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <regex>
 
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
@@ -17,6 +21,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// `s` with control characters shown as \xNN, for messages.
+std::string Printable(const std::string& s) {
+  std::string out;
+  for (char c : s.substr(0, 80)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "\\x%02x", u);
+      out += hex;
+    } else {
+      out.push_back(c);
+    }
+  }
+  return s.size() > 80 ? out + "..." : out;
+}
+
+// Single-quoted for the shell: nothing inside is expanded.
 std::string Quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
@@ -26,6 +47,61 @@ std::string Quote(const std::string& s) {
       out.push_back(c);
   }
   return out + "'";
+}
+
+// Values that go on #SBATCH lines, which sbatch reads itself (no shell quoting there): each is
+// checked against the syntax Slurm documents (sbatch(1)), so that no value can end the line and
+// start a command.
+bool AllOf(const std::string& s, const char* allowed_punctuation) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [&](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr(allowed_punctuation, c);
+  });
+}
+
+// --partition: a name or a comma-separated list of names.
+std::string CheckPartition(const std::string& v) {
+  if (v.size() > 200 || !AllOf(v, "_-.,") || v.front() == ',' || v.back() == ',')
+    throw InputError("--partition", "\"" + Printable(v) +
+                                        "\": expected a partition name (letters, digits, '_', '-', "
+                                        "'.') or a comma-separated list of them");
+  return v;
+}
+
+// --time: minutes, minutes:seconds, hours:minutes:seconds, days-hours, days-hours:minutes,
+// days-hours:minutes:seconds, or UNLIMITED / INFINITE.
+std::string CheckTime(const std::string& v) {
+  static const std::regex kTime(
+      R"(^(UNLIMITED|INFINITE|\d{1,7}(:\d{1,2}){0,2}|\d{1,5}-\d{1,2}(:\d{1,2}){0,2})$)");
+  if (v.size() > 32 || !std::regex_match(v, kTime))
+    throw InputError("--time", "\"" + Printable(v) +
+                                   "\": expected a Slurm time limit: MINUTES, MM:SS, HH:MM:SS, "
+                                   "D-HH, D-HH:MM, D-HH:MM:SS or UNLIMITED");
+  return v;
+}
+
+// --mem: a positive integer with an optional unit K, M, G or T.
+std::string CheckMemory(const std::string& v) {
+  static const std::regex kMemory(R"(^[1-9]\d{0,9}[KMGT]?$)");
+  if (!std::regex_match(v, kMemory))
+    throw InputError("--mem", "\"" + Printable(v) +
+                                  "\": expected a positive integer with an optional unit K, M, G "
+                                  "or T (e.g. 4G)");
+  return v;
+}
+
+// Paths on #SBATCH lines (--output) and in the scripts: no control characters (a newline would
+// start a new line of the script) and, on #SBATCH lines, no white space (sbatch splits there).
+std::string CheckPath(const fs::path& p, const std::string& option, bool on_sbatch_line) {
+  const std::string s = p.string();
+  for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f || (on_sbatch_line && (c == ' ' || c == '"' || c == '\'')))
+      throw InputError(option, "\"" + Printable(s) + "\": " +
+                                   (on_sbatch_line ? "a path on an #SBATCH line must not contain "
+                                                     "control characters, spaces or quotes"
+                                                   : "a path must not contain control characters"));
+  }
+  return s;
 }
 
 void WriteScript(const fs::path& path, const std::string& text) {
@@ -52,6 +128,7 @@ int RunSlurm(int argc, char** argv) {
              {"cpus-per-task", "C", "CPUs per array task, used as --jobs (default 2)"},
              {"partition", "NAME", "Slurm partition"},
              {"time", "LIMIT", "time limit per task (e.g. 02:00:00)"},
+             {"mem", "SIZE", "memory per task (e.g. 4G)"},
              {"scripts", "DIR", "where to write the scripts (default RUN_DIR.slurm/)"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
@@ -76,11 +153,16 @@ int RunSlurm(int argc, char** argv) {
   const fs::path shards_dir = run_dir.string() + ".shards";
   const fs::path scripts = fs::absolute(args.Get("scripts", run_dir.string() + ".slurm"));
   const std::string program = fs::canonical("/proc/self/exe").string();
-  fs::create_directories(scripts / "logs");
+  CheckPath(spec_path, "SPEC.json", false);
+  CheckPath(run_dir, "--out", false);
+  CheckPath(scripts / "logs", "--scripts", true);
+  CheckPath(program, "the program's path", false);
 
   std::string header = "#!/bin/bash\n";
-  if (args.Has("partition")) header += "#SBATCH --partition=" + args.Get("partition") + "\n";
-  if (args.Has("time")) header += "#SBATCH --time=" + args.Get("time") + "\n";
+  if (args.Has("partition")) header += "#SBATCH --partition=" + CheckPartition(args.Get("partition")) + "\n";
+  if (args.Has("time")) header += "#SBATCH --time=" + CheckTime(args.Get("time")) + "\n";
+  if (args.Has("mem")) header += "#SBATCH --mem=" + CheckMemory(args.Get("mem")) + "\n";
+  fs::create_directories(scripts / "logs");
 
   const std::string shard_name = "shard_${K}_of_" + std::to_string(n);
   std::string array = header;

@@ -9,6 +9,7 @@
 #include "engine/error.h"
 #include "engine/batch/trial_method.h"
 #include "engine/rng.h"
+#include "engine/scan.h"
 
 namespace photomodel {
 namespace {
@@ -136,10 +137,15 @@ bool CheckOptimizerObject(Problems& problems, const Json& o, const std::string& 
   return ok;
 }
 
-// Names that become directory names and parts of trial ids: [A-Za-z0-9_.-]+.
-constexpr const char* kNameRule = "expected letters, digits, '_', '-' or '.'";
+// A condition list longer than this is a mistake (the paper has 5 lux levels; a list is checked
+// for duplicates pairwise, and 10^6 values ran for minutes).
+constexpr size_t kMaxListLength = 10000;
+
+// Names that become directory names and parts of trial ids: [A-Za-z0-9_.-]+, but not "." or
+// ".." (runs/.. is the current directory).
+constexpr const char* kNameRule = "expected letters, digits, '_', '-' or '.' (not \".\" or \"..\")";
 bool ValidName(const std::string& s) {
-  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+  return !s.empty() && s != "." && s != ".." && std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
   });
 }
@@ -157,6 +163,9 @@ std::optional<std::vector<std::string>> StringListOrAll(Problems& problems, cons
   if (j.is_string() && j.get<std::string>() == "all") return std::nullopt;
   if (!ExpectType(problems, j, path, j.is_array() && !j.empty(),
                   "\"all\" or a non-empty array of names"))
+    return std::nullopt;
+  if (!ExpectType(problems, j, path, j.size() <= kMaxListLength,
+                  "at most " + std::to_string(kMaxListLength) + " names"))
     return std::nullopt;
   std::vector<std::string> out;
   std::set<std::string> seen;
@@ -180,6 +189,9 @@ std::optional<std::vector<double>> LuxListOrAll(Problems& problems, const Json& 
   if (!ExpectType(problems, j, path, j.is_array() && !j.empty(),
                   "\"all\" or a non-empty array of lux values"))
     return std::nullopt;
+  if (!ExpectType(problems, j, path, j.size() <= kMaxListLength,
+                  "at most " + std::to_string(kMaxListLength) + " lux values"))
+    return std::nullopt;
   std::vector<double> out;
   for (size_t i = 0; i < j.size(); ++i) {
     const std::string p = IndexPath(path, i);
@@ -201,6 +213,9 @@ std::optional<std::vector<int>> RepeatListOrAll(Problems& problems, const Json& 
   if (j.is_string() && j.get<std::string>() == "all") return std::nullopt;
   if (!ExpectType(problems, j, path, j.is_array() && !j.empty(),
                   "\"all\" or a non-empty array of repeat indices"))
+    return std::nullopt;
+  if (!ExpectType(problems, j, path, j.size() <= kMaxListLength,
+                  "at most " + std::to_string(kMaxListLength) + " repeat indices"))
     return std::nullopt;
   std::vector<int> out;
   for (size_t i = 0; i < j.size(); ++i) {
@@ -286,6 +301,11 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
     if (!ValidName(spec.name))
       problems.Add("name", "\"" + spec.name + "\": " + kNameRule);
   }
+
+  // Free text, but text: a number or an object here is a mistake in the file.
+  for (const char* key : {"description", "$schema"})
+    if (json.contains(key))
+      ExpectType(problems, json[key], key, json[key].is_string(), "a string");
 
   // dataset: passed through; only its shape is checked here.
   if (!json.contains("dataset")) {
@@ -523,6 +543,9 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
         if (xy.contains("y_mm"))
           dist.y_offset_mm =
               ParseAxis(problems, xy["y_mm"], "distributions.xy.y_mm", dist.y_offset_mm);
+        problems.Check([&] {
+          ValidateGrid(dist.x_offset_mm, dist.y_offset_mm, source + ": distributions.xy");
+        });
       }
     }
     if (d.contains("angle")) {
@@ -581,7 +604,7 @@ ExperimentSpec ParseExperimentSpec(const Json& json, const std::string& source) 
 }
 
 ExperimentSpec LoadExperimentSpec(const std::string& path) {
-  return ParseExperimentSpec(ReadJsonFile(path), path);
+  return ParseExperimentSpec(ReadJsonFile(path, InputKind::kSpec), path);
 }
 
 Json ExperimentSpecToJson(const ExperimentSpec& spec) {

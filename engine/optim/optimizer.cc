@@ -1,5 +1,6 @@
 #include "engine/optim/optimizer.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "engine/error.h"
@@ -34,10 +35,17 @@ void SearchSpace::RequireContains(const Pose& pose, const std::string& what) con
   }
 }
 
+constexpr double kMaxSearchMm = 10000;
+
 void SearchSpace::Validate(const std::string& where) const {
   for (int i = 0; i < Pose::kDimensions; ++i) {
     if (!(lower[i] < upper[i]))
       throw InputError(where + "." + kCoordinateNames[i], "expected lower < upper");
+    // Physical bounds: [-1e308, 1e308] is "finite" but its width overflows, and every pose found
+    // in it is garbage. The stereo rig sees a few metres at most.
+    if (i < 3 && (std::fabs(lower[i]) > kMaxSearchMm || std::fabs(upper[i]) > kMaxSearchMm))
+      throw InputError(where + "." + kCoordinateNames[i],
+                       "expected a range within -10000 ... 10000 mm (10 m of the hand)");
     if (i >= 3 && (lower[i] < -1 || upper[i] > 1))
       throw InputError(where + "." + kCoordinateNames[i],
                        "quaternion components must lie in [-1, 1]");
