@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "engine/batch/output_directory.h"
 #include "engine/error.h"
 
 namespace photomodel {
@@ -16,13 +17,6 @@ namespace fs = std::filesystem;
 bool HasEntries(const std::string& dir, bool ignore_lock) {
   for (const auto& entry : fs::directory_iterator(dir))
     if (!(ignore_lock && entry.path().filename() == kRunLockName)) return true;
-  return false;
-}
-
-// What only a run directory holds; anything else that is not empty is someone else's.
-bool LooksLikeRunDirectory(const std::string& dir) {
-  for (const char* name : {"manifest.json", "spec.resolved.json", kRunLockName})
-    if (fs::exists(fs::path(dir) / name)) return true;
   return false;
 }
 
@@ -86,9 +80,9 @@ RunDirectory::RunDirectory(const std::string& dir, bool resume, const RunPlan& p
   const bool exists = fs::exists(dir, ec);
   if (exists && !fs::is_directory(dir, ec)) throw InputError(dir, "exists and is not a directory");
   // Nothing is written into a directory that is not a run's (a dataset, a report, a home).
-  if (exists && HasEntries(dir, false) && !LooksLikeRunDirectory(dir))
-    throw InputError(dir, "exists, is not empty and is not a run directory (no manifest.json, "
-                          "spec.resolved.json or run.lock); choose another --out");
+  if (exists && HasEntries(dir, false) && !IsRunDirectory(dir))
+    throw InputError(dir, "exists, is not empty and is not a run directory (no spec.resolved.json, "
+                          "run.lock or manifest.json with a spec hash); choose another --out");
   if (!exists) {
     fs::create_directories(dir, ec);
     if (ec) throw InputError(dir, "cannot create the run directory: " + ec.message());

@@ -39,3 +39,23 @@ damage image_corrupt sh -c "printf '\\211PNG\\r\\n\\032\\nthis is not an image' 
 damage image_wrong_size cp "$files/half_size.png" "$right"
 damage image_wrong_channels cp "$files/grey_alpha.png" "$right"
 damage model_image_missing rm "$background"
+
+# Not regular files: a FIFO would block a reader forever (nothing ever writes it).
+mkfifo "$out/fifo.json" "$out/fifo.png"
+damage image_fifo sh -c "rm $right && mkfifo $right"
+# Over the size caps of engine/input_file.h: a 5 MiB spec (4 MiB cap) and a 2 MiB rig (1 MiB).
+python3 -c "import sys; sys.stdout.write('{\"name\": \"huge\"' + ' ' * (5 << 20) + '}')" > "$out/huge_spec.json"
+python3 -c "import sys; sys.stdout.write('{' + ' ' * (2 << 20) + '}')" > "$out/huge_rig.json"
+# A list over the cap of 10000 lux values, and 20000 unknown keys (a message of over 1 MB uncapped).
+python3 -c "
+import json
+print(json.dumps({'name': 'long_lux', 'dataset': {'synthetic': {}}, 'conditions': {'lux': list(range(1, 10002))}}))" > "$out/spec_long_lux.json"
+python3 -c "
+import json
+spec = {'name': 'many_unknown', 'dataset': {'synthetic': {}}}
+spec.update({'unknown_key_%05d' % i: 0 for i in range(20000)})
+print(json.dumps(spec))" > "$out/spec_many_unknown.json"
+# A run directory (what `run` writes first), for the writers that must never write into one.
+mkdir -p "$out/run_dir"
+echo '{"name": "fake"}' > "$out/run_dir/spec.resolved.json"
+echo '{"spec_hash": "0123456789abcdef", "shard": "0/1"}' > "$out/run_dir/manifest.json"

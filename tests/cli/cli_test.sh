@@ -54,5 +54,29 @@ expect_exit 2 "expected 6 comma-separated" "short pose" "$bin" fitness "${common
 expect_exit 2 "did you mean --model" "unknown option" "$bin" fitness --modle x
 expect_exit 2 "missing required option --out" "missing option" "$bin" model --background a --cloth b --model-camera c
 
+# Slurm: no value can end an #SBATCH line and start a command (issue 14: a newline in --partition
+# or --time ran the rest as a shell command); valid values are written as given.
+spec="$2/experiments/smoke.json"
+cd "$work"
+for option in partition time mem; do
+  expect_exit 2 "--$option: \"" "slurm --$option with a newline" \
+    "$bin" slurm "$spec" --array 2 --out "$work/slurm_bad" "--$option" $'p\ntouch INJECTED'
+done
+[ ! -e "$work/slurm_bad.slurm" ] && [ ! -e INJECTED ] && pass "slurm: nothing written on refusal" \
+  || fail "slurm: wrote scripts for a refused value"
+expect_exit 0 "wrote" "slurm with valid values" "$bin" slurm "$spec" --array 2 --out "$work/slurm ok" \
+  --scripts "$work/slurm_scripts" --partition gpu,cpu --time 1-02:00:00 --mem 4G
+grep -qx "#SBATCH --partition=gpu,cpu" "$work/slurm_scripts/array.sbatch" \
+  && grep -qx "#SBATCH --time=1-02:00:00" "$work/slurm_scripts/array.sbatch" \
+  && grep -qx "#SBATCH --mem=4G" "$work/slurm_scripts/merge.sbatch" \
+  && pass "slurm: values written" || fail "slurm: values written"
+# --out with a space is shell-quoted in the commands; on an #SBATCH line (--output, from the
+# default --scripts next to it) a space is refused: sbatch would split there.
+grep -qF "'$work/slurm ok.shards'/shard_" "$work/slurm_scripts/array.sbatch" \
+  && pass "slurm: paths shell-quoted" || fail "slurm: paths shell-quoted"
+expect_exit 2 "must not contain control characters, spaces or quotes" "slurm: space on an #SBATCH line" \
+  "$bin" slurm "$spec" --array 2 --out "$work/slurm ok"
+cd - >/dev/null
+
 if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi
 echo "all CLI checks passed"

@@ -42,6 +42,8 @@ must_fail = {
     "unknown optimizer kind": {"name": "x", "dataset": {"simulate": {}}, "optimizer": {"kind": "gaa"}},
     "mutation rate above 1": {"name": "x", "dataset": {"simulate": {}},
                               "optimizers": {"g": {"kind": "ga", "mutation_rate": 2}}},
+    "name ..": {"name": "..", "dataset": {"simulate": {}}},
+    "description a number": {"name": "x", "description": 42, "dataset": {"simulate": {}}},
 }
 for what, spec in must_fail.items():
     if validator.is_valid(spec):

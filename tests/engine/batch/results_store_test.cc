@@ -41,17 +41,25 @@ TEST(ResultsStore, AppendsOneLinePerRecordAndDropsATornTail) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ResultsStore, UnparseableLineIsDropped) {
+TEST(ResultsStore, ACorruptMiddleLineIsReportedAndTheRecordsAroundItAreRead) {
   const std::string dir = testing::TempDir("store2");
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/trials.jsonl";
-  { std::ofstream(path) << "{\"trial_id\":\"a\"}\n{garbage\n{\"trial_id\":\"b\"}\n"; }
+  { std::ofstream(path) << "{\"trial_id\":\"a\"}\n{garbage\n[1]\n{\"trial_id\":\"b\"}\n{\"trial"; }
   const TrialLog log = ReadTrialLog(path);
-  // Everything from the bad line on is dropped, so that truncating to good_bytes loses no record
-  // that is counted as finished.
-  EXPECT_EQ(log.records.size(), 1u);
-  EXPECT_EQ(log.dropped_lines, 2u);
-  EXPECT_EQ(log.good_bytes, std::string("{\"trial_id\":\"a\"}\n").size());
+  ASSERT_EQ(log.records.size(), 2u);
+  EXPECT_EQ(log.lines[1], "{\"trial_id\":\"b\"}");
+  EXPECT_EQ(log.line_numbers, (std::vector<size_t>{1, 4}));
+  ASSERT_EQ(log.corrupt.size(), 2u);
+  EXPECT_EQ(log.corrupt[0].number, 2u);
+  EXPECT_EQ(log.corrupt[0].text, "{garbage");
+  EXPECT_NE(log.corrupt[0].problem.find("malformed JSON"), std::string::npos);
+  EXPECT_EQ(log.corrupt[1].problem, "not a JSON object");
+  // Only the last line is torn, and good_bytes ends before it.
+  ASSERT_TRUE(log.torn.has_value());
+  EXPECT_EQ(log.torn->number, 5u);
+  EXPECT_EQ(log.dropped_lines, 3u);
+  EXPECT_EQ(log.good_bytes, std::string("{\"trial_id\":\"a\"}\n{garbage\n[1]\n{\"trial_id\":\"b\"}\n").size());
   EXPECT_TRUE(ReadTrialLog(dir + "/missing.jsonl").records.empty());
   std::filesystem::remove_all(dir);
 }
