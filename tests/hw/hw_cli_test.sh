@@ -34,7 +34,9 @@ PY
 expect 0 'views used +13' -- "$bin" calibrate --hand-eye "$tmp/views.json" --rig "$tmp/rig.json" --out "$tmp/pa10.json"
 expect 0 'scatters by' -- "$bin" calibrate --hand-eye "$tmp/views.json" --rig "$tmp/rig.json" --out "$tmp/pa10.json"
 expect 0 'left camera' -- "$bin" arm fk --config "$tmp/pa10.json" --rig "$tmp/rig.json" --joints-deg 0,30,0,60,0,90,0
-expect 2 'views\[0\]: expected exactly one of' -- "$bin" calibrate --hand-eye <(echo '{"format": "photomodel.hand_eye_views", "version": 1, "views": [{"image": "a.png"}]}') --rig "$tmp/rig.json" --out "$tmp/x.json"
+# A regular file: input files must be (engine/input_file.h), so <(...) would be refused as a FIFO.
+echo '{"format": "photomodel.hand_eye_views", "version": 1, "views": [{"image": "a.png"}]}' > "$tmp/views.json"
+expect 2 'views\[0\]: expected exactly one of' -- "$bin" calibrate --hand-eye "$tmp/views.json" --rig "$tmp/rig.json" --out "$tmp/x.json"
 expect 2 'method "tsia"' -- "$bin" calibrate --hand-eye "$tmp/views.json" --rig "$tmp/rig.json" --method tsia --out "$tmp/x.json"
 expect 0 'flange in world +position \(0\.00, 0\.00, 1317\.00\)' -- "$bin" arm fk --joints-deg 0,0,0,0,0,0,0
 expect 0 'left camera' -- "$bin" arm fk --joints-deg 0,30,0,60,0,90,0 --rig "$tmp/rig.json"
