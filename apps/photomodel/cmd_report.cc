@@ -8,6 +8,8 @@
 #include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/cli_common.h"
 #include "apps/photomodel/commands.h"
+#include "engine/batch/output_directory.h"
+#include "engine/batch/run_lock.h"
 #include "engine/error.h"
 #include "reports/report.h"
 #include "reports/run_comparison.h"
@@ -75,7 +77,8 @@ int RunReport(int argc, char** argv) {
              {"gate-time", "",
               "with --compare: also gate CPU seconds per evaluation (noise margin: time=)"},
              {"allow-different", "",
-              "with --compare: compare runs of other frames or without shared trial ids (warns)"}},
+              "with --compare: compare runs of other frames or without shared trial ids (warns)"},
+             {"overwrite", "", "write into a non-empty --out DIR that is not a report"}},
             argc, argv, 2);
   if (args.HelpRequested()) {
     std::cout << args.HelpText();
@@ -91,6 +94,13 @@ int RunReport(int argc, char** argv) {
     throw InputError("report", "expected one run directory: photomodel report RUN_DIR [--out DIR]");
   const std::string run_dir = args.Positional()[0];
   const std::string out_dir = args.Get("out", "");
+  if (!IsRunDirectory(run_dir))
+    throw InputError(run_dir, "not a run directory (no spec.resolved.json or manifest.json with a "
+                              "spec hash; docs/run_directory.md)");
+  RequireOwnOutput(out_dir.empty() ? run_dir + "/report" : out_dir, OutputKind::kReport, true,
+                   args.Has("overwrite"), "report");
+  // No session may be writing the run while it is read (the lock of `run` and `merge`).
+  const RunDirectoryLock lock(run_dir, "report", !out_dir.empty());
   std::vector<std::string> sections;
   if (args.Has("sections")) {
     std::stringstream list(args.Get("sections"));
