@@ -55,7 +55,8 @@ for moment in $(seq 0 19); do
   [ "$doubled" -eq 0 ] || { echo "moment $moment: $doubled trial(s) recorded twice"; exit 1; }
   echo "moment $moment (second session after >= $k records, ${second_flags[*]:-fresh}): exit $rc; $(records) records, identical"
 done
-# Enough moments must have met a running first session, or the test tested nothing (how many
-# depends on the load: 9 of 20 on the loaded 2-core VM).
-[ "$refused" -ge 5 ] || { echo "only $refused of 20 second sessions met a running first one"; exit 1; }
+# Enough moments must have met a running first session, or the test tested nothing. How many
+# depends on the machine's speed and load (9 of 20 on the loaded 2-core VM); the earliest moments
+# (k = 0, 6) meet it on any machine, so 2 is the bound that cannot flake on a fast idle one.
+[ "$refused" -ge 2 ] || { echo "only $refused of 20 second sessions met a running first one"; exit 1; }
 echo "concurrent_sessions_test: OK: 20 moments, $refused refused while the first ran, $after_finish after it finished; no record lost or doubled"
