@@ -13,7 +13,7 @@ cat > spec.json <<'SPEC'
   "name": "concurrent_sessions",
   "dataset": {"synthetic": {"cloths": ["No.1", "No.2"], "lux": [400, 700], "image_scale": 0.5}},
   "model": {"reference": {"light_source": "fluorescent", "lux": 700}},
-  "optimizer": {"kind": "ga", "population": 40, "max_generations": 60, "stall_generations": 0},
+  "optimizer": {"kind": "ga", "population": 40, "max_generations": 240, "stall_generations": 0},
   "trials": 16,
   "seed": 5
 }
