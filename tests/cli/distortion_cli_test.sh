@@ -9,6 +9,22 @@ bin="$1"
 source_dir="$2"
 source "$(dirname "$0")/cli_lib.sh"
 
+# The extrinsics of both rigs: parallel cameras 120 mm apart (OpenCV's R, T).
+extrinsics() {
+  cat <<'YML'
+R: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]
+T: !!opencv-matrix
+   rows: 3
+   cols: 1
+   dt: d
+   data: [ -120., 0., 0. ]
+YML
+}
+
 cat > "$work/rational.yml" <<'YML'
 %YAML:1.0
 M1: !!opencv-matrix
@@ -31,17 +47,8 @@ D2: !!opencv-matrix
    cols: 8
    dt: d
    data: [ 0.85, -0.25, -0.0005, 0.0011, 0.04, 0.75, -0.18, 0.05 ]
-R: !!opencv-matrix
-   rows: 3
-   cols: 3
-   dt: d
-   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]
-T: !!opencv-matrix
-   rows: 3
-   cols: 1
-   dt: d
-   data: [ -120., 0., 0. ]
 YML
+extrinsics >> "$work/rational.yml"
 expect_exit 0 "wrote" "rig-import of an 8-coefficient calibration" \
   "$bin" rig-import "$work/rational.yml" --out "$work/rational_rig.json"
 python3 - "$work/rational_rig.json" <<'PY' && pass "rig keeps all 8 coefficients" || fail "rig keeps all 8 coefficients"
@@ -55,19 +62,7 @@ expect_exit 2 "7 distortion coefficients" "rig-import refuses 7 coefficients" \
   "$bin" rig-import "$work/seven.yml" --out "$work/seven_rig.json"
 
 # The real sample calibration (k1 = +0.30, k2 = -1.04): the hand frame is the left camera.
-cat > "$work/extrinsics.yml" <<'YML'
-%YAML:1.0
-R: !!opencv-matrix
-   rows: 3
-   cols: 3
-   dt: d
-   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]
-T: !!opencv-matrix
-   rows: 3
-   cols: 1
-   dt: d
-   data: [ -120., 0., 0. ]
-YML
+{ echo "%YAML:1.0"; extrinsics; } > "$work/extrinsics.yml"
 expect_exit 0 "wrote" "rig-import of the real sample calibration" \
   "$bin" rig-import "$source_dir/tests/data/opencv-stereo-calib/intrinsics.yml" "$work/extrinsics.yml" \
   --out "$work/real_rig.json"
