@@ -7,7 +7,7 @@
 namespace photomodel {
 namespace {
 
-constexpr size_t kMaxHtmlColumns = 12;
+constexpr size_t kMaxHtmlColumns = 13;
 
 constexpr const char* kStyle = R"(
 body { font-family: sans-serif; margin: 2em auto; max-width: 1200px; color: #222; line-height: 1.4; }
