@@ -13,9 +13,12 @@ option(PHOTOMODEL_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PHOTOMODEL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PHOTOMODEL_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
-# Warnings on and clean, for our targets only.
+# Warnings on and clean, for our targets only. Every target of ours links this, so it also carries
+# the precompiled headers (cmake/precompiled_headers.cmake).
 add_library(photomodel_warnings INTERFACE)
 target_compile_options(photomodel_warnings INTERFACE -Wall -Wextra -Wpedantic)
+include(cmake/precompiled_headers.cmake)
+photomodel_precompile_common_headers(photomodel_warnings)
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d features2d)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

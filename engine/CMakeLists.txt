@@ -19,6 +19,7 @@ add_library(photomodel_engine
   batch/trial_record.cc
   accurate_estimator.cc
   camera.cc
+  error.cc
   estimator.cc
   fitness.cc
   fitness_kernel.cc
@@ -59,6 +60,9 @@ find_package(NLopt REQUIRED)  # the local refinement's derivative-free methods; 
 # Bit-identical fast and reference fitness need the same float operations in the same order:
 # no fused multiply-add contraction anywhere in the engine.
 target_compile_options(photomodel_engine PRIVATE -ffp-contract=off)
+# Highway's kernels include themselves once per SIMD target (foreach_target.h): no shared prefix.
+set_source_files_properties(fitness_kernel.cc continuous_fitness_kernel.cc
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(photomodel_engine
   PUBLIC opencv_core opencv_imgproc opencv_calib3d opencv_features2d Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE hwy::hwy Pagmo::pagmo NLopt::nlopt

@@ -12,13 +12,9 @@ namespace photomodel {
 // the cut says how much was left out.
 inline constexpr size_t kMaxMessageLength = 4000;
 
-inline std::string CappedMessage(std::string text) {
-  if (text.size() <= kMaxMessageLength) return text;
-  const size_t left_out = text.size() - kMaxMessageLength;
-  text.resize(kMaxMessageLength);
-  text.append(" ... (").append(std::to_string(left_out)).append(" more characters)");
-  return text;
-}
+// Defined out of line: inlined into every throw, GCC 12 warns (-Wstringop-overflow) about the
+// cut on paths it cannot rule out.
+std::string CappedMessage(std::string text);
 
 class InputError : public std::runtime_error {
  public:

@@ -2,21 +2,18 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "engine/error.h"
+#include "engine/input_file.h"
+#include "engine/json_reader.h"
 
 namespace photomodel {
 namespace fs = std::filesystem;
 
 TrialsFile ReadTrialsFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open file (missing or unreadable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // The same gate as the runner's reader: a regular file within the trial log's cap.
+  const std::string text = ReadInputFile(path, InputKind::kTrialLog);
 
   TrialsFile out;
   std::set<std::string> ids;
@@ -37,17 +34,13 @@ TrialsFile ReadTrialsFile(const std::string& path) {
       out.torn_last_line = true;
       break;
     }
-    Json json;
-    try {
-      json = Json::parse(line);
-    } catch (const Json::parse_error& e) {
-      if (last) {
-        out.torn_last_line = true;
-        break;
-      }
-      throw InputError(where, std::string("malformed JSON record (") + e.what() +
-                                  "); only the last line may be torn");
+    // A crash can leave an unfinished last line; that is a syntax error, never a duplicate key or
+    // any other well-formed JSON, which is refused wherever it is.
+    if (last && !Json::accept(line)) {
+      out.torn_last_line = true;
+      break;
     }
+    const Json json = ParseJsonText(line, where);  // throws naming the file and line
     const JsonReader reader(json, where);
     TrialRecord record = TrialRecordFromJson(reader);
     record.line = line_number;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The whole test suite under address + undefined sanitizers (clang, preset asan, which also builds
-# the fuzz targets and runs their seed corpora as tests), and the batch runner's tests (runner,
-# thread pool, results store) under ThreadSanitizer (preset tsan). What CI runs; developers too.
+# The test suite under address + undefined sanitizers (clang, preset asan, which also builds the
+# fuzz targets and runs their seed corpora as tests; its test preset leaves out the shell-driven
+# scenarios labelled integration, tests/README.md), and the batch runner's tests (runner, thread
+# pool, results store) under ThreadSanitizer (preset tsan). What CI runs; developers too.
 # Usage: scripts/sanitizers.sh [asan] [tsan]   (default: both)
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -139,3 +139,18 @@ foreach(fault kill_random full_disk read_only concurrent_sessions)
   add_test(NAME fault_${fault} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}_test.sh $<TARGET_FILE:photomodel>)
   set_tests_properties(fault_${fault} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+foreach(test_program engine_tests datasets_tests hw_tests batch_tests reports_tests)
+  photomodel_precompile_test_headers(${test_program})
+endforeach()
+
+# Whole-program scenarios driven by shell scripts: the release suite runs them; the ASan suite
+# (scripts/sanitizers.sh) leaves them out to keep CI within its time, as the code they reach is the
+# GoogleTest suites' and the bad-input catalog's, which run under ASan (tests/README.md).
+set_tests_properties(
+  datasets_cli_tests cli_tests distortion_cli_tests hw_cli_tests hw_capture_run_test
+  batch_kill_resume_test batch_slurm_test reports_export_bop_cli_test
+  reports_compare_gate_same-results reports_compare_gate_weaker-ga reports_html_render_test
+  experiments_schema_test fault_kill_random fault_full_disk fault_read_only
+  fault_concurrent_sessions
+  PROPERTIES LABELS integration)

@@ -1,6 +1,7 @@
 #include "engine/batch/run_merge.h"
 
 #include <algorithm>
+#include <climits>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -8,7 +9,9 @@
 
 #include "engine/batch/manifest.h"
 #include "engine/batch/output_directory.h"
+#include "engine/batch/run_cost.h"
 #include "engine/batch/run_lock.h"
+#include "engine/batch/trial_expansion.h"
 #include "engine/batch/results_store.h"
 #include "engine/batch/run_models.h"
 #include "engine/batch/trial_record.h"
@@ -30,6 +33,31 @@ void RequireEmptyOutput(const std::string& out_dir) {
       throw InputError(out_dir, "output directory exists and is not empty");
 }
 
+// The fields of a shard's manifest.json that merge relies on, type-checked: a hand-edited
+// manifest is bad input (exit 2) naming the file and key.
+struct ShardManifest {
+  Json json;
+  std::string spec_hash, dataset_hash, start_time, end_time;
+  Shard shard;
+  size_t total_trials = 0;
+};
+
+ShardManifest ReadShardManifest(const std::string& dir) {
+  const std::string path = dir + "/manifest.json";
+  ShardManifest m;
+  m.json = ReadJsonFile(path, InputKind::kManifest);
+  const JsonReader reader(m.json, path);
+  reader.RequireObject();
+  m.spec_hash = reader.String("spec_hash", "");
+  m.dataset_hash = reader.String("dataset_hash", "");
+  m.start_time = reader.String("start_time", "");
+  m.end_time = reader.String("end_time", "");
+  m.shard = ParseShard(reader.String("shard", "0/1"), reader.Where("shard"));
+  m.total_trials = static_cast<size_t>(
+      reader.IntegerIn("total_trials", 0, static_cast<int>(kMaxPlannedTrials), 0));
+  return m;
+}
+
 }  // namespace
 
 MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string>& shard_dirs) {
@@ -43,32 +71,32 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
     if (locked.insert(fs::weakly_canonical(d).string()).second)
       locks.push_back(std::make_unique<RunDirectoryLock>(d, "merge (reading)", true));
   }
-  std::vector<Json> manifests;
+  std::vector<ShardManifest> manifests;
   for (const auto& d : shard_dirs) {
-    manifests.push_back(ReadJsonFile(d + "/manifest.json", InputKind::kManifest));
-    const Json status = ReadJsonFile(d + "/status.json");
-    if (status.value("state", "") != "done")
-      throw InputError(d, "shard is not finished (status.json state \"" +
-                              status.value("state", std::string("?")) +
+    manifests.push_back(ReadShardManifest(d));
+    const std::string status_path = d + "/status.json";
+    const Json status = ReadJsonFile(status_path);
+    const std::string state = JsonReader(status, status_path).String("state", "?");
+    if (state != "done")
+      throw InputError(d, "shard is not finished (status.json state \"" + state +
                               "\"); resume it with photomodel run --resume");
   }
-  const Json& first = manifests[0];
+  const ShardManifest& first = manifests[0];
   std::set<int> shard_indices;
-  int shard_count = -1;
+  const int shard_count = first.shard.count;
   for (size_t i = 0; i < manifests.size(); ++i) {
-    const Json& m = manifests[i];
-    for (const char* key : {"spec_hash", "dataset_hash"})
-      if (m.value(key, "") != first.value(key, ""))
-        throw InputError(shard_dirs[i], std::string(key) + " differs from " + shard_dirs[0] +
-                                            ": shards of different runs cannot be merged");
-    const std::string shard = m.value("shard", "0/1");
-    const int k = std::stoi(shard.substr(0, shard.find('/')));
-    const int n = std::stoi(shard.substr(shard.find('/') + 1));
-    if (shard_count >= 0 && n != shard_count)
+    const ShardManifest& m = manifests[i];
+    if (m.spec_hash != first.spec_hash || m.dataset_hash != first.dataset_hash)
+      throw InputError(shard_dirs[i], std::string(m.spec_hash != first.spec_hash ? "spec_hash"
+                                                                                 : "dataset_hash") +
+                                          " differs from " + shard_dirs[0] +
+                                          ": shards of different runs cannot be merged");
+    const std::string shard =
+        std::to_string(m.shard.index) + "/" + std::to_string(m.shard.count);
+    if (m.shard.count != shard_count)
       throw InputError(shard_dirs[i], "shard " + shard + " does not match the shard count " +
                                           std::to_string(shard_count));
-    shard_count = n;
-    if (!shard_indices.insert(k).second)
+    if (!shard_indices.insert(m.shard.index).second)
       throw InputError(shard_dirs[i], "shard " + shard + " given twice");
   }
   if (static_cast<int>(shard_indices.size()) != shard_count) {
@@ -99,10 +127,12 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
         continue;
       }
       by_id.emplace(id, std::make_pair(log.records[i], log.lines[i]));
-      ordered.emplace_back(log.records[i].value("index", 0), log.lines[i]);
+      const std::string where = d + "/trials.jsonl:" + std::to_string(log.line_numbers[i]);
+      ordered.emplace_back(JsonReader(log.records[i], where).IntegerIn("index", 0, INT_MAX, 0),
+                           log.lines[i]);
     }
   }
-  const size_t total = first.value("total_trials", size_t{0});
+  const size_t total = first.total_trials;
   if (ordered.size() != total)
     throw InputError("merge", "the shards hold " + std::to_string(ordered.size()) +
                                   " trials, the run has " + std::to_string(total));
@@ -139,16 +169,14 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
   Json manifest = ProvenanceJson();
   for (const char* key : {"format_version", "experiment", "spec_source", "spec_hash", "dataset",
                           "dataset_hash", "total_trials"})
-    if (first.contains(key)) manifest[key] = first[key];
+    if (first.json.contains(key)) manifest[key] = first.json[key];
   manifest["shard"] = "0/1";
   manifest["shard_trials"] = lines.size();
-  std::string start = first.value("start_time", std::string()),
-              end = first.value("end_time", std::string());
-  for (const auto& m : manifests) {
-    if (m.contains("start_time") && m["start_time"].is_string())
-      start = std::min(start, m["start_time"].get<std::string>());
-    if (m.contains("end_time") && m["end_time"].is_string())
-      end = std::max(end, m["end_time"].get<std::string>());
+  std::string start = first.start_time, end = first.end_time;
+  for (const auto& shard : manifests) {
+    if (start.empty() || (!shard.start_time.empty() && shard.start_time < start))
+      start = shard.start_time;
+    end = std::max(end, shard.end_time);
   }
   manifest["start_time"] = start;
   manifest["end_time"] = end;
@@ -157,7 +185,7 @@ MergeSummary MergeRuns(const std::string& out_dir, const std::vector<std::string
   manifest["merged_from"] = Json::array();
   for (size_t i = 0; i < manifests.size(); ++i)
     manifest["merged_from"].push_back(
-        Json{{"directory", shard_dirs[i]}, {"manifest", manifests[i]}});
+        Json{{"directory", shard_dirs[i]}, {"manifest", manifests[i].json}});
   WriteJsonFile(out_dir + "/manifest.json", manifest);
   WriteStatus(out_dir + "/status.json", "done", lines.size(), lines.size());
   return summary;

@@ -59,3 +59,28 @@ print(json.dumps(spec))" > "$out/spec_many_unknown.json"
 mkdir -p "$out/run_dir"
 echo '{"name": "fake"}' > "$out/run_dir/spec.resolved.json"
 echo '{"spec_hash": "0123456789abcdef", "shard": "0/1"}' > "$out/run_dir/manifest.json"
+
+# Two shards of one tiny run, and copies of shard 1 whose manifest was edited by hand: merge must
+# refuse them as bad input (exit 2) naming the file and key, not fail (exit 1). A copy whose
+# trials.jsonl has a key twice in its first record, for report.
+cat > "$out/shard_spec.json" <<'JSON'
+{"name": "tiny_shards", "dataset": {"path": "good"}, "model": {"reference": {"light_source": "led", "lux": 300}},
+ "optimizer": {"kind": "ga", "population": 10, "max_generations": 2}, "trials": 2}
+JSON
+for k in 0 1; do
+  "$pm" run "$out/shard_spec.json" --out "$out/shard_$k" --shard "$k/2" --quiet >/dev/null 2>&1
+done
+edit_shard() {  # edit_shard NAME PYTHON_STATEMENT: a copy of shard 1 with its manifest edited
+  cp -r "$out/shard_1" "$out/$1"
+  (cd "$out/$1" && edit_manifest "$2")
+}
+edit_shard shard_bad_shard 'm["shard"] = "one/2"'
+edit_shard shard_total_text 'm["total_trials"] = "many"'
+edit_shard shard_hash_number 'm["spec_hash"] = 7'
+cp -r "$out/shard_0" "$out/run_duplicate_key"
+python3 - "$out/run_duplicate_key/trials.jsonl" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines(True)
+lines[0] = lines[0].replace('{', '{"index": 0, ', 1)
+open(sys.argv[1], 'w').write(''.join(lines))
+PY

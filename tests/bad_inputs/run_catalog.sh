@@ -13,7 +13,8 @@ bad="$work/datasets"
 "$pm" model --background "$scene/model_background.png" --cloth "$scene/model_cloth.png" \
   --model-camera "$scene/model_camera.json" --out "$scene/model.json" >/dev/null
 "$here/make_bad_datasets.sh" "$pm" "$bad" "$here/files" || fail "make_bad_datasets.sh"
-inputs_state() { find "$here/files" "$scene" "$bad" -printf '%p %s %T@\n' | sort; }
+inputs_state() {  # the session locks (run.lock) are the runner's, not inputs
+  find "$here/files" "$scene" "$bad" ! -name run.lock -printf '%p %s %T@\n' | sort; }
 before=$(inputs_state)
 cases=0
 while IFS=$'\t' read -r name command fragment; do

@@ -67,6 +67,15 @@ TEST_F(RunReaderTest, DropsAnUnparsableLastLineEvenWithNewline) {
   EXPECT_TRUE(file.torn_last_line);
 }
 
+TEST_F(RunReaderTest, ADuplicateKeyIsRefusedEvenOnTheLastLine) {
+  // Well-formed JSON is never a torn write, so the last line's leniency does not cover it.
+  std::string last = Record(1);
+  last.insert(1, "\"fitness\": 0.5, ");
+  WriteTrials(Record(0) + "\n" + last + "\n");
+  const std::string error = ErrorOf([&] { ReadTrialsFile(dir_ + "/trials.jsonl"); });
+  EXPECT_NE(error.find("trials.jsonl:2: fitness: key given twice"), std::string::npos) << error;
+}
+
 TEST_F(RunReaderTest, CompleteFileIsNotTorn) {
   WriteTrials(Record(0) + "\n" + Record(1) + "\n");
   const TrialsFile file = ReadTrialsFile(dir_ + "/trials.jsonl");
