@@ -12,6 +12,7 @@ packages=(
   libpagmo-dev                           # CMA-ES, DE, PSO, SGA peers of the paper's GA
   libboost-math-dev                      # reports' statistics: distributions, quantiles (docs/statistics.md)
   libnlopt-cxx-dev                       # BOBYQA / Nelder-Mead local refinement (kind "accurate")
+  libcli11-dev                           # the command line: positionals in usage, validators, --help per command
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                            # report figures
   gstreamer1.0-plugins-base              # videotestsrc/appsink for the live-capture tests (hw/)

@@ -1,7 +1,15 @@
+# The command line is declared with CLI11 (Debian libcli11-dev, header-only): how a command is
+# declared is in apps/photomodel/README.md.
+find_package(CLI11 2 REQUIRED CONFIG)
+
 add_executable(photomodel
   main.cc
-  cli_args.cc
+  cli_app.cc
+  cli_errors.cc
+  cli_numbers.cc
+  cli_options.cc
   cli_common.cc
+  live_input.cc
   cmd_estimate.cc
   cmd_fitness.cc
   cmd_model.cc
@@ -16,9 +24,9 @@ add_executable(photomodel
   cmd_capture_test.cc
   cmd_arm.cc
   cmd_capture.cc
-  live_input.cc
   cmd_merge.cc
   cmd_run.cc
   cmd_slurm.cc
 )
-target_link_libraries(photomodel PRIVATE photomodel_engine photomodel_datasets photomodel_reports photomodel_hw photomodel_warnings)
+target_link_libraries(photomodel PRIVATE CLI11::CLI11 photomodel_engine photomodel_datasets
+                      photomodel_reports photomodel_hw photomodel_warnings)

@@ -1,11 +1,15 @@
 // photomodel arm: PA10 forward kinematics (hand and camera poses in the world frame); moves, status
 // and alarm clearing on the simulated arm or the real one over ARCNET.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 
-#include "apps/photomodel/cli_args.h"
+#include "apps/photomodel/cli_numbers.h"
+#include "apps/photomodel/cli_common.h"
 #include "apps/photomodel/commands.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
@@ -20,6 +24,15 @@
 namespace photomodel::cli {
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct ArmArgs {
+  std::string action;
+  std::optional<std::string> joints_deg, hand_pose, config, rig, arcnet;
+  std::optional<double> speed;
+  bool simulate = false, start_brake_release = false, table = false;
+};
+
 JointVector ParseJointsDeg(const std::string& text) {
   JointVector q{};
   std::stringstream stream(text);
@@ -27,14 +40,11 @@ JointVector ParseJointsDeg(const std::string& text) {
   int n = 0;
   while (std::getline(stream, item, ',')) {
     if (n >= kPa10Joints) break;
-    try {
-      size_t used = 0;
-      q[n] = DegToRad(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
+    const std::optional<double> deg = ParseDecimalNumber(item);
+    if (!deg || !std::isfinite(*deg))
       throw InputError("--joints-deg",
                        "\"" + item + "\" is not a number (expected 7 angles in degrees)");
-    }
+    q[n] = DegToRad(*deg);
     ++n;
   }
   if (n != kPa10Joints || std::getline(stream, item, ',')) {
@@ -78,19 +88,18 @@ void PrintStatus(const ArmState& s) {
   PrintState(s);
 }
 
-std::unique_ptr<Arm> OpenArm(const Args& args, const Pa10Config& config, Clock* clock,
-                             const std::string& action) {
-  if (args.Has("simulate") == args.Has("arcnet")) {
-    throw InputError("arm " + action, "expected exactly one of --simulate and --arcnet IFACE");
+std::unique_ptr<Arm> OpenArm(const ArmArgs& args, const Pa10Config& config, Clock* clock) {
+  if (args.simulate == args.arcnet.has_value()) {
+    throw InputError("arm " + args.action, "expected exactly one of --simulate and --arcnet IFACE");
   }
-  if (args.Has("simulate")) {
+  if (args.simulate) {
     Pa10DriverOptions options = SimulatedArm::SimulationDriverOptions();
-    options.send_start_brake_release = args.Has("start-brake-release");
+    options.send_start_brake_release = args.start_brake_release;
     return std::make_unique<SimulatedArm>(config, SimulatedControllerOptions{}, options);
   }
   Pa10DriverOptions options;
-  options.send_start_brake_release = args.Has("start-brake-release");
-  return std::make_unique<Pa10ArcnetArm>(OpenArcnetRawSocket(args.Get("arcnet")), config, clock,
+  options.send_start_brake_release = args.start_brake_release;
+  return std::make_unique<Pa10ArcnetArm>(OpenArcnetRawSocket(*args.arcnet), config, clock,
                                          options);
 }
 
@@ -106,17 +115,14 @@ int Move(Arm* arm, const JointVector& q, double speed) {
 }
 
 // `arm move --hand-pose FILE`: inverse kinematics from the arm's current angles, then the move.
-int MoveToHandPose(const Args& args, const Pa10Config& config) {
-  if (args.Has("joints-deg")) {
-    throw InputError("arm move", "expected one of --joints-deg and --hand-pose, not both");
-  }
-  const std::string path = args.Get("hand-pose");
+int MoveToHandPose(const ArmArgs& args, const Pa10Config& config) {
+  const std::string& path = *args.hand_pose;
   const RigidTransform world_from_hand = TransformFromJson(JsonReader(ReadJsonFile(path), path));
-  const double speed = args.GetDouble("speed", 0.2);
+  const double speed = args.speed.value_or(0.2);
   if (const std::string why = CheckTarget(config, {}, speed); !why.empty())
     throw InputError("--speed", why);
   SteadyClock clock;
-  const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock, "move");
+  const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock);
   arm->Start();
   const JointVector from = arm->State().angles_rad;
   std::string why;
@@ -128,82 +134,89 @@ int MoveToHandPose(const Args& args, const Pa10Config& config) {
   return Move(arm.get(), *q, speed);
 }
 
-}  // namespace
-
-int RunArm(int argc, char** argv) {
-  Args args(
-      "arm",
-      "PA10 arm. `arm fk --joints-deg ...` prints the flange, hand and (with --rig) camera "
-      "poses in the world (robot base) frame; `arm move --joints-deg ... --simulate` or "
-      "`--arcnet IFACE` moves the arm there (or `--hand-pose FILE`: where inverse kinematics "
-      "puts the hand there); `arm status` reads and decodes the controller's "
-      "status words (`--table`: the status bits and alarm codes); `arm clear-alarm` clears the "
-      "servos' alarms; `arm config` prints the PA10 JSON (defaults or --config). DH parameters "
-      "and the protocol: hw/README.md.",
-      {{"joints-deg", "S1,...,W2", "seven joint angles in degrees"},
-       {"hand-pose", "FILE",
-        "arm move: a hand pose in the world (a TRANSFORM JSON, as in the rig JSON); the angles "
-        "come from inverse kinematics near the current ones"},
-       {"config", "FILE", "PA10 JSON (DH, joint limits, flange_from_hand); default: PA10-7C"},
-       {"rig", "FILE", "rig JSON: also print the cameras' poses in the world"},
-       {"speed", "FRACTION", "move at this fraction (0, 1] of the speed limits (default 0.2)"},
-       {"simulate", "", "the simulated arm (the driver against a simulated controller)"},
-       {"arcnet", "IFACE", "the real arm over this ARCNET interface (e.g. arc0)"},
-       {"start-brake-release", "", "also send 'T' after 'S' before moving (hw/README.md)"},
-       {"table", "", "arm status: print the status bits and alarm codes"}},
-      argc, argv, 2);
-  if (args.HelpRequested()) {
-    std::cout << args.HelpText();
-    return 0;
-  }
-  if (args.Positional().size() != 1)
-    throw InputError("arm", "expected one action: fk, move, status, clear-alarm or config");
-  const std::string action = args.Positional()[0];
-  const Pa10Config config =
-      args.Has("config") ? LoadPa10Config(args.Get("config")) : Pa10Config::Default7C();
+int ArmCommand(const ArmArgs& args) {
+  const std::string& action = args.action;
+  const Pa10Config config = args.config ? LoadPa10Config(*args.config) : Pa10Config::Default7C();
   if (action == "config") {
     std::cout << Pa10ConfigToJson(config).dump(2) << "\n";
     return 0;
   }
   SteadyClock clock;
   if (action == "status" || action == "clear-alarm") {
-    if (action == "status" && args.Has("table")) {
+    if (action == "status" && args.table) {
       std::cout << StatusTablesText();
       return 0;
     }
-    const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock, action);
+    const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock);
     if (action == "clear-alarm") arm->ClearAlarm();
     const ArmState state = arm->State();
     std::printf("%s\n", arm->Describe().c_str());
     PrintStatus(state);
     return state.alarm ? 1 : 0;
   }
-  if (action != "fk" && action != "move") {
-    throw InputError("arm", "unknown action \"" + action +
-                                "\", expected fk, move, status, clear-alarm or config");
-  }
-  if (action == "move" && args.Has("hand-pose")) return MoveToHandPose(args, config);
-  const JointVector q = ParseJointsDeg(args.Get("joints-deg"));
+  if (action == "move" && args.hand_pose) return MoveToHandPose(args, config);
+  const JointVector q = ParseJointsDeg(Required(args.joints_deg, "--joints-deg"));
   if (action == "fk") {
     if (!config.WithinLimits(q)) std::fprintf(stderr, "warning: joint angles outside the limits\n");
     const RigidTransform world_from_hand = WorldFromHand(config, q);
     PrintTransform("flange in world", WorldFromFlange(config, q));
     PrintTransform("hand in world", world_from_hand);
-    if (args.Has("rig")) {
-      const StereoRig rig = LoadRig(args.Get("rig"));
+    if (args.rig) {
+      const StereoRig rig = LoadRig(*args.rig);
       PrintTransform("left camera", WorldFromCamera(world_from_hand, rig.left));
       PrintTransform("right camera", WorldFromCamera(world_from_hand, rig.right));
     }
     return 0;
   }
-  const double speed = args.GetDouble("speed", 0.2);
+  const double speed = args.speed.value_or(0.2);
   // A target beyond a joint limit or a zero speed is bad input, refused before any motion.
   if (const std::string why = CheckTarget(config, q, speed); !why.empty()) {
     throw InputError(why.rfind("speed", 0) == 0 ? "--speed" : "--joints-deg", why);
   }
-  const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock, action);
+  const std::unique_ptr<Arm> arm = OpenArm(args, config, &clock);
   arm->Start();
   return Move(arm.get(), q, speed);
+}
+
+}  // namespace
+
+Command AddArmCommand(CLI::App& parent) {
+  CLI::App* cmd =
+      parent.add_subcommand("arm", "PA10 kinematics and simulated/ARCNET arm moves");
+  cmd->footer(
+      "ACTION: fk --joints-deg ... prints the flange, hand and (with --rig) camera poses in the "
+      "world (robot base) frame; move --joints-deg ... --simulate or --arcnet IFACE moves the arm "
+      "there (or --hand-pose FILE: where inverse kinematics puts the hand there); status reads "
+      "and decodes the controller's status words (--table: the status bits and alarm codes); "
+      "clear-alarm clears the servos' alarms; config prints the PA10 JSON (defaults or --config). "
+      "DH parameters and the protocol: hw/README.md.");
+  auto a = std::make_shared<ArmArgs>();
+  cmd->add_option("ACTION", a->action, "fk, move, status, clear-alarm or config")
+      ->required()
+      ->check(CLI::IsMember({"fk", "move", "status", "clear-alarm", "config"}));
+  CLI::Option* joints =
+      cmd->add_option("--joints-deg", a->joints_deg, "seven joint angles in degrees")
+          ->type_name("S1,...,W2");
+  AddInputFile(*cmd, "--hand-pose", a->hand_pose, InputKind::kRig,
+               "arm move: a hand pose in the world (a TRANSFORM JSON, as in the rig JSON); the "
+               "angles come from inverse kinematics near the current ones")
+      ->excludes(joints);
+  AddInputFile(*cmd, "--config", a->config, InputKind::kRig,
+               "PA10 JSON (DH, joint limits, flange_from_hand); default: PA10-7C");
+  AddInputFile(*cmd, "--rig", a->rig, InputKind::kRig,
+               "rig JSON: also print the cameras' poses in the world");
+  // The range is CheckTarget's (pa10 driver), refused there with the arm's own message.
+  AddNumber(*cmd, "--speed", a->speed, -kInfinity, kInfinity, false,
+            "move at this fraction (0, 1] of the speed limits (default 0.2)");
+  CLI::Option* simulate = cmd->add_flag(
+      "--simulate", a->simulate, "the simulated arm (the driver against a simulated controller)");
+  cmd->add_option("--arcnet", a->arcnet, "the real arm over this ARCNET interface (e.g. arc0)")
+      ->type_name("IFACE")
+      ->excludes(simulate);
+  cmd->add_flag("--start-brake-release", a->start_brake_release,
+                "also send 'T' after 'S' before moving (hw/README.md)");
+  cmd->add_flag("--table", a->table, "arm status: print the status bits and alarm codes");
+  return {cmd, [a] { return ArmCommand(*a); }};
 }
 
 }  // namespace photomodel::cli

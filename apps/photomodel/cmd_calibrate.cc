@@ -2,8 +2,9 @@
 // --hand-eye: chessboard views from several arm poses -> the PA10 JSON's flange_from_hand.
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
-#include "apps/photomodel/cli_args.h"
+#include "apps/photomodel/cli_options.h"
 #include "apps/photomodel/commands.h"
 #include "engine/error.h"
 #include "hw/calibration/hand_eye.h"
@@ -12,6 +13,13 @@
 
 namespace photomodel::cli {
 namespace {
+
+struct CalibrateArgs {
+  std::optional<std::string> left, right, list, hand_eye, rig, config;
+  std::string pattern = "9x6", camera = "left", method = "tsai", out;
+  std::optional<double> square_mm, warn_rms, warn_spread_mm;
+  std::optional<long long> distortion_model;
+};
 
 void PrintPose(const char* name, const RigidTransform& t) {
   const Eigen::AngleAxisd r(t.linear());
@@ -24,22 +32,18 @@ void PrintPose(const char* name, const RigidTransform& t) {
 
 // The views file's arm poses with --config's kinematics, the board in --rig's camera -> --out,
 // the PA10 JSON with flange_from_hand replaced (hw/README.md, "Hand-eye calibration").
-int RunHandEye(const Args& args, const ChessboardPattern& pattern) {
+int RunHandEye(const CalibrateArgs& args, const ChessboardPattern& pattern) {
   HandEyeOptions options;
   options.pattern = pattern;
-  const std::string camera = args.Get("camera", "left");
-  if (camera != "left" && camera != "right")
-    throw InputError("--camera", "\"" + camera + "\": expected left or right");
-  options.camera_side = camera == "left" ? 0 : 1;
-  options.method = args.Get("method", "tsai");
-  options.warn_spread_mm = args.GetDouble("warn-spread-mm", 2.0);
+  options.camera_side = args.camera == "left" ? 0 : 1;
+  options.method = args.method;
+  options.warn_spread_mm = args.warn_spread_mm.value_or(2.0);
   options.Validate("--method / --warn-spread-mm");
-  Pa10Config config =
-      args.Has("config") ? LoadPa10Config(args.Get("config")) : Pa10Config::Default7C();
-  const StereoRig rig = LoadRig(args.Get("rig"));
-  const std::string out = args.Get("out");
+  Pa10Config config = args.config ? LoadPa10Config(*args.config) : Pa10Config::Default7C();
+  const StereoRig rig = LoadRig(*args.rig);
+  const std::string& out = args.out;
   const HandEyeImageResult r =
-      CalibrateHandEyeFromImages(LoadHandEyeViews(args.Get("hand-eye"), config), rig, options);
+      CalibrateHandEyeFromImages(LoadHandEyeViews(*args.hand_eye, config), rig, options);
   for (const std::string& image : r.skipped)
     std::printf("skipped %s: board not found\n", image.c_str());
   std::printf("views used       %d\n", r.result.views_used);
@@ -63,63 +67,22 @@ int RunHandEye(const Args& args, const ChessboardPattern& pattern) {
   return 0;
 }
 
-}  // namespace
-
-int RunCalibrate(int argc, char** argv) {
-  Args args(
-      "calibrate",
-      "Stereo calibration from chessboard pairs (findChessboardCorners + cornerSubPix, "
-      "calibrateCamera per camera, then stereoCalibrate) -> rig JSON (docs/formats.md).\n"
-      "The hand frame is put at the left camera. Give the pairs as --left/--right globs "
-      "(sorted, paired in order) or as --list, an OpenCV image-list XML/YAML (stereo_calib.xml).\n"
-      "--hand-eye VIEWS.json --rig RIG.json: hand-eye calibration (cv::calibrateHandEye) from "
-      "one camera's views of a fixed board at recorded arm poses -> --out, the PA10 JSON "
-      "(--config or the defaults) with flange_from_hand set (hw/README.md).",
-      {{"left", "GLOB", "left images, e.g. 'calib/left*.png' (quote it)"},
-       {"right", "GLOB", "right images, same count as --left"},
-       {"list", "FILE", "OpenCV image list (<imagelist> left, right, left, right, ...)"},
-       {"pattern", "CxR", "inner corners per row x per column (default 9x6)"},
-       {"square-mm", "MM", "side of one chessboard square in mm (default 25)"},
-       {"warn-rms", "PX", "warn when the stereo RMS reprojection error exceeds this (default 1)"},
-       {"distortion-model", "N",
-        "OpenCV distortion coefficients to fit: 5 plumb-bob (default), 8 rational, 12 + thin "
-        "prism, 14 + tilted sensor"},
-       {"out", "FILE", "rig JSON to write (with --hand-eye: the PA10 JSON)"},
-       {"hand-eye", "VIEWS", "hand-eye calibration from this views file (images + arm poses)"},
-       {"rig", "FILE", "with --hand-eye: the stereo rig JSON (intrinsics, camera_from_hand)"},
-       {"camera", "SIDE",
-        "with --hand-eye: the camera that saw the board, left (default) or right"},
-       {"config", "FILE", "with --hand-eye: PA10 JSON for the kinematics (default: PA10-7C)"},
-       {"method", "NAME", "with --hand-eye: tsai (default), park, horaud, andreff, daniilidis"},
-       {"warn-spread-mm", "MM", "with --hand-eye: warn when the board scatters more (default 2)"}},
-      argc, argv, 2);
-  if (args.HelpRequested()) {
-    std::cout << args.HelpText();
-    return 0;
-  }
+int Calibrate(const CalibrateArgs& args) {
   StereoCalibrationOptions options;
-  options.pattern = ParsePatternSize(args.Get("pattern", "9x6"), "--pattern");
-  options.pattern.square_mm = args.GetDouble("square-mm", 25.0);
-  if (!(options.pattern.square_mm > 0))
-    throw InputError("--square-mm", "expected a positive length");
-  if (args.Has("hand-eye")) return RunHandEye(args, options.pattern);
-  options.warn_rms_px = args.GetDouble("warn-rms", 1.0);
-  options.distortion_coefficients = static_cast<int>(args.GetInt("distortion-model", 5));
+  options.pattern = ParsePatternSize(args.pattern, "--pattern");
+  options.pattern.square_mm = args.square_mm.value_or(25.0);
+  if (args.hand_eye) return RunHandEye(args, options.pattern);
+  options.warn_rms_px = args.warn_rms.value_or(1.0);
+  options.distortion_coefficients = static_cast<int>(args.distortion_model.value_or(5));
   options.Validate("--distortion-model");
-  if (!(options.warn_rms_px > 0)) throw InputError("--warn-rms", "expected a positive value in px");
-  const std::string out = args.Get("out");
-
+  const std::string& out = args.out;
   std::vector<StereoImagePaths> pairs;
-  if (args.Has("list")) {
-    if (args.Has("left") || args.Has("right")) {
-      throw InputError("--list", "give either --list or --left/--right, not both");
-    }
-    pairs = PairsFromImageList(args.Get("list"));
+  if (args.list) {
+    pairs = PairsFromImageList(*args.list);
   } else {
-    if (!args.Has("left") || !args.Has("right")) {
-      throw InputError("calibrate", "expected --list FILE or both --left GLOB and --right GLOB");
-    }
-    pairs = PairsFromGlobs(args.Get("left"), args.Get("right"));
+    if (!args.left || !args.right)
+      throw InputError("expected --list FILE or both --left GLOB and --right GLOB");
+    pairs = PairsFromGlobs(*args.left, *args.right);
   }
   const StereoCalibrationResult result = CalibrateStereo(pairs, options);
   for (const PairDetection& p : result.pairs) {
@@ -148,7 +111,71 @@ int RunCalibrate(int argc, char** argv) {
   }
   SaveRig(result.rig, out);
   std::printf("wrote %s\n", out.c_str());
-  return 0;
+  return kExitOk;
+}
+
+}  // namespace
+
+Command AddCalibrateCommand(CLI::App& parent) {
+  CLI::App* cmd = parent.add_subcommand("calibrate", "chessboard stereo pairs -> rig JSON");
+  cmd->footer(
+      "Stereo calibration from chessboard pairs (findChessboardCorners + cornerSubPix, "
+      "calibrateCamera per camera, then stereoCalibrate) -> rig JSON (docs/formats.md). The hand "
+      "frame is put at the left camera. Give the pairs as --left/--right globs (sorted, paired in "
+      "order) or as --list, an OpenCV image-list XML/YAML (stereo_calib.xml).\n"
+      "--hand-eye VIEWS.json --rig RIG.json: hand-eye calibration (cv::calibrateHandEye) from one "
+      "camera's views of a fixed board at recorded arm poses -> --out, the PA10 JSON (--config or "
+      "the defaults) with flange_from_hand set (hw/README.md).");
+  auto a = std::make_shared<CalibrateArgs>();
+  CLI::Option* left =
+      cmd->add_option("--left", a->left, "left images, e.g. 'calib/left*.png' (quote it)")
+          ->type_name("GLOB");
+  CLI::Option* right =
+      cmd->add_option("--right", a->right, "right images, same count as --left")->type_name("GLOB");
+  left->needs(right);
+  right->needs(left);
+  CLI::Option* list = AddInputFile(*cmd, "--list", a->list, InputKind::kManifest,
+                                   "OpenCV image list (<imagelist> left, right, left, right, ...)")
+                          ->excludes(left)
+                          ->excludes(right);
+  cmd->add_option("--pattern", a->pattern, "inner corners per row x per column (default 9x6)")
+      ->type_name("CxR");
+  AddNumber(*cmd, "--square-mm", a->square_mm, 0, 1e6, true,
+            "side of one chessboard square in mm (default 25)");
+  AddNumber(*cmd, "--warn-rms", a->warn_rms, 0, 1e6, true,
+            "warn when the stereo RMS reprojection error exceeds this many px (default 1)");
+  AddInteger(*cmd, "--distortion-model", a->distortion_model, 4, 14,
+             "OpenCV distortion coefficients to fit: 5 plumb-bob (default), 8 rational, 12 + thin "
+             "prism, 14 + tilted sensor");
+  cmd->add_option("--out", a->out, "rig JSON to write (with --hand-eye: the PA10 JSON)")
+      ->required()
+      ->type_name("FILE");
+  CLI::Option* hand_eye =
+      AddInputFile(*cmd, "--hand-eye", a->hand_eye, InputKind::kJson,
+                   "hand-eye calibration from this views file (images + arm poses)")
+          ->excludes(left)
+          ->excludes(right)
+          ->excludes(list);
+  AddInputFile(*cmd, "--rig", a->rig, InputKind::kRig,
+               "with --hand-eye: the stereo rig JSON (intrinsics, camera_from_hand)")
+      ->needs(hand_eye);
+  hand_eye->needs("--rig");
+  cmd->add_option("--camera", a->camera,
+                  "with --hand-eye: the camera that saw the board, left (default) or right")
+      ->type_name("SIDE")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->needs(hand_eye);
+  AddInputFile(*cmd, "--config", a->config, InputKind::kRig,
+               "with --hand-eye: PA10 JSON for the kinematics (default: PA10-7C)")
+      ->needs(hand_eye);
+  cmd->add_option("--method", a->method,
+                  "with --hand-eye: tsai (default), park, horaud, andreff, daniilidis")
+      ->type_name("NAME")
+      ->needs(hand_eye);
+  AddNumber(*cmd, "--warn-spread-mm", a->warn_spread_mm, 0, 1e6, true,
+            "with --hand-eye: warn when the board scatters more (default 2)")
+      ->needs(hand_eye);
+  return {cmd, [a] { return Calibrate(*a); }};
 }
 
 }  // namespace photomodel::cli

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
-#include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
 #include "apps/photomodel/live_input.h"
 #include "datasets/image_io.h"
@@ -14,47 +14,32 @@
 namespace photomodel::cli {
 namespace {
 
-CameraSettings LoadSettings(const Args& args, const std::string& name) {
-  if (!args.Has(name)) return {};
-  const std::string path = args.Get(name);
-  const Json json = ReadJsonFile(path);
-  return CameraSettingsFromJson(JsonReader(json, path));
+struct CaptureTestArgs {
+  std::string live;
+  std::optional<long long> frames, warmup;
+  std::optional<std::string> left_settings, right_settings, save;
+  bool json = false;
+};
+
+CameraSettings LoadSettings(const std::optional<std::string>& path) {
+  if (!path) return {};
+  const Json json = ReadJsonFile(*path);
+  return CameraSettingsFromJson(JsonReader(json, *path));
 }
 
-}  // namespace
-
-int RunCaptureTest(int argc, char** argv) {
-  Args args("capture-test",
-            "Open two live sources as a stereo pair, grab paired frames (grab both, then retrieve) "
-            "and print their timestamps, the skew between the two and the camera settings as the "
-            "backends read them back.\nSources: v4l2:N or /dev/videoN, gst:PIPELINE (ending in "
-            "appsink), images:left_%02d.png, file:VIDEO (see hw/README.md).",
-            {{"live", "LEFT,RIGHT", "the two sources (LEFT,,RIGHT if a pipeline contains commas)"},
-             {"frames", "N", "pairs to grab (default 5)"},
-             {"warmup", "N", "pairs to drop first (default 0)"},
-             {"left-settings", "FILE", "camera settings JSON for the left camera (hw/README.md)"},
-             {"right-settings", "FILE", "camera settings JSON for the right camera"},
-             {"save", "DIR", "write the pairs as DIR/left_NN.png, DIR/right_NN.png"},
-             {"json", "", "print the settings and per-pair metadata as JSON"}},
-            argc, argv, 2);
-  if (args.HelpRequested()) {
-    std::cout << args.HelpText();
-    return 0;
-  }
-  const auto [left, right] = SplitLiveSpec(args.Get("live"));
+int CaptureTest(const CaptureTestArgs& args) {
+  const auto [left, right] = SplitLiveSpec(args.live);
   StereoCaptureOptions options;
   options.left = ParseVideoSourceSpec(left, "--live (left)");
   options.right = ParseVideoSourceSpec(right, "--live (right)");
-  options.left_settings = LoadSettings(args, "left-settings");
-  options.right_settings = LoadSettings(args, "right-settings");
-  options.warmup_frames = static_cast<int>(args.GetInt("warmup", 0));
-  const long frames = args.GetInt("frames", 5);
-  if (frames < 1 || options.warmup_frames < 0)
-    throw InputError("--frames/--warmup", "expected --frames >= 1, --warmup >= 0");
-  const bool json_out = args.Has("json");
+  options.left_settings = LoadSettings(args.left_settings);
+  options.right_settings = LoadSettings(args.right_settings);
+  options.warmup_frames = static_cast<int>(args.warmup.value_or(0));
+  const long frames = static_cast<long>(args.frames.value_or(5));
+  const bool json_out = args.json;
   std::string save_dir;
-  if (args.Has("save")) {
-    save_dir = args.Get("save");
+  if (args.save) {
+    save_dir = *args.save;
     std::filesystem::create_directories(save_dir);
   }
   StereoCapture capture(options);
@@ -85,7 +70,33 @@ int RunCaptureTest(int argc, char** argv) {
     std::printf("max skew %.3f ms over %ld pairs\n", max_skew_us / 1000.0, frames);
     std::printf("settings (read back): %s\n", capture.SettingsJson().dump().c_str());
   }
-  return 0;
+  return kExitOk;
+}
+
+}  // namespace
+
+Command AddCaptureTestCommand(CLI::App& parent) {
+  CLI::App* cmd =
+      parent.add_subcommand("capture-test", "grab paired frames from live sources");
+  cmd->footer(
+      "Opens two live sources as a stereo pair, grabs paired frames (grab both, then retrieve) "
+      "and prints their timestamps, the skew between the two and the camera settings as the "
+      "backends read them back. Sources: v4l2:N or /dev/videoN, gst:PIPELINE (ending in "
+      "appsink), images:left_%02d.png, file:VIDEO (see hw/README.md).");
+  auto a = std::make_shared<CaptureTestArgs>();
+  cmd->add_option("--live", a->live, "the two sources (LEFT,,RIGHT if a pipeline contains commas)")
+      ->type_name("LEFT,RIGHT")
+      ->required();
+  AddInteger(*cmd, "--frames", a->frames, 1, 1000000, "pairs to grab (default 5)");
+  AddInteger(*cmd, "--warmup", a->warmup, 0, 1000000, "pairs to drop first (default 0)");
+  AddInputFile(*cmd, "--left-settings", a->left_settings, InputKind::kJson,
+               "camera settings JSON for the left camera (hw/README.md)");
+  AddInputFile(*cmd, "--right-settings", a->right_settings, InputKind::kJson,
+               "camera settings JSON for the right camera");
+  cmd->add_option("--save", a->save, "write the pairs as DIR/left_NN.png, DIR/right_NN.png")
+      ->type_name("DIR");
+  AddJson(*cmd, a->json, "print the settings and per-pair metadata as JSON");
+  return {cmd, [a] { return CaptureTest(*a); }};
 }
 
 }  // namespace photomodel::cli

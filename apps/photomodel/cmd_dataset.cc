@@ -1,46 +1,38 @@
 // photomodel dataset check|info DIR: validate a dataset and list every problem; summarise it.
 #include <iostream>
 #include <map>
+#include <memory>
 #include <set>
 
-#include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
 #include "datasets/dataset_manifest.h"
 #include "engine/error.h"
 
 namespace photomodel::cli {
 
-int RunDataset(int argc, char** argv) {
-  Args args(
-      "dataset",
-      "Dataset tools (format: datasets/README.md).\n"
-      "  photomodel dataset check DIR   validate manifest, calibrations and every image; list "
-      "every problem\n"
-      "  photomodel dataset info DIR    summarise cloths, conditions, frames and model images",
-      {{"headers-only", "", "check: read image headers only (faster), not full decodes"}}, argc,
-      argv, 2);
-  if (args.HelpRequested()) {
-    std::cout << args.HelpText();
-    return 0;
-  }
-  const auto& pos = args.Positional();
-  if (pos.size() != 2 || (pos[0] != "check" && pos[0] != "info"))
-    throw InputError("dataset",
-                     "expected \"check DIR\" or \"info DIR\" (see photomodel dataset --help)");
-  const std::string dir = pos[1];
+namespace {
+
+struct DatasetArgs {
+  std::string action, dir;
+  bool headers_only = false;
+};
+
+int Dataset(const DatasetArgs& a) {
+  const std::string& dir = a.dir;
+  const bool check = a.action == "check";
   DatasetManifest m;
   const std::vector<std::string> problems =
-      CheckDataset(dir, pos[0] == "check" && !args.Has("headers-only"), &m);
-  if (pos[0] == "check") {
+      CheckDataset(dir, check && !a.headers_only, &m);
+  if (check) {
     if (problems.empty()) {
       std::cout << dir << ": OK (" << m.cloths.size() << " cloths, " << m.frames.size()
                 << " frames, " << m.model_images.size() << " model image pairs, format version "
                 << m.version << ")\n";
-      return 0;
+      return kExitOk;
     }
     std::cout << dir << ": " << problems.size() << " problem(s)\n";
     for (const auto& p : problems) std::cout << "  " << p << "\n";
-    return 2;
+    return kExitBadInput;
   }
   std::cout << "dataset " << dir << " (format " << kDatasetFormatName << " version " << m.version
             << ")\n";
@@ -70,9 +62,27 @@ int RunDataset(int argc, char** argv) {
   if (!problems.empty()) {
     std::cout << "  problems: " << problems.size() << " (run photomodel dataset check " << dir
               << ")\n";
-    return 2;
+    return kExitBadInput;
   }
-  return 0;
+  return kExitOk;
+}
+
+}  // namespace
+
+Command AddDatasetCommand(CLI::App& parent) {
+  CLI::App* cmd = parent.add_subcommand("dataset", "check or summarise a dataset directory");
+  cmd->footer(
+      "Dataset tools (format: datasets/README.md). check: validate the manifest, calibrations and "
+      "every image and list every problem (exit 2 if there is one); info: summarise cloths, "
+      "conditions, frames and model images.");
+  auto a = std::make_shared<DatasetArgs>();
+  cmd->add_option("ACTION", a->action, "check or info")
+      ->required()
+      ->check(CLI::IsMember({"check", "info"}));
+  cmd->add_option("DIR", a->dir, "dataset directory")->required();
+  cmd->add_flag("--headers-only", a->headers_only,
+                "check: read image headers only (faster), not full decodes");
+  return {cmd, [a] { return Dataset(*a); }};
 }
 
 }  // namespace photomodel::cli

@@ -1,11 +1,12 @@
 // photomodel estimate: the paper's recognition of one stereo pair.
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "apps/photomodel/cli_common.h"
-#include "engine/error.h"
 #include "apps/photomodel/commands.h"
 #include "apps/photomodel/live_input.h"
+#include "engine/error.h"
 #include "engine/accurate_estimator.h"
 #include "engine/estimator.h"
 #include "engine/optim/summary_json.h"
@@ -14,6 +15,14 @@
 
 namespace photomodel::cli {
 namespace {
+
+struct EstimateArgs {
+  StereoPaths inputs;
+  std::optional<std::string> fitness_options, optimizer, search, truth, live;
+  std::string method = "ga";
+  std::optional<long long> seed;
+  bool demo = false, json = false, progress = false;
+};
 
 // F at the ground truth on the same frame: tells a search that missed (F below it) from a
 // fitness whose peak is not at the truth (F above it).
@@ -42,61 +51,40 @@ void PrintHuman(const EstimateResult& r, const std::optional<Pose>& truth,
   }
 }
 
-}  // namespace
+// --method: the error names both methods.
+CLI::Validator MethodName() {
+  return CLI::Validator(
+      [](std::string& name) -> std::string {
+        if (name == "ga" || name == kAccurateMethodKind) return {};
+        return "unknown method \"" + name + "\", expected ga or accurate";
+      },
+      "");
+}
 
-int RunEstimate(int argc, char** argv) {
-  auto specs = StereoInputSpecs();
-  specs.push_back(FitnessOptionsSpec());
-  specs.push_back(OptimizerSpec());
-  specs.push_back({"method", "NAME",
-                   "ga (default: the paper's GA, or --optimizer) or accurate: coarse-to-fine GA, then local "
-                   "refinement on the continuous fitness (docs/ga.md; --optimizer may give its settings, "
-                   "{\"kind\": \"accurate\", ...})"});
-  specs.push_back(SearchSpec());
-  specs.push_back({"seed", "N", "random seed of the search (default 1)"});
-  specs.push_back({"truth", "X,Y,Z,E1,E2,E3",
-                   "ground-truth pose, to report the pose error and F at it: x, y, z in mm, "
-                   "E1-E3 the unit quaternion's vector part (not angles: 0.2 about z is a turn of "
-                   "2 asin(0.2) = 23 deg)"});
-  specs.push_back({"demo", "", "use the built-in synthetic example instead of files"});
-  specs.push_back(LiveSpec());
-  specs.push_back({"json", "", "print JSON instead of text"});
-  specs.push_back({"progress", "", "print best fitness per generation to stderr"});
-  Args args("estimate",
-            "Recognise the cloth's pose in a stereo pair with the photo-model and an optimizer "
-            "(the paper's GA by default).\nWith --demo, renders the built-in synthetic shirt at a "
-            "known pose, builds its model and recognises it.",
-            specs, argc, argv, 2);
-  if (args.HelpRequested()) {
-    std::cout << args.HelpText();
-    return 0;
-  }
-  const FitnessOptions fitness_options = LoadFitnessOptions(args);
-  const std::string method = args.Get("method", "ga");
-  if (method != "ga" && method != kAccurateMethodKind)
-    throw InputError("--method", "unknown method \"" + method + "\", expected ga or accurate");
-  const bool accurate = method == kAccurateMethodKind;
+int Estimate(const EstimateArgs& a) {
+  const FitnessOptions fitness_options = LoadFitnessOptions(a.fitness_options);
+  const bool accurate = a.method == kAccurateMethodKind;
   std::unique_ptr<Optimizer> optimizer;
   AccurateOptions accurate_options;
   if (accurate) {
-    if (args.Has("optimizer")) {
-      const Json json = ReadJsonFile(args.Get("optimizer"));
-      const JsonReader reader(json, args.Get("optimizer"));
+    if (a.optimizer) {
+      const Json json = ReadJsonFile(*a.optimizer, InputKind::kSpec);
+      const JsonReader reader(json, *a.optimizer);
       if (reader.String("kind", kAccurateMethodKind) != kAccurateMethodKind)
         reader.Fail("kind", "with --method accurate, expected \"accurate\" or no kind");
       accurate_options = AccurateOptionsFromJson(reader);
     }
   } else {
-    optimizer = LoadOptimizer(args);
+    optimizer = LoadOptimizer(a.optimizer);
   }
-  const SearchSpace space = LoadSearchSpace(args);
-  const uint64_t seed = static_cast<uint64_t>(args.GetInt("seed", 1));
+  const SearchSpace space = LoadSearchSpace(a.search);
+  const uint64_t seed = static_cast<uint64_t>(a.seed.value_or(1));
   std::optional<Pose> truth;
-  if (args.Has("truth")) truth = ParsePose(args.Get("truth"), "--truth");
+  if (a.truth) truth = ParsePose(*a.truth, "--truth");
   if (truth) space.RequireContains(*truth, "--truth");
 
   StereoInputs in;
-  if (args.Has("demo")) {
+  if (a.demo) {
     const PlanarCloth shirt = DemoShirt();
     const Pose demo_truth = PoseFromEulerDeg(20, -15, kObservationDistanceMm, 30);
     const ModelImagePair model_images =
@@ -108,16 +96,16 @@ int RunEstimate(int argc, char** argv) {
     in.left_rgb = frame.left_rgb;
     in.right_rgb = frame.right_rgb;
     truth = demo_truth;
-    if (!args.Has("json"))
+    if (!a.json)
       std::printf("demo: synthetic shirt rendered at %s; model with %d S_in + %d S_out points\n",
                   ToString(demo_truth).c_str(), in.model.inner_count(), in.model.outer_count());
-  } else if (args.Has("live")) {
-    in = LoadLiveStereoInputs(args);
+  } else if (a.live) {
+    in = LoadLiveStereoInputs(a.inputs, *a.live);
   } else {
-    in = LoadStereoInputs(args);
+    in = LoadStereoInputs(a.inputs);
   }
   GenerationCallback progress;
-  if (args.Has("progress")) {
+  if (a.progress) {
     progress = [](const GenerationInfo& g) {
       std::fprintf(stderr, "generation %4d  evaluations %7lld  best %.4f  mean %.4f\n",
                    g.record.generation, static_cast<long long>(g.record.evaluations),
@@ -135,7 +123,7 @@ int RunEstimate(int argc, char** argv) {
   }
   std::optional<FitnessResult> at_truth;
   if (truth) at_truth = FitnessAtTruth(in, fitness_options, *truth);
-  if (args.Has("json")) {
+  if (a.json) {
     Json j = OptimizerSummaryToJson(result.summary, true);
     j["fitness"] = FitnessResultToJson(result.best);
     j["optimizer"] = accurate ? AccurateOptionsToJson(accurate_options) : optimizer->SettingsJson();
@@ -149,7 +137,45 @@ int RunEstimate(int argc, char** argv) {
   } else {
     PrintHuman(result, truth, at_truth);
   }
-  return 0;
+  return kExitOk;
+}
+
+}  // namespace
+
+Command AddEstimateCommand(CLI::App& parent) {
+  CLI::App* cmd = parent.add_subcommand("estimate", "recognise the pose in a stereo pair (GA)");
+  cmd->footer(
+      "Recognises the cloth's pose in a stereo pair with the photo-model and an optimizer (the "
+      "paper's GA by default). With --demo, renders the built-in synthetic shirt at a known pose, "
+      "builds its model and recognises it. Poses (--truth, and the printed ones) are x, y, z in mm "
+      "and E1-E3, the unit quaternion's vector part: not angles (0.2 about z is a turn of "
+      "2 asin(0.2) = 23 deg). With --truth, the error and F at the truth are printed too: F at the "
+      "truth above the best F means the search missed; below it, the fitness peaks elsewhere.");
+  auto a = std::make_shared<EstimateArgs>();
+  AddStereoInputs(*cmd, a->inputs, false);
+  AddFitnessOptionsFile(*cmd, a->fitness_options);
+  AddOptimizerFile(*cmd, a->optimizer);
+  cmd->add_option("--method", a->method,
+                  "ga (default: the paper's GA, or --optimizer) or accurate: coarse-to-fine GA, "
+                  "then local refinement on the continuous fitness (docs/ga.md; --optimizer may "
+                  "give its settings, {\"kind\": \"accurate\", ...})")
+      ->type_name("NAME")
+      ->check(MethodName());
+  AddSearchFile(*cmd, a->search);
+  AddSeed(*cmd, a->seed, "random seed of the search (default 1)");
+  cmd->add_option("--truth", a->truth,
+                  "ground-truth pose, to report the pose error and F at it (mm and the "
+                  "quaternion's vector part, as --pose)")
+      ->type_name("X,Y,Z,E1,E2,E3");
+  CLI::Option* demo =
+      cmd->add_flag("--demo", a->demo, "use the built-in synthetic example instead of files");
+  AddLive(*cmd, a->live)->excludes(demo);
+  for (const char* name : {"--model", "--rig", "--left", "--right"})
+    cmd->get_option(name)->excludes(demo);
+  for (const char* name : {"--left", "--right"}) cmd->get_option(name)->excludes("--live");
+  AddJson(*cmd, a->json, "print JSON instead of text");
+  cmd->add_flag("--progress", a->progress, "print best fitness per generation to stderr");
+  return {cmd, [a] { return Estimate(*a); }};
 }
 
 }  // namespace photomodel::cli

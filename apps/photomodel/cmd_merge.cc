@@ -1,31 +1,38 @@
 // photomodel merge: shard run directories (photomodel run --shard K/N) -> one run directory.
 #include <cstdio>
-#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
-#include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/commands.h"
 #include "engine/batch/run_merge.h"
-#include "engine/error.h"
 
 namespace photomodel::cli {
+namespace {
 
-int RunMerge(int argc, char** argv) {
-  Args args(
-      "merge",
-      "Merge the run directories of every shard of one run into OUT, ordered as an unsharded run. "
-      "Usage: photomodel merge OUT SHARD_DIR...",
-      {}, argc, argv, 2);
-  if (args.HelpRequested()) {
-    std::cout << args.HelpText();
-    return 0;
-  }
-  const auto& p = args.Positional();
-  if (p.size() < 2) throw InputError("merge", "expected OUT and at least one SHARD_DIR");
-  const std::vector<std::string> shards(p.begin() + 1, p.end());
-  const MergeSummary s = MergeRuns(p[0], shards);
-  std::printf("%s: merged %zu shards, %zu trials, %zu distribution files\n", p[0].c_str(), s.shards,
-              s.trials, s.distributions);
-  return 0;
+struct MergeArgs {
+  std::string out;
+  std::vector<std::string> shards;
+};
+
+int Merge(const MergeArgs& a) {
+  const MergeSummary s = MergeRuns(a.out, a.shards);
+  std::printf("%s: merged %zu shards, %zu trials, %zu distribution files\n", a.out.c_str(),
+              s.shards, s.trials, s.distributions);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command AddMergeCommand(CLI::App& parent) {
+  CLI::App* cmd = parent.add_subcommand("merge", "merge shard run directories into one run");
+  cmd->footer(
+      "Merges the run directories of every shard of one run (photomodel run --shard K/N) into "
+      "OUT, ordered as an unsharded run (docs/run_directory.md).");
+  auto a = std::make_shared<MergeArgs>();
+  cmd->add_option("OUT", a->out, "merged run directory (absent or empty)")->required()->type_name("DIR");
+  cmd->add_option("SHARD_DIR", a->shards, "the shards' run directories")->required()->type_name("DIR");
+  return {cmd, [a] { return Merge(*a); }};
 }
 
 }  // namespace photomodel::cli

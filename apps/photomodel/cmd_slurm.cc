@@ -9,9 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <regex>
 
-#include "apps/photomodel/cli_args.h"
+#include "apps/photomodel/cli_options.h"
 #include "apps/photomodel/commands.h"
 #include "engine/batch/experiment_spec.h"
 #include "engine/error.h"
@@ -20,6 +21,12 @@ namespace photomodel::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+struct SlurmArgs {
+  std::string spec;
+  std::optional<long long> array, cpus_per_task;
+  std::optional<std::string> out, partition, time, mem, scripts;
+};
 
 // `s` with control characters shown as \xNN, for messages.
 std::string Printable(const std::string& s) {
@@ -113,45 +120,19 @@ void WriteScript(const fs::path& path, const std::string& text) {
                   fs::perm_options::add);
 }
 
-}  // namespace
-
-int RunSlurm(int argc, char** argv) {
-  Args args("slurm",
-            "Write Slurm batch scripts for SPEC.json: a job array of N shards (photomodel run "
-            "--shard) and a "
-            "dependent job that merges them into RUN_DIR (and reports when the spec asks). Usage: "
-            "photomodel "
-            "slurm SPEC.json --array N [--out RUN_DIR]",
-            {{"array", "N", "number of shards (array tasks)"},
-             {"out", "RUN_DIR",
-              "merged run directory (default runs/<spec name>); shards go to RUN_DIR.shards/"},
-             {"cpus-per-task", "C", "CPUs per array task, used as --jobs (default 2)"},
-             {"partition", "NAME", "Slurm partition"},
-             {"time", "LIMIT", "time limit per task (e.g. 02:00:00)"},
-             {"mem", "SIZE", "memory per task (e.g. 4G)"},
-             {"scripts", "DIR", "where to write the scripts (default RUN_DIR.slurm/)"}},
-            argc, argv, 2);
-  if (args.HelpRequested()) {
-    std::cout << args.HelpText();
-    return 0;
-  }
-  if (args.Positional().size() != 1)
-    throw InputError("slurm", "expected one SPEC.json (see --help)");
-  const ExperimentSpec spec = LoadExperimentSpec(args.Positional()[0]);  // validates
+int Slurm(const SlurmArgs& args) {
+  const ExperimentSpec spec = LoadExperimentSpec(args.spec);  // validates
   // Shards run on other nodes; a live dataset is grabbed by one process at the rig.
   if (spec.dataset.contains("live"))
-    throw InputError(args.Positional()[0] + ": dataset.live",
+    throw InputError(args.spec + ": dataset.live",
                      "a live dataset is captured by one process; use photomodel run, or capture a "
                      "dataset first and point \"dataset\": {\"path\": ...} at it");
-  const long n = args.GetInt("array", 0);
-  if (n < 1 || n > 100000) throw InputError("--array", "expected an integer 1 ... 100000");
-  const long cpus = args.GetInt("cpus-per-task", 2);
-  if (cpus < 1 || cpus > 4096)
-    throw InputError("--cpus-per-task", "expected an integer 1 ... 4096");
-  const fs::path spec_path = fs::absolute(args.Positional()[0]);
-  const fs::path run_dir = fs::absolute(args.Get("out", "runs/" + spec.name));
+  const long long n = *args.array;
+  const long long cpus = args.cpus_per_task.value_or(2);
+  const fs::path spec_path = fs::absolute(args.spec);
+  const fs::path run_dir = fs::absolute(args.out.value_or("runs/" + spec.name));
   const fs::path shards_dir = run_dir.string() + ".shards";
-  const fs::path scripts = fs::absolute(args.Get("scripts", run_dir.string() + ".slurm"));
+  const fs::path scripts = fs::absolute(args.scripts.value_or(run_dir.string() + ".slurm"));
   const std::string program = fs::canonical("/proc/self/exe").string();
   CheckPath(spec_path, "SPEC.json", false);
   CheckPath(run_dir, "--out", false);
@@ -159,9 +140,9 @@ int RunSlurm(int argc, char** argv) {
   CheckPath(program, "the program's path", false);
 
   std::string header = "#!/bin/bash\n";
-  if (args.Has("partition")) header += "#SBATCH --partition=" + CheckPartition(args.Get("partition")) + "\n";
-  if (args.Has("time")) header += "#SBATCH --time=" + CheckTime(args.Get("time")) + "\n";
-  if (args.Has("mem")) header += "#SBATCH --mem=" + CheckMemory(args.Get("mem")) + "\n";
+  if (args.partition) header += "#SBATCH --partition=" + CheckPartition(*args.partition) + "\n";
+  if (args.time) header += "#SBATCH --time=" + CheckTime(*args.time) + "\n";
+  if (args.mem) header += "#SBATCH --mem=" + CheckMemory(*args.mem) + "\n";
   fs::create_directories(scripts / "logs");
 
   const std::string shard_name = "shard_${K}_of_" + std::to_string(n);
@@ -206,7 +187,33 @@ int RunSlurm(int argc, char** argv) {
   WriteScript(scripts / "submit.sh", submit);
   std::printf("wrote %s/{array.sbatch,merge.sbatch,submit.sh}; submit with: %s/submit.sh\n",
               scripts.string().c_str(), scripts.string().c_str());
-  return 0;
+  return kExitOk;
+}
+
+}  // namespace
+
+Command AddSlurmCommand(CLI::App& parent) {
+  CLI::App* cmd =
+      parent.add_subcommand("slurm", "write Slurm array + merge job scripts for a spec");
+  cmd->footer(
+      "Writes Slurm batch scripts for SPEC: a job array of N shards (photomodel run --shard) and "
+      "a dependent job that merges them into RUN_DIR (and reports when the spec asks), plus "
+      "submit.sh that submits both. Every value written into a script is checked against "
+      "Slurm's syntax and shell-quoted.");
+  auto a = std::make_shared<SlurmArgs>();
+  AddInputFile(*cmd, "SPEC", a->spec, InputKind::kSpec, "experiment spec JSON")->required();
+  AddInteger(*cmd, "--array", a->array, 1, 100000, "number of shards (array tasks)")->required();
+  cmd->add_option("--out", a->out,
+                  "merged run directory (default runs/<spec name>); shards go to RUN_DIR.shards/")
+      ->type_name("RUN_DIR");
+  AddInteger(*cmd, "--cpus-per-task", a->cpus_per_task, 1, kMaxJobs,
+             "CPUs per array task, used as run's --jobs (default 2)");
+  cmd->add_option("--partition", a->partition, "Slurm partition")->type_name("NAME");
+  cmd->add_option("--time", a->time, "time limit per task (e.g. 02:00:00)")->type_name("LIMIT");
+  cmd->add_option("--mem", a->mem, "memory per task (e.g. 4G)")->type_name("SIZE");
+  cmd->add_option("--scripts", a->scripts, "where to write the scripts (default RUN_DIR.slurm/)")
+      ->type_name("DIR");
+  return {cmd, [a] { return Slurm(*a); }};
 }
 
 }  // namespace photomodel::cli

@@ -1,25 +1,42 @@
-// The subcommands of `photomodel`. Each returns the process exit code: 0 success, 2 bad input
-// (InputError, reported by main), 1 failure.
+// The subcommands of `photomodel`, declared with CLI11 (how: apps/photomodel/README.md). Each
+// AddXxxCommand adds its subcommand to `parent` with every option and positional argument, and
+// returns the handler that runs it after a successful parse.
 #pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
 
 namespace photomodel::cli {
 
-int RunModel(int argc, char** argv);
-int RunFitness(int argc, char** argv);
-int RunEstimate(int argc, char** argv);
-int RunScan(int argc, char** argv);
-int RunRender(int argc, char** argv);
-int RunRigImport(int argc, char** argv);
-int RunSimulate(int argc, char** argv);
-int RunDataset(int argc, char** argv);
-int RunReport(int argc, char** argv);
-int RunExportBop(int argc, char** argv);
-int RunCalibrate(int argc, char** argv);
-int RunCaptureTest(int argc, char** argv);
-int RunArm(int argc, char** argv);
-int RunCapture(int argc, char** argv);
-int RunRun(int argc, char** argv);
-int RunMerge(int argc, char** argv);
-int RunSlurm(int argc, char** argv);
+// Exit codes of every command (README "Exit codes"). A handler returns one; an InputError thrown
+// by it, or a command line CLI11 refuses, is kExitBadInput; any other exception kExitFailure.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitRegression = 3;  // report --compare --fail-on-regression found one
+
+struct Command {
+  CLI::App* app;             // the subcommand, owned by its parent
+  std::function<int()> run;  // reads the values the parse stored; returns the exit code
+};
+
+Command AddModelCommand(CLI::App& parent);
+Command AddFitnessCommand(CLI::App& parent);
+Command AddEstimateCommand(CLI::App& parent);
+Command AddScanCommand(CLI::App& parent);
+Command AddRenderCommand(CLI::App& parent);
+Command AddRigImportCommand(CLI::App& parent);
+Command AddSimulateCommand(CLI::App& parent);
+Command AddDatasetCommand(CLI::App& parent);
+Command AddReportCommand(CLI::App& parent);
+Command AddExportBopCommand(CLI::App& parent);
+Command AddCalibrateCommand(CLI::App& parent);
+Command AddCaptureTestCommand(CLI::App& parent);
+Command AddArmCommand(CLI::App& parent);
+Command AddCaptureCommand(CLI::App& parent);
+Command AddRunCommand(CLI::App& parent);
+Command AddMergeCommand(CLI::App& parent);
+Command AddSlurmCommand(CLI::App& parent);
 
 }  // namespace photomodel::cli

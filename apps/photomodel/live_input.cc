@@ -26,17 +26,11 @@ std::pair<std::string, std::string> SplitLiveSpec(const std::string& text) {
   return {text.substr(0, at), text.substr(at + width)};
 }
 
-OptionSpec LiveSpec() {
-  return {"live", "LEFT,RIGHT",
-          "grab the stereo pair from live sources instead of --left/--right (v4l2:N, gst:PIPELINE, "
-          "images:PATTERN, file:VIDEO; hw/README.md)"};
-}
-
-StereoInputs LoadLiveStereoInputs(const Args& args) {
+StereoInputs LoadLiveStereoInputs(const StereoPaths& paths, const std::string& live) {
   StereoInputs in;
-  in.model = LoadModel(args.Get("model"));
-  in.rig = LoadRig(args.Get("rig"));
-  const auto [left, right] = SplitLiveSpec(args.Get("live"));
+  in.model = LoadModel(Required(paths.model, "--model"));
+  in.rig = LoadRig(Required(paths.rig, "--rig"));
+  const auto [left, right] = SplitLiveSpec(live);
   StereoCaptureOptions options;
   options.left = ParseVideoSourceSpec(left, "--live (left)");
   options.right = ParseVideoSourceSpec(right, "--live (right)");

@@ -5,15 +5,13 @@
 #include <string>
 #include <utility>
 
-#include "apps/photomodel/cli_args.h"
 #include "apps/photomodel/cli_common.h"
 
 namespace photomodel::cli {
 
 // "LEFT,RIGHT", or "LEFT,,RIGHT" when a GStreamer pipeline contains commas.
 std::pair<std::string, std::string> SplitLiveSpec(const std::string& text);
-OptionSpec LiveSpec();
-// --model, --rig and one pair grabbed through a LiveFrameSource over --live.
-StereoInputs LoadLiveStereoInputs(const Args& args);
+// --model, --rig and one pair grabbed through a LiveFrameSource over `live` (--live's value).
+StereoInputs LoadLiveStereoInputs(const StereoPaths& paths, const std::string& live);
 
 }  // namespace photomodel::cli

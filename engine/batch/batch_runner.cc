@@ -155,7 +155,7 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
   plan.new_manifest["start_time"] = IsoTimeUtc();
   plan.new_manifest["end_time"] = nullptr;
   // Opened, locked and checked; earlier records recovered. Held until this function returns.
-  RunDirectory run(options.out_dir, options.resume, plan, options.warn);
+  RunDirectory run(options.out_dir, options.resume, plan, options.warn, options.claimed);
   const std::string dir = run.path();
   const std::string dist_dir = run.DistributionsDir();
 

@@ -6,10 +6,12 @@
 
 #include <cstdio>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "engine/batch/experiment_spec.h"
 #include "engine/batch/trial_expansion.h"
+#include "engine/batch/run_lock.h"
 #include "engine/frame_source.h"
 
 namespace photomodel {
@@ -26,6 +28,9 @@ struct RunOptions {
   // Identity of the dataset for the manifest; empty: a hash of the source's description, the
   // dataset spec and the frame keys.
   std::string dataset_hash;
+  // The lock of ClaimRunDirectory(out_dir, resume) (run_directory.h), taken by the caller before
+  // its setup; null: RunExperiment claims the directory itself.
+  std::shared_ptr<RunDirectoryLock> claimed;
 };
 
 struct RunSummary {

@@ -99,4 +99,14 @@ void RequirePlanWithinLimits(const RunCost& cost, const ExperimentSpec& spec) {
                                   "trials), expected at most " + Figure(kMaxPlannedTrials));
 }
 
+void RequireWithinBudget(const RunCost& cost, const ExperimentSpec& spec, bool confirmed) {
+  if (confirmed || cost.CpuSeconds() <= kCpuBudgetSeconds) return;
+  char text[256];
+  std::snprintf(text, sizeof(text),
+                "the plan needs about %.3g CPU hours, above the budget of %.3g CPU hours "
+                "(docs/run_directory.md, \"Cost and budget\"); run with --yes to start it anyway",
+                cost.CpuSeconds() / 3600, kCpuBudgetSeconds / 3600);
+  throw InputError(spec.source, text);
+}
+
 }  // namespace photomodel

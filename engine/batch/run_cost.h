@@ -19,6 +19,12 @@ inline constexpr double kMaxPlannedTrials = 1e7;
 // recognition (60 x 201 evaluations) on paper-size images, one core (README "Speed").
 inline constexpr double kSecondsPerEvaluation = 2.6e-6;
 
+// A plan whose estimated CPU time (RunCost::CpuSeconds) is above this is refused unless the user
+// confirms it (`photomodel run --yes`): a spec that would keep a machine busy for days is more
+// often a typo (a repeat count, a population) than meant. 24 CPU hours: the shipped paper
+// experiment (experiments/paper_illumination.json) plans far less (docs/run_directory.md).
+inline constexpr double kCpuBudgetSeconds = 24 * 3600;
+
 struct RunCost {
   double trials = 0;
   double trial_evaluations = 0;  // upper bound over all trials
@@ -43,5 +49,8 @@ std::string DescribeRunCost(const RunCost& cost);
 
 // Throws InputError naming the spec when the plan exceeds kMaxPlannedTrials.
 void RequirePlanWithinLimits(const RunCost& cost, const ExperimentSpec& spec);
+// Throws InputError naming the spec when its CPU time is above kCpuBudgetSeconds and the user has
+// not `confirmed` it (--yes).
+void RequireWithinBudget(const RunCost& cost, const ExperimentSpec& spec, bool confirmed);
 
 }  // namespace photomodel

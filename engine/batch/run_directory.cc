@@ -67,15 +67,8 @@ std::string Some(const std::vector<std::string>& names, size_t shown = 5) {
 
 }  // namespace
 
-RunDirectory::RunDirectory(const std::string& dir, bool resume, const RunPlan& plan,
-                           std::FILE* warn)
-    : dir_(dir),
-      trials_path_(dir + "/trials.jsonl"),
-      manifest_path_(dir + "/manifest.json"),
-      status_path_(dir + "/status.json"),
-      planned_(plan.trial_ids) {
+std::shared_ptr<RunDirectoryLock> ClaimRunDirectory(const std::string& dir, bool resume) {
   if (dir.empty()) throw InputError("--out", "no run directory given");
-  for (size_t i = 0; i < planned_.size(); ++i) order_[planned_[i]] = i;
   std::error_code ec;
   const bool exists = fs::exists(dir, ec);
   if (exists && !fs::is_directory(dir, ec)) throw InputError(dir, "exists and is not a directory");
@@ -83,24 +76,41 @@ RunDirectory::RunDirectory(const std::string& dir, bool resume, const RunPlan& p
   if (exists && HasEntries(dir, false) && !IsRunDirectory(dir))
     throw InputError(dir, "exists, is not empty and is not a run directory (no spec.resolved.json, "
                           "run.lock or manifest.json with a spec hash); choose another --out");
+  bool created = false;
   if (!exists) {
-    fs::create_directories(dir, ec);
+    created = fs::create_directories(dir, ec);
     if (ec) throw InputError(dir, "cannot create the run directory: " + ec.message());
   }
-  lock_ = std::make_unique<RunDirectoryLock>(dir, "run");
+  auto lock = std::make_shared<RunDirectoryLock>(dir, "run");
+  if (created) lock->RemoveIfUnused();
+  if (!resume && HasEntries(dir, true))
+    throw InputError(dir,
+                     "run directory exists and is not empty (use --resume to continue it, "
+                     "or choose another --out)");
+  return lock;
+}
+
+RunDirectory::RunDirectory(const std::string& dir, bool resume, const RunPlan& plan,
+                           std::FILE* warn, std::shared_ptr<RunDirectoryLock> claimed)
+    : dir_(dir),
+      trials_path_(dir + "/trials.jsonl"),
+      manifest_path_(dir + "/manifest.json"),
+      status_path_(dir + "/status.json"),
+      planned_(plan.trial_ids) {
+  for (size_t i = 0; i < planned_.size(); ++i) order_[planned_[i]] = i;
+  if (claimed && claimed->dir() != dir)
+    throw std::logic_error("RunDirectory: the lock of " + claimed->dir() + " given for " + dir);
+  lock_ = claimed ? std::move(claimed) : ClaimRunDirectory(dir, resume);
   RemoveStaleTemporaries(dir);
-  OpenExisting(resume, plan);
+  OpenExisting(plan);
   fs::create_directories(DistributionsDir());
   Recover(warn);
   appender_ = std::make_unique<TrialAppender>(trials_path_);
 }
 
-void RunDirectory::OpenExisting(bool resume, const RunPlan& plan) {
+// Only with `resume` (ClaimRunDirectory refused an existing run otherwise).
+void RunDirectory::OpenExisting(const RunPlan& plan) {
   bool existing = HasEntries(dir_, true);
-  if (existing && !resume)
-    throw InputError(dir_,
-                     "run directory exists and is not empty (use --resume to continue it, "
-                     "or choose another --out)");
   // A start interrupted between spec.resolved.json and the first manifest.json recorded nothing:
   // resuming it is starting it again, provided the spec is the same.
   if (existing && !fs::exists(manifest_path_) && NothingRecorded(dir_)) {

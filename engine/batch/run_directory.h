@@ -29,6 +29,14 @@ struct RunPlan {
   std::vector<std::string> trial_ids;  // this shard's trials, in expansion order
 };
 
+// The first step of a session of `run`, before any costly setup (opening or simulating the
+// dataset, building models) and before anything is printed: refuses a `dir` that cannot hold this
+// session's run (a file; a non-empty directory that is not a run's; a run directory without
+// `resume`; a directory locked by another session), creates it and locks it. Throws InputError.
+// The lock is handed to RunDirectory (RunOptions::claimed) and may be held on afterwards (the
+// report of `run` is written under it).
+std::shared_ptr<RunDirectoryLock> ClaimRunDirectory(const std::string& dir, bool resume);
+
 class RunDirectory {
  public:
   // Opens `dir` for one session and locks it until destroyed. A fresh run needs `dir` absent or
@@ -36,8 +44,10 @@ class RunDirectory {
   // dataset hash and shard). A directory that is neither is refused before anything is written in
   // it. On resume, records that cannot count (corrupt lines, trial ids not in the plan, second
   // records of a trial) move to quarantine.jsonl, each with its line number and a message on
-  // `warn`; a torn last line is dropped. Throws InputError.
-  RunDirectory(const std::string& dir, bool resume, const RunPlan& plan, std::FILE* warn);
+  // `warn`; a torn last line is dropped. Throws InputError. `claimed`: the lock of an earlier
+  // ClaimRunDirectory(dir, resume), or null to claim the directory here.
+  RunDirectory(const std::string& dir, bool resume, const RunPlan& plan, std::FILE* warn,
+               std::shared_ptr<RunDirectoryLock> claimed = nullptr);
   RunDirectory(const RunDirectory&) = delete;
   RunDirectory& operator=(const RunDirectory&) = delete;
 
@@ -59,7 +69,7 @@ class RunDirectory {
   void Finalize(const Json& session_end);
 
  private:
-  void OpenExisting(bool resume, const RunPlan& plan);
+  void OpenExisting(const RunPlan& plan);
   void Recover(std::FILE* warn);
 
   std::string dir_;
@@ -68,7 +78,7 @@ class RunDirectory {
   std::string status_path_;
   std::vector<std::string> planned_;     // trial ids in plan order
   std::map<std::string, size_t> order_;  // trial id -> position in planned_
-  std::unique_ptr<RunDirectoryLock> lock_;
+  std::shared_ptr<RunDirectoryLock> lock_;
   Json manifest_;
   std::set<std::string> finished_;
   std::unique_ptr<TrialAppender> appender_;  // after lock_: closed before the lock is released

@@ -20,8 +20,15 @@ class RunDirectoryLock {
   RunDirectoryLock(const RunDirectoryLock&) = delete;
   RunDirectoryLock& operator=(const RunDirectoryLock&) = delete;
 
+  const std::string& dir() const { return dir_; }
+  // For a session that created `dir`: if, when the lock is released, the directory holds nothing
+  // but the lock file (the session was refused before writing), both are removed.
+  void RemoveIfUnused() { remove_if_unused_ = true; }
+
  private:
+  std::string dir_;
   int fd_ = -1;
+  bool remove_if_unused_ = false;
 };
 
 // A suffix that no other session uses for its temporary files: ".tmp.<pid>".

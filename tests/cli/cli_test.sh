@@ -5,11 +5,33 @@ set -u
 bin="$1"
 source "$(dirname "$0")/cli_lib.sh"
 
-for cmd in model fitness estimate scan render rig-import; do
-  expect_exit 0 "usage: photomodel $cmd" "$cmd --help" "$bin" "$cmd" --help
-done
+# Every command has --help, and its usage line names its positional arguments (issue 13).
+while read -r cmd usage; do
+  expect_exit 0 "usage: photomodel $cmd [OPTIONS]${usage:+ $usage}" "$cmd --help" "$bin" "$cmd" --help
+  # ... and `photomodel --help` lists it.
+  "$bin" --help | grep -qE "^  $cmd " && pass "--help lists $cmd" || fail "--help lists $cmd"
+done <<'USAGE'
+model
+fitness
+estimate
+scan
+render
+rig-import CALIBRATION...
+simulate SPEC
+dataset ACTION DIR
+report RUN_DIR [RUN_B]
+export-bop RUN_DIR
+calibrate
+capture-test
+arm ACTION
+capture SESSION
+run SPEC
+merge OUT SHARD_DIR...
+slurm SPEC
+USAGE
 expect_exit 0 "commands:" "top-level --help" "$bin" --help
 expect_exit 2 "unknown command" "unknown command" "$bin" frobnicate
+expect_exit 2 "missing argument SPEC" "run without its SPEC" "$bin" run
 
 expect_exit 0 "wrote" "render" "$bin" render --pose 10,-5,690,0,0,0.2 --out-dir "$work/scene"
 expect_exit 0 "S_in points" "model" "$bin" model --background "$work/scene/model_background.png" \
@@ -55,7 +77,33 @@ expect_exit 2 "not orthonormal" "invalid rig (rotation)" "$bin" fitness --model 
 expect_exit 2 "exceeds 1" "|e| > 1 pose" "$bin" fitness "${common[@]}" --pose 0,0,685,0.8,0.8,0.2
 expect_exit 2 "expected 6 comma-separated" "short pose" "$bin" fitness "${common[@]}" --pose 0,0,685
 expect_exit 2 "did you mean --model" "unknown option" "$bin" fitness --modle x
-expect_exit 2 "missing required option --out" "missing option" "$bin" model --background a --cloth b --model-camera c
+expect_exit 2 "missing required option --out" "missing option" "$bin" model \
+  --background "$work/scene/model_background.png" --cloth "$work/scene/model_cloth.png" \
+  --model-camera "$work/scene/model_camera.json"
+expect_exit 2 "--out-dir given more than once" "an option given twice" "$bin" render --out-dir a --out-dir b
+
+# Numbers are decimal only (issue 14): CLI11 and strtol would read 0x10 as 16 and 010 as 8.
+expect_exit 2 '"0x10" is not a decimal number' "--pose 0x10 refused" "$bin" fitness "${common[@]}" --pose 0x10,0,685,0,0,0
+expect_exit 2 '--x: "0x1:20:10": expected START:STOP:STEP' "scan axis in hex refused" \
+  "$bin" scan "${common[@]}" --base 0,0,685,0,0,0 --x 0x1:20:10 --y 0:10:10
+expect_exit 2 '--seed: expected a non-negative integer, got "-1"' "estimate --seed -1 refused" \
+  "$bin" estimate --demo --seed -1
+expect_exit 2 '--seed: expected a non-negative integer, got "1e3"' "estimate --seed 1e3 refused" "$bin" estimate --demo --seed 1e3
+expect_exit 2 '--sampling-step: expected an integer 1 ... 100, got "0x4"' "model --sampling-step 0x4 refused" \
+  "$bin" model --background "$work/scene/model_background.png" --cloth "$work/scene/model_cloth.png" \
+  --model-camera "$work/scene/model_camera.json" --out "$work/m.json" --sampling-step 0x4
+# --jobs is worded one way wherever a thread count is given.
+expect_exit 2 '--jobs: expected an integer 1 ... 4096, got "0"' "run --jobs 0" "$bin" run "$2/experiments/smoke.json" --jobs 0
+expect_exit 2 '--jobs: expected an integer 1 ... 4096, got "x"' "run --jobs x" "$bin" run "$2/experiments/smoke.json" --jobs x
+expect_exit 2 '--cpus-per-task: expected an integer 1 ... 4096, got "5000"' "slurm --cpus-per-task 5000" \
+  "$bin" slurm "$2/experiments/smoke.json" --array 2 --cpus-per-task 5000
+# Files named on the command line pass the input gate when parsed, with its messages.
+expect_exit 2 "--rig: $work: is a directory, expected a regular file (rig or camera)" "a directory as --rig" \
+  "$bin" fitness --model "$work/model.json" --rig "$work" --left "$work/scene/left.png" \
+  --right "$work/scene/right.png" --pose 0,0,685,0,0,0
+expect_exit 2 "--left: $work/none.png: image file not found" "a missing image named with its option" \
+  "$bin" estimate --model "$work/model.json" --rig "$work/scene/rig.json" --left "$work/none.png" \
+  --right "$work/scene/right.png"
 
 # Slurm: no value can end an #SBATCH line and start a command (issue 14: a newline in --partition
 # or --time ran the rest as a shell command); valid values are written as given.
@@ -79,6 +127,37 @@ grep -qF "'$work/slurm ok.shards'/shard_" "$work/slurm_scripts/array.sbatch" \
   && pass "slurm: paths shell-quoted" || fail "slurm: paths shell-quoted"
 expect_exit 2 "must not contain control characters, spaces or quotes" "slurm: space on an #SBATCH line" \
   "$bin" slurm "$spec" --array 2 --out "$work/slurm ok"
+
+# run: an existing --out (without --resume) or a locked run directory is refused before the
+# dataset header is printed, and a run refused after creating its --out leaves nothing behind.
+mkdir -p "$work/existing_run" && : > "$work/existing_run/run.lock" && : > "$work/existing_run/trials.jsonl"
+out=$("$bin" run "$spec" --out "$work/existing_run" 2>&1); code=$?
+if [ "$code" = 2 ] && grep -qF "exists and is not empty (use --resume" <<<"$out" && ! grep -q "^run smoke: dataset" <<<"$out"; then
+  pass "run: existing --out refused before the header"
+else fail "run: existing --out: exit $code: $out"; fi
+python3 - "$spec" "$work/big.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["name"] = "big"
+s["optimizer"] = {"kind": "ga", "population": 100000, "max_generations": 100000}
+s.pop("distributions")
+json.dump(s, open(sys.argv[2], "w"))
+PY
+# The plan: 8 frames x 3 trials x 100000 x 100001 evaluations, about 173 CPU hours at 2.6 us.
+expect_exit 0 "above the budget of 24 CPU hours" "run --check shows a plan above the budget" "$bin" run "$work/big.json" --check
+expect_exit 0 "24 trials, at most 2.4e+11 fitness evaluations" "run --check prints trials x evaluations" "$bin" run "$work/big.json" --check
+out=$("$bin" run "$work/big.json" --out "$work/big_run" 2>&1); code=$?
+if [ "$code" = 2 ] && grep -qF "run with --yes to start it anyway" <<<"$out" && ! grep -q "^run big: dataset" <<<"$out" \
+   && [ ! -e "$work/big_run" ]; then
+  pass "run: a plan above the budget is refused without --yes, leaving no run directory"
+else fail "run: budget: exit $code: $out"; fi
+# With --yes it starts: a first record proves it; the session is stopped then (it would take days).
+"$bin" run "$work/big.json" --out "$work/big_yes" --yes --quiet --jobs 1 > "$work/big_yes.log" 2>&1 &
+yes_pid=$!
+for _ in $(seq 1 100); do [ -s "$work/big_yes/manifest.json" ] && break; sleep 0.1; done
+kill "$yes_pid" 2>/dev/null; wait "$yes_pid" 2>/dev/null
+[ -s "$work/big_yes/manifest.json" ] && pass "run --yes starts a plan above the budget" \
+  || fail "run --yes did not start: $(cat "$work/big_yes.log")"
 cd - >/dev/null
 
 if [ "$failures" -ne 0 ]; then echo "$failures CLI check(s) failed"; exit 1; fi

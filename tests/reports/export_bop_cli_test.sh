@@ -16,9 +16,9 @@ expect_exit2() {  # expect_exit2 TEXT COMMAND...: exit 2 and TEXT in stderr
   grep -qF -- "$text" "$tmp/err" || { echo "FAIL: no \"$text\" in: $(cat "$tmp/err")"; exit 1; }
 }
 
-"$pm" export-bop --help | grep -q "photomodel export-bop RUN_DIR" ||
+"$pm" export-bop --help | grep -qF "usage: photomodel export-bop [OPTIONS] RUN_DIR" ||
   { echo "FAIL: --help does not show the usage"; exit 1; }
-expect_exit2 "expected one run directory" "$pm" export-bop
+expect_exit2 "missing argument RUN_DIR" "$pm" export-bop
 expect_exit2 "$tmp/none" "$pm" export-bop "$tmp/none"
 
 # A run directory as docs/run_directory.md describes it: two trials of one frame, a model, a rig.

@@ -19,9 +19,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-RunSummary RunSmall(const std::string& dir, bool resume, std::FILE* warn = nullptr) {
+RunSummary RunSmall(const std::string& dir, bool resume, std::FILE* warn = nullptr,
+                    std::shared_ptr<RunDirectoryLock> claimed = nullptr) {
   SyntheticFrameSource source(testing::SmallSourceOptions());
   RunOptions o;
+  o.claimed = std::move(claimed);
   o.out_dir = dir;
   o.jobs = 2;
   o.resume = resume;
@@ -210,6 +212,45 @@ TEST_F(RunDirectoryTest, TemporaryFilesAreNamedForTheSession) {
   RunDirectory run(dir, false, SmallPlan({"a"}), nullptr);
   EXPECT_FALSE(fs::exists(dir + "/status.json.tmp.999999"));
   EXPECT_NE(SessionTempSuffix().find(std::to_string(::getpid())), std::string::npos);
+}
+
+// `photomodel run` claims its directory before any setup: an existing run without --resume, or
+// one another session holds, is refused then; the claimed lock is the run's, and outlives it.
+TEST_F(RunDirectoryTest, AClaimRefusesBeforeSetupAndItsLockIsTheRuns) {
+  const std::string dir = Dir("claimed");
+  RunSmall(Dir("reference"), false);
+  RunSmall(dir, false);
+  try {
+    ClaimRunDirectory(dir, false);
+    FAIL() << "an existing run was claimed without resume";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("exists and is not empty (use --resume"), std::string::npos)
+        << e.what();
+  }
+  std::shared_ptr<RunDirectoryLock> lock = ClaimRunDirectory(dir, true);
+  EXPECT_THROW(ClaimRunDirectory(dir, true), InputError);  // held: a second session is refused
+  EXPECT_THROW(RunSmall(dir, true), InputError);
+  RunSmall(dir, true, nullptr, lock);  // the holder's own run goes on under its claim
+  EXPECT_EQ(testing::Records(dir), testing::Records(Dir("reference")));
+  EXPECT_THROW(RunDirectoryLock(dir, "report"), InputError);  // still held after the run
+  lock.reset();
+  EXPECT_NO_THROW(RunDirectoryLock(dir, "report"));
+  EXPECT_THROW(RunSmall(Dir("other"), false, nullptr, ClaimRunDirectory(dir, true)), std::logic_error);
+}
+
+// A session refused after it created its run directory (a spec that does not fit the dataset, a
+// plan over the budget) leaves nothing behind; a directory it did not create stays.
+TEST_F(RunDirectoryTest, ARefusedSessionLeavesNoDirectoryItCreated) {
+  const std::string fresh = Dir("fresh");
+  { const auto lock = ClaimRunDirectory(fresh, false); EXPECT_TRUE(fs::exists(fresh + "/" + kRunLockName)); }
+  EXPECT_FALSE(fs::exists(fresh));
+  const std::string given = Dir("given");
+  fs::create_directories(given);
+  { const auto lock = ClaimRunDirectory(given, false); }
+  EXPECT_TRUE(fs::is_directory(given));
+  // A session that wrote something keeps its directory.
+  { const auto lock = ClaimRunDirectory(fresh, false); std::ofstream(fresh + "/spec.resolved.json") << "{}"; }
+  EXPECT_TRUE(fs::exists(fresh + "/spec.resolved.json"));
 }
 
 }  // namespace
