@@ -125,7 +125,7 @@ Command AddRunCommand(CLI::App& parent) {
       "Runs an experiment spec (experiments/*.json) and writes a run directory "
       "(docs/run_directory.md): spec.resolved.json, manifest.json, trials.jsonl, status.json, "
       "distributions/. --check prints the planned trials, fitness evaluations and estimated CPU "
-      "time; a plan above the CPU budget (docs/run_directory.md, \"Cost and budget\") needs "
+      "time; a plan above the CPU budget (docs/run_directory.md, \"Limits on a plan\") needs "
       "--yes.");
   auto a = std::make_shared<RunArgs>();
   AddInputFile(*cmd, "SPEC", a->spec, InputKind::kSpec, "experiment spec JSON")->required();

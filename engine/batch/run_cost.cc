@@ -104,7 +104,7 @@ void RequireWithinBudget(const RunCost& cost, const ExperimentSpec& spec, bool c
   char text[256];
   std::snprintf(text, sizeof(text),
                 "the plan needs about %.3g CPU hours, above the budget of %.3g CPU hours "
-                "(docs/run_directory.md, \"Cost and budget\"); run with --yes to start it anyway",
+                "(docs/run_directory.md, \"Limits on a plan\"); run with --yes to start it anyway",
                 cost.CpuSeconds() / 3600, kCpuBudgetSeconds / 3600);
   throw InputError(spec.source, text);
 }

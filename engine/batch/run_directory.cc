@@ -83,6 +83,7 @@ std::shared_ptr<RunDirectoryLock> ClaimRunDirectory(const std::string& dir, bool
   }
   auto lock = std::make_shared<RunDirectoryLock>(dir, "run");
   if (created) lock->RemoveIfUnused();
+  RemoveStaleTemporaries(dir);  // a killed session's; nobody else's with the lock held
   if (!resume && HasEntries(dir, true))
     throw InputError(dir,
                      "run directory exists and is not empty (use --resume to continue it, "
@@ -101,7 +102,6 @@ RunDirectory::RunDirectory(const std::string& dir, bool resume, const RunPlan& p
   if (claimed && claimed->dir() != dir)
     throw std::logic_error("RunDirectory: the lock of " + claimed->dir() + " given for " + dir);
   lock_ = claimed ? std::move(claimed) : ClaimRunDirectory(dir, resume);
-  RemoveStaleTemporaries(dir);
   OpenExisting(plan);
   fs::create_directories(DistributionsDir());
   Recover(warn);

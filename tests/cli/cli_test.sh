@@ -135,6 +135,17 @@ out=$("$bin" run "$spec" --out "$work/existing_run" 2>&1); code=$?
 if [ "$code" = 2 ] && grep -qF "exists and is not empty (use --resume" <<<"$out" && ! grep -q "^run smoke: dataset" <<<"$out"; then
   pass "run: existing --out refused before the header"
 else fail "run: existing --out: exit $code: $out"; fi
+if command -v flock >/dev/null; then  # util-linux flock(1) takes the same flock(2) lock
+  mkdir -p "$work/held_run"
+  flock "$work/held_run/run.lock" sleep 30 &
+  holder=$!
+  for _ in $(seq 1 50); do [ -e "$work/held_run/run.lock" ] && break; sleep 0.1; done
+  out=$("$bin" run "$spec" --out "$work/held_run" --resume 2>&1); code=$?
+  kill "$holder" 2>/dev/null; wait "$holder" 2>/dev/null
+  if [ "$code" = 2 ] && grep -qF "in use by another session" <<<"$out" && ! grep -q "^run smoke: dataset" <<<"$out"; then
+    pass "run: a locked run directory refused before the header"
+  else fail "run: locked directory: exit $code: $out"; fi
+fi
 python3 - "$spec" "$work/big.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
@@ -146,7 +157,8 @@ PY
 # The plan: 8 frames x 3 trials x 100000 x 100001 evaluations, about 173 CPU hours at 2.6 us.
 expect_exit 0 "above the budget of 24 CPU hours" "run --check shows a plan above the budget" "$bin" run "$work/big.json" --check
 expect_exit 0 "24 trials, at most 2.4e+11 fitness evaluations" "run --check prints trials x evaluations" "$bin" run "$work/big.json" --check
-out=$("$bin" run "$work/big.json" --out "$work/big_run" 2>&1); code=$?
+# timeout: a binary that ignored the budget would start a 173-hour run here.
+out=$(timeout 20 "$bin" run "$work/big.json" --out "$work/big_run" 2>&1); code=$?
 if [ "$code" = 2 ] && grep -qF "run with --yes to start it anyway" <<<"$out" && ! grep -q "^run big: dataset" <<<"$out" \
    && [ ! -e "$work/big_run" ]; then
   pass "run: a plan above the budget is refused without --yes, leaving no run directory"
