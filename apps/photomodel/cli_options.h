@@ -42,6 +42,19 @@ CLI::Option* AddQuiet(CLI::App& cmd, bool& target, const std::string& help);
 // --overwrite: write into a non-empty output of another kind (never a run directory).
 CLI::Option* AddOverwrite(CLI::App& cmd, bool& target, const std::string& help);
 
+// --NAME X,Y,Z,E1,E2,E3: a pose, `target` a string, an optional one or (repeatable) a vector; the
+// handler parses it with ParsePose (cli_common.h), which names the option in its messages.
+inline constexpr const char* kPoseHelp =
+    " (x, y, z in mm; E1-E3 the unit quaternion's vector part, not angles: 0.2 about z is a turn "
+    "of 2 asin(0.2) = 23 deg)";
+template <typename Target>
+CLI::Option* AddPose(CLI::App& cmd, const std::string& name, Target& target,
+                     const std::string& help) {
+  return cmd.add_option(name, target, help + kPoseHelp)
+      ->type_name("X,Y,Z,E1,E2,E3")
+      ->allow_extra_args(false);
+}
+
 // --model, --rig, --left, --right.
 struct StereoPaths {
   std::optional<std::string> model, rig, left, right;

@@ -147,10 +147,9 @@ Command AddEstimateCommand(CLI::App& parent) {
   cmd->footer(
       "Recognises the cloth's pose in a stereo pair with the photo-model and an optimizer (the "
       "paper's GA by default). With --demo, renders the built-in synthetic shirt at a known pose, "
-      "builds its model and recognises it. Poses (--truth, and the printed ones) are x, y, z in mm "
-      "and E1-E3, the unit quaternion's vector part: not angles (0.2 about z is a turn of "
-      "2 asin(0.2) = 23 deg). With --truth, the error and F at the truth are printed too: F at the "
-      "truth above the best F means the search missed; below it, the fitness peaks elsewhere.");
+      "builds its model and recognises it. The printed poses are written as --truth is. With "
+      "--truth, the error and F at the truth are printed too: F at the truth above the best F "
+      "means the search missed; below it, the fitness peaks elsewhere.");
   auto a = std::make_shared<EstimateArgs>();
   AddStereoInputs(*cmd, a->inputs, false);
   AddFitnessOptionsFile(*cmd, a->fitness_options);
@@ -163,10 +162,7 @@ Command AddEstimateCommand(CLI::App& parent) {
       ->check(MethodName());
   AddSearchFile(*cmd, a->search);
   AddSeed(*cmd, a->seed, "random seed of the search (default 1)");
-  cmd->add_option("--truth", a->truth,
-                  "ground-truth pose, to report the pose error and F at it (mm and the "
-                  "quaternion's vector part, as --pose)")
-      ->type_name("X,Y,Z,E1,E2,E3");
+  AddPose(*cmd, "--truth", a->truth, "ground-truth pose, to report the pose error and F at it");
   CLI::Option* demo =
       cmd->add_flag("--demo", a->demo, "use the built-in synthetic example instead of files");
   AddLive(*cmd, a->live)->excludes(demo);

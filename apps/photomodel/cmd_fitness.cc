@@ -58,11 +58,7 @@ Command AddFitnessCommand(CLI::App& parent) {
   cmd->footer("Evaluates the fitness of Eq. (2)-(4) at one or more poses; prints JSON.");
   auto a = std::make_shared<FitnessArgs>();
   AddStereoInputs(*cmd, a->inputs, true);
-  cmd->add_option("--pose", a->poses,
-                  "pose hand_from_model: x, y, z in mm, E1-E3 the unit quaternion's vector part "
-                  "(repeatable)")
-      ->type_name("X,Y,Z,E1,E2,E3")
-      ->allow_extra_args(false);
+  AddPose(*cmd, "--pose", a->poses, "pose hand_from_model, repeatable");
   AddInputFile(*cmd, "--poses", a->poses_file, InputKind::kJson,
                "JSON array of poses {\"x_mm\", ..., \"e3\"}");
   AddFitnessOptionsFile(*cmd, a->fitness_options);

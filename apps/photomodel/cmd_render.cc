@@ -59,10 +59,7 @@ Command AddRenderCommand(CLI::App& parent) {
       "tests and demos. Writes left.png, right.png, model_background.png, model_cloth.png, "
       "rig.json, model_camera.json and truth.json into --out-dir.");
   auto a = std::make_shared<RenderArgs>();
-  cmd->add_option("--pose", a->pose,
-                  "hand_from_cloth: x, y, z in mm, E1-E3 the unit quaternion's vector part "
-                  "(default 0,0,685,0,0,0)")
-      ->type_name("X,Y,Z,E1,E2,E3");
+  AddPose(*cmd, "--pose", a->pose, "hand_from_cloth, default 0,0,685,0,0,0");
   AddImageFile(*cmd, "--texture", a->texture,
                "RGBA cloth texture (alpha marks the cloth); default: the demo shirt");
   AddNumber(*cmd, "--mm-per-texel", a->mm_per_texel, 0, 1e6, true, "texture scale (default 1)");

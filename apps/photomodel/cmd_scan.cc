@@ -69,8 +69,7 @@ Command AddScanCommand(CLI::App& parent) {
   auto a = std::make_shared<ScanArgs>();
   AddStereoInputs(*cmd, a->inputs, true);
   AddFitnessOptionsFile(*cmd, a->fitness_options);
-  cmd->add_option("--base", a->base, "pose the slice goes through (e.g. the true or best pose)")
-      ->type_name("X,Y,Z,E1,E2,E3")
+  AddPose(*cmd, "--base", a->base, "pose the slice goes through (e.g. the true or best pose)")
       ->required();
   CLI::Option* x = cmd->add_option("--x", a->x, "x axis in mm (x-y scan)")->type_name("START:STOP:STEP");
   CLI::Option* y = cmd->add_option("--y", a->y, "y axis in mm (x-y scan)")->type_name("START:STOP:STEP");
