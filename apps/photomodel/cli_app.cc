@@ -74,6 +74,11 @@ std::vector<Command> AddCommands(CLI::App& app) {
           AddMergeCommand(app),       AddSlurmCommand(app)};
 }
 
+std::string& CommandLineStore() {
+  static std::string text;
+  return text;
+}
+
 const Command* Find(const std::vector<Command>& commands, const char* name) {
   for (const Command& c : commands)
     if (c.app->get_name() == name) return &c;
@@ -82,7 +87,10 @@ const Command* Find(const std::vector<Command>& commands, const char* name) {
 
 }  // namespace
 
+const std::string& CommandLineText() { return CommandLineStore(); }
+
 int RunCli(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) CommandLineStore().append(i ? " " : "").append(argv[i]);
   CLI::App app(std::string("photomodel ") + build_info::kVersion +
                    ": photo-model-based 3D pose recognition of cloths (GA, stereo)",
                "photomodel");
