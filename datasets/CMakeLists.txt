@@ -13,8 +13,11 @@ add_library(photomodel_datasets
   frame_source_factory.cc
   illuminant.cc
   image_io.cc
+  lab_deformation.cc
+  natural_light.cc
   reflectance_basis.cc
   simulated_frame_source.cc
+  simulation_preset.cc
   simulation_settings.cc
   spectrum.cc
   stereo_simulator.cc

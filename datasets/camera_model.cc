@@ -7,6 +7,7 @@
 
 #include "datasets/colorimetry.h"
 #include "datasets/illuminant.h"
+#include "datasets/natural_light.h"
 #include "datasets/reflectance_basis.h"
 #include "engine/error.h"
 
@@ -16,6 +17,7 @@ namespace {
 constexpr int kLutSize = 4096;
 constexpr double kPlanckJs = 6.62607015e-34;
 constexpr double kLightSpeedMs = 2.99792458e8;
+constexpr double kNtscFieldMs = 1000.0 / 60.0;
 
 double DbToLinear(double db) { return std::pow(10.0, db / 20.0); }
 
@@ -34,7 +36,17 @@ double Transfer(TransferCurve curve, double v) {
 
 }  // namespace
 
-std::string ToString(ExposureMode mode) { return mode == ExposureMode::kAuto ? "auto" : "fixed"; }
+std::string ToString(ExposureMode mode) {
+  switch (mode) {
+    case ExposureMode::kAuto:
+      return "auto";
+    case ExposureMode::kFixed:
+      return "fixed";
+    case ExposureMode::kFullAuto:
+      return "full_auto";
+  }
+  return "?";
+}
 std::string ToString(WhiteBalanceMode mode) {
   switch (mode) {
     case WhiteBalanceMode::kCalibrated:
@@ -43,6 +55,10 @@ std::string ToString(WhiteBalanceMode mode) {
       return "fixed";
     case WhiteBalanceMode::kAuto:
       return "auto";
+    case WhiteBalanceMode::kOnePush:
+      return "one_push";
+    case WhiteBalanceMode::kTemperature:
+      return "temperature";
   }
   return "?";
 }
@@ -85,6 +101,14 @@ void SimCameraSettings::Validate(const std::string& where) const {
   if (!(max_gain_db >= 0 && max_gain_db <= 48))
     throw InputError(where, "exposure.max_gain_db: expected 0-48 dB");
   if (!(blur_px >= 0 && blur_px <= 10)) throw InputError(where, "blur_px: expected 0-10 pixels");
+  if (!(max_f_number >= f_number))
+    throw InputError(where, "exposure.max_f_number: must not be below f_number");
+  if (!(min_cct_k >= 1000 && max_cct_k <= 25000 && min_cct_k < max_cct_k))
+    throw InputError(where, "white_balance.min_cct_k/max_cct_k: expected 1000 <= min < max <= 25000");
+  if (!(temperature_k >= 1000 && temperature_k <= 25000))
+    throw InputError(where, "white_balance.temperature_k: expected 1000-25000 K");
+  if (!(min_illumination_lux >= 0))
+    throw InputError(where, "min_illumination_lux: expected a number >= 0");
   for (int c = 0; c < 3; ++c)
     if (!(white_balance_gains[c] > 0))
       throw InputError(where, "white_balance.gains: expected three positive numbers");
@@ -97,11 +121,16 @@ Json SimCameraSettingsToJson(const SimCameraSettings& s) {
                    {"min_exposure_ms", s.min_exposure_ms},
                    {"max_exposure_ms", s.max_exposure_ms},
                    {"max_gain_db", s.max_gain_db},
-                   {"target_level", s.target_level}};
+                   {"target_level", s.target_level},
+                   {"max_f_number", s.max_f_number}};
   Json wb = {
       {"mode", ToString(s.white_balance)},
       {"reference", s.white_balance_reference},
-      {"gains", {s.white_balance_gains[0], s.white_balance_gains[1], s.white_balance_gains[2]}}};
+      {"gains", {s.white_balance_gains[0], s.white_balance_gains[1], s.white_balance_gains[2]}},
+      {"min_cct_k", s.min_cct_k},
+      {"max_cct_k", s.max_cct_k},
+      {"temperature_k", s.temperature_k},
+      {"one_push", {{"light_source", s.one_push_light}, {"lux", s.one_push_lux}}}};
   return Json{{"sensitivity", s.sensitivity},
               {"f_number", s.f_number},
               {"pixel_pitch_um", s.pixel_pitch_um},
@@ -114,13 +143,15 @@ Json SimCameraSettingsToJson(const SimCameraSettings& s) {
               {"white_balance", wb},
               {"color_matrix", s.color_matrix},
               {"transfer", ToString(s.transfer)},
-              {"blur_px", s.blur_px}};
+              {"blur_px", s.blur_px},
+              {"min_illumination_lux", s.min_illumination_lux}};
 }
 
 SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"sensitivity", "f_number", "pixel_pitch_um", "quantum_efficiency",
                        "optics_transmission", "exposure", "full_well_e", "read_noise_e", "noise",
-                       "white_balance", "color_matrix", "transfer", "blur_px"});
+                       "white_balance", "color_matrix", "transfer", "blur_px",
+                       "min_illumination_lux"});
   SimCameraSettings s;
   s.sensitivity = r.String("sensitivity", s.sensitivity);
   s.f_number = r.NumberIn("f_number", 0.5, 64, s.f_number);
@@ -130,27 +161,31 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
   if (r.Has("exposure")) {
     const JsonReader e = r.Child("exposure");
     e.RejectUnknownKeys({"mode", "exposure_ms", "gain_db", "min_exposure_ms", "max_exposure_ms",
-                         "max_gain_db", "target_level"});
+                         "max_gain_db", "target_level", "max_f_number"});
     const std::string mode = e.String("mode", ToString(s.exposure_mode));
     if (mode == "auto")
       s.exposure_mode = ExposureMode::kAuto;
     else if (mode == "fixed")
       s.exposure_mode = ExposureMode::kFixed;
+    else if (mode == "full_auto")
+      s.exposure_mode = ExposureMode::kFullAuto;
     else
-      e.Fail("mode", "expected \"auto\" or \"fixed\", got \"" + mode + "\"");
+      e.Fail("mode", "expected \"auto\", \"full_auto\" or \"fixed\", got \"" + mode + "\"");
     s.exposure_ms = e.NumberIn("exposure_ms", 0.001, 10000, s.exposure_ms);
     s.gain_db = e.NumberIn("gain_db", 0, 48, s.gain_db);
     s.min_exposure_ms = e.NumberIn("min_exposure_ms", 0.001, 10000, s.min_exposure_ms);
     s.max_exposure_ms = e.NumberIn("max_exposure_ms", 0.001, 10000, s.max_exposure_ms);
     s.max_gain_db = e.NumberIn("max_gain_db", 0, 48, s.max_gain_db);
     s.target_level = e.NumberIn("target_level", 0.001, 0.999, s.target_level);
+    s.max_f_number = e.NumberIn("max_f_number", 0.5, 128, s.max_f_number);
   }
   s.full_well_e = r.NumberIn("full_well_e", 1, 1e7, s.full_well_e);
   s.read_noise_e = r.NumberIn("read_noise_e", 0, 1e4, s.read_noise_e);
   s.noise = r.Bool("noise", s.noise);
   if (r.Has("white_balance")) {
     const JsonReader w = r.Child("white_balance");
-    w.RejectUnknownKeys({"mode", "reference", "gains"});
+    w.RejectUnknownKeys(
+        {"mode", "reference", "gains", "min_cct_k", "max_cct_k", "temperature_k", "one_push"});
     const std::string mode = w.String("mode", ToString(s.white_balance));
     if (mode == "calibrated")
       s.white_balance = WhiteBalanceMode::kCalibrated;
@@ -158,8 +193,22 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
       s.white_balance = WhiteBalanceMode::kFixed;
     else if (mode == "auto")
       s.white_balance = WhiteBalanceMode::kAuto;
+    else if (mode == "one_push")
+      s.white_balance = WhiteBalanceMode::kOnePush;
+    else if (mode == "temperature")
+      s.white_balance = WhiteBalanceMode::kTemperature;
     else
-      w.Fail("mode", "expected \"calibrated\", \"fixed\" or \"auto\", got \"" + mode + "\"");
+      w.Fail("mode", "expected \"calibrated\", \"fixed\", \"auto\", \"one_push\" or "
+                     "\"temperature\", got \"" + mode + "\"");
+    s.min_cct_k = w.NumberIn("min_cct_k", 1000, 25000, s.min_cct_k);
+    s.max_cct_k = w.NumberIn("max_cct_k", 1000, 25000, s.max_cct_k);
+    s.temperature_k = w.NumberIn("temperature_k", 1000, 25000, s.temperature_k);
+    if (w.Has("one_push")) {
+      const JsonReader o = w.Child("one_push");
+      o.RejectUnknownKeys({"light_source", "lux"});
+      s.one_push_light = o.String("light_source", s.one_push_light);
+      s.one_push_lux = o.NumberIn("lux", 1e-3, 200000, s.one_push_lux);
+    }
     s.white_balance_reference = w.String("reference", s.white_balance_reference);
     if (w.Has("gains")) {
       const std::vector<double> g = w.NumberArray("gains", 3);
@@ -180,6 +229,7 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
   else
     r.Fail("transfer", "expected \"bt709\", \"srgb\" or \"linear\", got \"" + transfer + "\"");
   s.blur_px = r.NumberIn("blur_px", 0, 10, s.blur_px);
+  s.min_illumination_lux = r.NumberIn("min_illumination_lux", 0, 1000, s.min_illumination_lux);
   s.Validate(r.Where());
   return s;
 }
@@ -190,7 +240,9 @@ Json ExposureInfoToJson(const ExposureInfo& info) {
       {"gain_db", info.gain_db},
       {"white_balance_gains",
        {info.white_balance_gains[0], info.white_balance_gains[1], info.white_balance_gains[2]}},
-      {"exposure_limited", info.clipped_exposure}};
+      {"exposure_limited", info.clipped_exposure},
+      {"f_number", info.f_number},
+      {"white_cct_k", info.white_cct_k}};
 }
 
 CameraModel::CameraModel(const SimCameraSettings& settings, const std::string& base_dir)
@@ -207,6 +259,18 @@ CameraModel::CameraModel(const SimCameraSettings& settings, const std::string& b
     for (int i = 0; i < kSpectrumSamples; ++i)
       electron_weights_[c][i] =
           scale * sensitivity_.rgb[c][i] * WavelengthNm(i) * 1e-9 / (kPlanckJs * kLightSpeedMs);
+  if (settings_.min_illumination_lux > 0) {
+    // The datasheet's minimum illumination: a 89.9 % white under 3200 K at that illuminance
+    // reaches 50 IRE (50 % of the bt709 video signal, linear 0.259) at f_number, 1/60 s and full
+    // gain, on the green channel (which white balance leaves as it is).
+    const double fifty_ire_linear = std::pow((0.5 + 0.099) / 1.099, 1.0 / 0.45);
+    const double electrons =
+        Integrate(ScaleToLux(PlanckSpd(3200.0), settings_.min_illumination_lux) * 0.899,
+                  electron_weights_[1]) * kNtscFieldMs;
+    const double level = electrons * DbToLinear(settings_.max_gain_db) / settings_.full_well_e;
+    responsivity_scale_ = fifty_ire_linear / level;
+    for (auto& w : electron_weights_) w *= responsivity_scale_;
+  }
 
   if (settings_.color_matrix) {
     // Fit camera RGB (white-balanced under D65) -> linear sRGB on the reference reflectances.
@@ -218,7 +282,8 @@ CameraModel::CameraModel(const SimCameraSettings& settings, const std::string& b
                              "cie224_2017_ces99_reflectance_5nm.csv"}) {
       for (const Spectrum& r : BuiltinTable(file).spectra) {
         Eigen::Vector3d x;
-        for (int c = 0; c < 3; ++c) x[c] = Integrate(d65 * r, sensitivity_.rgb[c]) / white[c];
+        // Camera RGB as rendered: photon counts (electron weights), not energy-weighted curves.
+        for (int c = 0; c < 3; ++c) x[c] = Integrate(d65 * r, electron_weights_[c]) / white[c];
         const Eigen::Vector3d y = basis.ToLinearSrgb(r);
         xxt += x * x.transpose();
         yxt += y * x.transpose();
@@ -234,11 +299,51 @@ CameraModel::CameraModel(const SimCameraSettings& settings, const std::string& b
     calibrated_gains_ = Eigen::Vector3d(white[1] / white[0], 1.0, white[1] / white[2]);
   } else if (settings_.white_balance == WhiteBalanceMode::kFixed) {
     calibrated_gains_ = settings_.white_balance_gains;
+  } else if (settings_.white_balance == WhiteBalanceMode::kTemperature) {
+    calibrated_gains_ = GainsForWhite(PlanckSpd(settings_.temperature_k));
+  } else if (settings_.white_balance == WhiteBalanceMode::kAuto) {
+    // Planckian whites every 2 mired over the allowed range.
+    const double mired_hi = 1e6 / settings_.min_cct_k, mired_lo = 1e6 / settings_.max_cct_k;
+    const int steps = std::max(2, static_cast<int>(std::ceil((mired_hi - mired_lo) / 2.0)));
+    for (int i = 0; i <= steps; ++i) {
+      const double kelvin = 1e6 / (mired_lo + (mired_hi - mired_lo) * i / steps);
+      planck_whites_.emplace_back(kelvin, WhiteResponse(PlanckSpd(kelvin)));
+    }
   }
   transfer_lut_.resize(kLutSize + 1);
   for (int i = 0; i <= kLutSize; ++i)
     transfer_lut_[i] = static_cast<uint8_t>(
         std::lround(255.0 * Transfer(settings_.transfer, static_cast<double>(i) / kLutSize)));
+}
+
+Eigen::Vector3d CameraModel::GainsForWhite(const Spectrum& spd) const {
+  const Eigen::Vector3d white = WhiteResponse(spd);
+  return Eigen::Vector3d(white[1] / white[0], 1.0, white[1] / white[2]);
+}
+
+void CameraModel::SetOnePushWhite(const Spectrum& irradiance) {
+  calibrated_gains_ = GainsForWhite(irradiance);
+}
+
+Eigen::Vector3d CameraModel::AutoWhiteGains(const Eigen::Vector3d& mean, double* cct_k) const {
+  if (!(mean.minCoeff() > 0) || planck_whites_.empty()) {
+    if (cct_k != nullptr) *cct_k = 0;
+    return Eigen::Vector3d::Ones();
+  }
+  const double r = std::log(mean[0] / mean[1]), b = std::log(mean[2] / mean[1]);
+  double best = 1e300;
+  const std::pair<double, Eigen::Vector3d>* chosen = &planck_whites_.front();
+  for (const auto& white : planck_whites_) {
+    const double dr = std::log(white.second[0] / white.second[1]) - r;
+    const double db = std::log(white.second[2] / white.second[1]) - b;
+    if (dr * dr + db * db < best) {
+      best = dr * dr + db * db;
+      chosen = &white;
+    }
+  }
+  if (cct_k != nullptr) *cct_k = chosen->first;
+  const Eigen::Vector3d& w = chosen->second;
+  return Eigen::Vector3d(w[1] / w[0], 1.0, w[1] / w[2]);
 }
 
 Eigen::Vector3d CameraModel::WhiteResponse(const Spectrum& spd) const {
@@ -266,12 +371,11 @@ ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms) const {
       for (int c = 0; c < 3; ++c) mean[c] += row[x][c];
   }
   if (n > 0) mean /= n;
+  info.f_number = settings_.f_number;
   if (settings_.white_balance == WhiteBalanceMode::kAuto) {
-    // Gray world, limited to a plausible range (real cameras restrict AWB to near-Planckian
-    // lights).
-    for (int c = 0; c < 3; ++c)
-      info.white_balance_gains[c] = mean[c] > 0 ? std::clamp(mean[1] / mean[c], 0.25, 4.0) : 1.0;
-    info.white_balance_gains[1] = 1.0;
+    // Grey world over the whole picture, limited to Planckian whites in the allowed range (the
+    // FCB-IX11A's AUTO: 3000-7500 K), so a green sheet cannot turn the picture magenta.
+    info.white_balance_gains = AutoWhiteGains(mean, &info.white_cct_k);
   } else {
     info.white_balance_gains = calibrated_gains_;
   }
@@ -282,7 +386,8 @@ ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms) const {
   }
   // Mean white-balanced level per ms at 0 dB, as a fraction of full scale.
   const double level_per_ms =
-      (mean.cwiseProduct(info.white_balance_gains)).mean() / settings_.full_well_e;
+      (mean.cwiseProduct(info.white_balance_gains)).mean() /
+      (settings_.full_well_e * info.white_balance_gains.minCoeff());  // as Develop scales it
   if (!(level_per_ms > 0)) {
     info.exposure_ms = settings_.max_exposure_ms;
     info.gain_db = settings_.max_gain_db;
@@ -290,6 +395,21 @@ ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms) const {
     return info;
   }
   const double wanted_ms = settings_.target_level / level_per_ms;
+  if (settings_.exposure_mode == ExposureMode::kFullAuto) {
+    // Shutter fixed at one field; the iris closes while there is too much light, then gain.
+    info.exposure_ms = settings_.max_exposure_ms;
+    const double excess = info.exposure_ms / wanted_ms;  // > 1: too bright wide open
+    if (excess > 1.0) {
+      info.f_number = std::min(settings_.max_f_number, settings_.f_number * std::sqrt(excess));
+      info.clipped_exposure = info.f_number >= settings_.max_f_number &&
+                              settings_.f_number * std::sqrt(excess) > settings_.max_f_number + 1e-9;
+    } else if (excess < 1.0) {
+      const double missing_db = -20.0 * std::log10(excess);
+      info.gain_db = std::min(settings_.max_gain_db, missing_db);
+      info.clipped_exposure = missing_db > settings_.max_gain_db + 1e-9;
+    }
+    return info;
+  }
   info.exposure_ms = std::clamp(wanted_ms, settings_.min_exposure_ms, settings_.max_exposure_ms);
   const double missing = settings_.target_level / (level_per_ms * info.exposure_ms);
   if (missing > 1.0) {
@@ -308,7 +428,9 @@ cv::Mat CameraModel::Expose(const cv::Mat& electrons_per_ms, const ExposureInfo&
   if (settings_.blur_px > 0)
     cv::GaussianBlur(electrons_per_ms, expected, cv::Size(0, 0), settings_.blur_px);
   cv::Mat raw(expected.size(), CV_32FC3);
-  const double t = info.exposure_ms * light_factor;
+  // The iris passes (N0 / N)^2 of the light the electron weights assume (f_number N0).
+  const double iris = info.f_number > 0 ? std::pow(settings_.f_number / info.f_number, 2) : 1.0;
+  const double t = info.exposure_ms * light_factor * iris;
   const double full_well = settings_.full_well_e;
   const double to_signal = DbToLinear(info.gain_db) / full_well;
   const double read = settings_.read_noise_e;
@@ -335,14 +457,18 @@ cv::Mat CameraModel::Expose(const cv::Mat& electrons_per_ms, const ExposureInfo&
 cv::Mat CameraModel::Develop(const cv::Mat& raw, const ExposureInfo& info) const {
   CV_Assert(raw.type() == CV_32FC3);
   cv::Mat out(raw.size(), CV_8UC3);
-  Eigen::Matrix3f m = (color_matrix_ * info.white_balance_gains.asDiagonal()).cast<float>();
+  const Eigen::Matrix3f m = color_matrix_.cast<float>();
+  const Eigen::Vector3f gains = info.white_balance_gains.cast<float>();
+  // A channel saturated on the sensor must stay saturated after white balance: clip each
+  // white-balanced channel at the smallest gain (the level every channel reaches at full scale),
+  // so a clipped white is white, not magenta, then rescale to full scale.
+  const float clip = gains.minCoeff();
   for (int y = 0; y < raw.rows; ++y) {
     const cv::Vec3f* in = raw.ptr<cv::Vec3f>(y);
     cv::Vec3b* o = out.ptr<cv::Vec3b>(y);
     for (int x = 0; x < raw.cols; ++x) {
-      // Each channel saturates at full scale before the matrix, as in a real pipeline.
-      const Eigen::Vector3f v(std::min(in[x][0], 1.0f), std::min(in[x][1], 1.0f),
-                              std::min(in[x][2], 1.0f));
+      Eigen::Vector3f v;
+      for (int c = 0; c < 3; ++c) v[c] = std::min(std::min(in[x][c], 1.0f) * gains[c], clip) / clip;
       const Eigen::Vector3f rgb = m * v;
       for (int c = 0; c < 3; ++c) {
         const float clamped = std::clamp(rgb[c], 0.0f, 1.0f);

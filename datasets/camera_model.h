@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "datasets/camera_sensitivity.h"
 #include "engine/json_reader.h"
@@ -16,8 +18,14 @@
 
 namespace photomodel {
 
-enum class ExposureMode { kAuto, kFixed };
-enum class WhiteBalanceMode { kCalibrated, kFixed, kAuto };
+// kAuto: shutter first, then gain; kFullAuto (FCB-IX11A "Full Auto"): shutter fixed at
+// max_exposure_ms (1/60 s), auto iris (f_number .. max_f_number), then gain.
+enum class ExposureMode { kAuto, kFixed, kFullAuto };
+// kAuto (FCB-IX11A "AUTO"): grey world over the whole picture, limited to Planckian whites of
+// min_cct_k..max_cct_k; kOnePush: a white card under the lab light of `one_push_*`, set by the
+// simulator (CameraModel::SetOnePushWhite); kTemperature: a Planckian white at temperature_k
+// (the FCB's "Indoor" 3200 K and "Outdoor" 5800 K presets).
+enum class WhiteBalanceMode { kCalibrated, kFixed, kAuto, kOnePush, kTemperature };
 enum class TransferCurve { kBt709, kSrgb, kLinear };
 
 struct SimCameraSettings {
@@ -33,12 +41,21 @@ struct SimCameraSettings {
   double max_exposure_ms = 16.7;  // ...(NTSC field: 1/60 s)
   double max_gain_db = 18.0;      // kAuto: gain added when the longest exposure is not enough
   double target_level = 0.18;     // kAuto: mean white-balanced linear level (0-1 of full scale)
+  double max_f_number = 26.0;     // kFullAuto: the iris closes down to this (FCB-IX11A: F1.8-F26)
+  // > 0: the sensor's responsivity is set so that a 89.9 % white under a 3200 K light of this
+  // illuminance gives 50 % video (bt709) at f_number, 1/60 s and max_gain_db (a camera
+  // datasheet's "minimum illumination"; FCB-IX11A 1.5 lx). 0: quantum_efficiency as given.
+  double min_illumination_lux = 0.0;
   double full_well_e = 20000.0;   // electrons at clipping (= full scale at 0 dB)
   double read_noise_e = 12.0;     // electrons rms
   bool noise = true;              // false: expected values only (for tests and references)
   WhiteBalanceMode white_balance = WhiteBalanceMode::kCalibrated;
   std::string white_balance_reference = "FL11";        // kCalibrated: SPD of the one-push WB light
   Eigen::Vector3d white_balance_gains{1.0, 1.0, 1.0};  // kFixed
+  double min_cct_k = 3000.0, max_cct_k = 7500.0;       // kAuto: the whites it may choose
+  double temperature_k = 3200.0;                       // kTemperature
+  std::string one_push_light = "fluorescent";          // kOnePush: the lab light (lamp + ambient)
+  double one_push_lux = 700.0;                         //   and its lux-meter reading
   bool color_matrix = true;  // apply the 3x3 matrix fitted to sRGB on ColorChecker/CES under D65
   TransferCurve transfer = TransferCurve::kBt709;
   double blur_px = 0.5;  // Gaussian optical blur sigma in pixels (0: none)
@@ -54,6 +71,8 @@ struct ExposureInfo {
   double gain_db = 0;
   Eigen::Vector3d white_balance_gains{1, 1, 1};
   bool clipped_exposure = false;  // kAuto: the target could not be reached
+  double f_number = 0;            // the iris (0: the settings' f_number)
+  double white_cct_k = 0;         // white balance kAuto: the colour temperature chosen
 };
 Json ExposureInfoToJson(const ExposureInfo& info);
 
@@ -83,6 +102,15 @@ class CameraModel {
                   ExposureInfo* info = nullptr) const;
 
   const Eigen::Matrix3d& ColorMatrix() const { return color_matrix_; }
+  // One-push white balance: the gains that make a white under `irradiance` neutral.
+  void SetOnePushWhite(const Spectrum& irradiance);
+  // The white-balance gains (green 1) that make a white under `spd` neutral.
+  Eigen::Vector3d GainsForWhite(const Spectrum& spd) const;
+  // Auto white balance: the gains for a picture whose mean camera RGB is `mean`, and the
+  // colour temperature chosen (the Planckian white nearest in log chromaticity, within the range).
+  Eigen::Vector3d AutoWhiteGains(const Eigen::Vector3d& mean, double* cct_k = nullptr) const;
+  // The factor applied to quantum_efficiency to meet min_illumination_lux (1 when it is 0).
+  double ResponsivityScale() const { return responsivity_scale_; }
   // Raw camera RGB of a perfect white under `spd` (any scale): for white-balance calibration.
   Eigen::Vector3d WhiteResponse(const Spectrum& spd) const;
 
@@ -92,6 +120,8 @@ class CameraModel {
   std::array<Spectrum, 3> electron_weights_;
   Eigen::Matrix3d color_matrix_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d calibrated_gains_{1, 1, 1};
+  double responsivity_scale_ = 1.0;
+  std::vector<std::pair<double, Eigen::Vector3d>> planck_whites_;  // kAuto: (K, camera RGB)
   std::vector<uint8_t> transfer_lut_;  // linear [0, 1] in kLutSize steps -> 8-bit
 };
 

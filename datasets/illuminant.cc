@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "datasets/natural_light.h"
+
 #include "engine/error.h"
 #include "engine/json_reader.h"
 
@@ -36,6 +38,7 @@ std::vector<std::string> BuiltinIlluminantNames() {
 
 Spectrum LoadIlluminant(const std::string& name_or_path, const std::string& where,
                         const std::string& base_dir) {
+  if (auto formula = ParseFormulaSpd(name_or_path, where)) return *formula;
   for (const auto& s : Sources()) {
     for (const auto& n : s.names) {
       if (n != name_or_path) continue;
@@ -52,7 +55,7 @@ Spectrum LoadIlluminant(const std::string& name_or_path, const std::string& wher
       message += " (did you mean \"" + *near + "\"?)";
     message +=
         "; expected a built-in name (A, D65, FL1..FL12, LED-B1..B5, LED-BH1, LED-RGB1, LED-V1, "
-        "LED-V2) or a CSV path";
+        "LED-V2), \"planck:<kelvin>\", \"daylight:<kelvin>\" or a CSV path";
     throw InputError(where, message);
   }
   std::string path = name_or_path, column;

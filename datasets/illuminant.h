@@ -1,6 +1,7 @@
 // Light sources as spectral power distributions (SPDs) from data, never RGB guesses.
 // Built in by name: CIE A, D65, FL1..FL12 (CIE 15:2004) and LED-B1..B5, LED-BH1, LED-RGB1, LED-V1,
-// LED-V2 (CIE 15:2018), all from datasets/spectra; any other SPD from a CSV file
+// LED-V2 (CIE 15:2018), all from datasets/spectra; "planck:<kelvin>" and "daylight:<kelvin>"
+// (datasets/natural_light.h); any other SPD from a CSV file
 // ("path.csv" for its first spectrum column, "path.csv:COLUMN" for a named one).
 #pragma once
 

@@ -6,6 +6,7 @@
 
 #include "datasets/cloth_spec.h"
 #include "datasets/json_array.h"
+#include "datasets/simulation_preset.h"
 #include "engine/error.h"
 #include "engine/pose_json.h"
 #include "engine/synthetic_scene.h"
@@ -40,7 +41,14 @@ Condition ConditionFromJson(const JsonReader& r) {
   return c;
 }
 
+SimulationSettings ParseSettings(const JsonReader& r, const std::string& base_dir);
+
 }  // namespace
+
+std::string AmbientSpec::SpdName() const {
+  if (spd != "daylight") return spd;
+  return "daylight:" + NumberText(cct_k);
+}
 
 void ValidateLux(double lux, const std::string& where) {
   if (!(lux > 0 && lux <= 200000))
@@ -76,6 +84,24 @@ std::vector<FrameKey> SimulationSettings::Keys() const {
 }
 
 SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::string& base_dir) {
+  if (!r.json().is_object() || !r.Has("preset")) return ParseSettings(r, base_dir);
+  const SimulationPreset preset = LoadSimulationPreset(r.String("preset"), r.Where("preset"));
+  // The preset's own keys are checked on their own first, so that their errors name its file.
+  ParseSettings(JsonReader(preset.simulate, preset.path, "simulate"), base_dir);
+  Json overrides = r.json();
+  overrides.erase("preset");
+  const Json merged = MergeJsonObjects(preset.simulate, overrides);
+  // Errors in the merged object are the overrides': name the spec they came from.
+  const std::string path = r.PathOf(""), where = r.Where("");
+  const std::string source = path.empty() ? where : where.substr(0, where.size() - path.size() - 2);
+  SimulationSettings s = ParseSettings(JsonReader(merged, source, path), base_dir);
+  s.preset = preset.name;
+  return s;
+}
+
+namespace {
+
+SimulationSettings ParseSettings(const JsonReader& r, const std::string& base_dir) {
   // An experiment spec given where a simulation spec belongs: say so, instead of listing this
   // format's keys once for each of the experiment's.
   if (r.json().is_object() && r.json().contains("dataset") &&
@@ -86,7 +112,7 @@ SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::st
   r.RejectUnknownKeys({"seed", "cloths", "light_sources", "lux", "repeats", "model_conditions",
                        "lights", "camera", "model_camera_settings", "rig", "model_camera",
                        "background_rgb", "observation_pose", "pose_jitter", "wrinkles",
-                       "light_tilt_deg", "ground_truth"});
+                       "light_tilt_deg", "ground_truth", "preset", "deformation", "ambient"});
   SimulationSettings s;
   s.base_dir = base_dir;
   s.observation_pose = ObservationPose();
@@ -182,8 +208,25 @@ SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::st
   }
   s.light_tilt_deg = r.NumberIn("light_tilt_deg", 0, 80, s.light_tilt_deg);
   s.ground_truth = r.Bool("ground_truth", s.ground_truth);
+  if (r.Has("deformation")) {
+    const JsonReader d = r.Child("deformation");
+    d.RejectUnknownKeys({"rms_mm", "wavelength_mm"});
+    s.deformation.rms_mm = d.NumberIn("rms_mm", 0, 100, s.deformation.rms_mm);
+    s.deformation.wavelength_mm = d.NumberIn("wavelength_mm", 50, 5000, s.deformation.wavelength_mm);
+  }
+  if (r.Has("ambient")) {
+    const JsonReader a = r.Child("ambient");
+    a.RejectUnknownKeys({"lux", "spd", "cct_k", "spread"});
+    s.ambient.lux = a.NumberIn("lux", 0, 200000, s.ambient.lux);
+    s.ambient.spd = a.String("spd", s.ambient.spd);
+    s.ambient.cct_k = a.NumberIn("cct_k", 4000, 25000, s.ambient.cct_k);
+    s.ambient.spread = a.NumberIn("spread", 0, 2, s.ambient.spread);
+    if (s.ambient.spd.empty()) a.Fail("spd", "expected \"daylight\", an SPD name or a CSV path");
+  }
   return s;
 }
+
+}  // namespace
 
 Json SimulationSettingsToJson(const SimulationSettings& s) {
   Json lights = Json::object();
@@ -213,7 +256,15 @@ Json SimulationSettingsToJson(const SimulationSettings& s) {
       {"wrinkles",
        {{"amplitude_mm", s.wrinkle_amplitude_mm}, {"wavelength_mm", s.wrinkle_wavelength_mm}}},
       {"light_tilt_deg", s.light_tilt_deg},
-      {"ground_truth", s.ground_truth}};
+      {"ground_truth", s.ground_truth},
+      {"deformation",
+       {{"rms_mm", s.deformation.rms_mm}, {"wavelength_mm", s.deformation.wavelength_mm}}},
+      {"ambient",
+       {{"lux", s.ambient.lux},
+        {"spd", s.ambient.spd},
+        {"cct_k", s.ambient.cct_k},
+        {"spread", s.ambient.spread}}}};
+  if (!s.preset.empty()) out["preset"] = s.preset;
   if (!s.rig_path.empty()) out["rig"] = s.rig_path;
   if (!s.model_camera_path.empty()) out["model_camera"] = s.model_camera_path;
   return out;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "datasets/camera_model.h"
+#include "datasets/lab_deformation.h"
 #include "engine/frame_source.h"
 #include "engine/pose.h"
 
@@ -26,6 +27,18 @@ struct FlickerSpec {
 struct LightSpec {
   std::string spd;  // built-in SPD name or CSV path (see datasets/illuminant.h)
   FlickerSpec flicker;
+};
+
+// Light in the room besides the test lamp (daylight through the window the paper mentions, room
+// light): diffuse, unflickering. The frame's lux is what a lux meter at the cloth reads of the
+// total, so the lamp is dimmed to (lux - ambient); the lamp is off if the ambient alone exceeds it.
+struct AmbientSpec {
+  double lux = 0.0;              // mean ambient illuminance on the cloth (0: a dark room)
+  std::string spd = "daylight";  // "daylight" (CIE daylight at cct_k) or any SPD name / CSV
+  double cct_k = 6500.0;         // for "daylight": correlated colour temperature, 4000-25000 K
+  double spread = 0.0;           // relative sd (log-normal) of its level from frame to frame
+  // The SPD text LoadIlluminant understands ("daylight:6500" for the daylight default).
+  std::string SpdName() const;
 };
 
 struct SimulationSettings {
@@ -53,6 +66,9 @@ struct SimulationSettings {
   double wrinkle_wavelength_mm = 60.0;  // their typical wavelength
   double light_tilt_deg = 30.0;         // lamp direction from the table normal
   bool ground_truth = true;             // record the true pose with each frame
+  DeformationSpec deformation;          // re-placement between the model photo and each frame
+  AmbientSpec ambient;
+  std::string preset;                   // the preset these settings started from ("": none)
   std::string base_dir;                 // for relative paths in the spec
 
   std::map<std::string, LightSpec> ResolvedLights() const;
@@ -60,7 +76,8 @@ struct SimulationSettings {
   std::vector<FrameKey> Keys() const;
 };
 
-// `reader` is the settings object. `base_dir` resolves relative paths.
+// `reader` is the settings object. `base_dir` resolves relative paths. A "preset" key loads
+// datasets/presets/<name>.json and merges the other keys over it (datasets/simulation_preset.h).
 SimulationSettings SimulationSettingsFromJson(const JsonReader& reader,
                                               const std::string& base_dir);
 Json SimulationSettingsToJson(const SimulationSettings& settings);

@@ -17,6 +17,8 @@ namespace photomodel {
 namespace {
 
 constexpr int kWrinkleWaves = 5;
+constexpr const char* kAmbient = "#ambient";  // the ambient light's name in the caches
+constexpr int kDeformationPointStep = 4;      // texels between the cloth points of the fit
 
 struct Wave {
   double kx, ky, amplitude, phase;
@@ -59,6 +61,16 @@ StereoSimulator::StereoSimulator(SimulationSettings settings) : settings_(std::m
   for (const auto& l : settings_.light_sources) RelativeSpd(l);
   for (const auto& c : settings_.ResolvedModelConditions()) RelativeSpd(c.light_source);
   for (const auto& key : settings_.Keys()) Assets(key.cloth_id);
+  if (settings_.ambient.lux > 0) RelativeSpd(kAmbient);
+  // One-push white balance: a white card under the lab light (lamp dimmed + mean ambient).
+  for (auto* camera : {stereo_camera_.get(), model_camera_model_.get()}) {
+    const SimCameraSettings& c = camera->settings();
+    if (c.white_balance != WhiteBalanceMode::kOnePush) continue;
+    if (!lights_.count(c.one_push_light))
+      throw InputError("camera.white_balance.one_push.light_source",
+                       "unknown light source \"" + c.one_push_light + "\"");
+    camera->SetOnePushWhite(Irradiance(Condition{c.one_push_light, c.one_push_lux}));
+  }
 }
 
 const CameraModel& StereoSimulator::Camera(int camera_index) const {
@@ -69,6 +81,11 @@ const Spectrum& StereoSimulator::RelativeSpd(const std::string& light_source) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = spds_.find(light_source);
   if (it != spds_.end()) return it->second;
+  if (light_source == kAmbient)
+    return spds_
+        .emplace(light_source,
+                 LoadIlluminant(settings_.ambient.SpdName(), "ambient.spd", settings_.base_dir))
+        .first->second;
   auto light = lights_.find(light_source);
   if (light == lights_.end()) {
     std::vector<std::string> names;
@@ -83,13 +100,44 @@ const Spectrum& StereoSimulator::RelativeSpd(const std::string& light_source) {
   return spds_.emplace(light_source, spd).first->second;
 }
 
-Spectrum StereoSimulator::Irradiance(const Condition& condition) const {
-  auto light = lights_.find(condition.light_source);
-  if (light == lights_.end())
-    throw InputError("simulation", "unknown light source \"" + condition.light_source + "\"");
-  return ScaleToLux(LoadIlluminant(light->second.spd, "lights." + condition.light_source + ".spd",
-                                   settings_.base_dir),
-                    condition.lux);
+Spectrum StereoSimulator::Irradiance(const Condition& condition) {
+  const double ambient = settings_.ambient.lux;
+  Spectrum e = ScaleToLux(RelativeSpd(condition.light_source), LampLux(condition.lux, ambient));
+  if (ambient > 0) e = e + ScaleToLux(RelativeSpd(kAmbient), ambient);
+  return e;
+}
+
+double StereoSimulator::AmbientLux(const std::string& seed_name) const {
+  const AmbientSpec& a = settings_.ambient;
+  if (!(a.lux > 0)) return 0.0;
+  if (!(a.spread > 0)) return a.lux;
+  // Log-normal around the mean level (its mean is a.lux).
+  Rng rng(DeriveSeed(settings_.seed, "ambient/" + seed_name));
+  const double sigma = std::sqrt(std::log(1.0 + a.spread * a.spread));
+  return a.lux * std::exp(sigma * rng.Normal() - 0.5 * sigma * sigma);
+}
+
+const ClothDeformation& StereoSimulator::Deformation(const std::string& cloth_id, int repeat) {
+  const std::string key = cloth_id + "/r" + std::to_string(repeat);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = deformations_.find(key);
+    if (it != deformations_.end()) return *it->second;
+  }
+  const ClothAssets& a = Assets(cloth_id);
+  std::vector<Eigen::Vector2d> points;
+  if (settings_.deformation.rms_mm > 0) {
+    // The cloth's points: texel centres inside it (alpha > 0.5), on a grid, in the cloth frame.
+    for (int y = 0; y < a.alpha.rows; y += kDeformationPointStep)
+      for (int x = 0; x < a.alpha.cols; x += kDeformationPointStep)
+        if (a.alpha.at<float>(y, x) > 0.5f)
+          points.emplace_back((x + 0.5 - a.origin_texel.x) * a.texture.mm_per_texel,
+                              (y + 0.5 - a.origin_texel.y) * a.texture.mm_per_texel);
+  }
+  auto deformation = std::make_unique<ClothDeformation>(
+      points, settings_.deformation, DeriveSeed(settings_.seed, "deformation/" + key));
+  std::lock_guard<std::mutex> lock(mutex_);
+  return *deformations_.emplace(key, std::move(deformation)).first->second;
 }
 
 const ClothSpec& StereoSimulator::Cloth(const std::string& cloth_id) {
@@ -183,16 +231,36 @@ cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index,
                                                 const std::string& cloth_id,
                                                 const Condition& condition, uint64_t scene_seed) {
   ValidateLux(condition.lux, "condition " + condition.light_source);
+  const double ambient = settings_.ambient.lux;
+  Light light = ExpectedLight(camera_index, camera_from_table, cloth_id, condition.light_source,
+                              LampLux(condition.lux, ambient), ambient, scene_seed, nullptr);
+  if (!light.ambient.empty()) light.lamp += light.ambient;
+  return light.lamp;
+}
+
+StereoSimulator::Light StereoSimulator::ExpectedLight(
+    int camera_index, const RigidTransform& camera_from_table, const std::string& cloth_id,
+    const std::string& light_source, double lamp_lux, double ambient_lux, uint64_t scene_seed,
+    const ClothDeformation* deformation) {
   const cv::Mat map = PlaneMap(camera_index, camera_from_table);
+  const bool has_ambient = ambient_lux > 0;
   const cv::Vec3f sheet =
-      SheetResponse(condition.light_source, camera_index) * static_cast<float>(condition.lux);
-  cv::Mat out(map.size(), CV_32FC3, cv::Scalar::all(0));
+      SheetResponse(light_source, camera_index) * static_cast<float>(lamp_lux);
+  const cv::Vec3f sheet_ambient =
+      has_ambient ? SheetResponse(kAmbient, camera_index) * static_cast<float>(ambient_lux)
+                  : cv::Vec3f(0, 0, 0);
+  Light light;
+  light.lamp = cv::Mat(map.size(), CV_32FC3, cv::Scalar::all(0));
+  if (has_ambient) light.ambient = cv::Mat(map.size(), CV_32FC3, cv::Scalar::all(0));
   const Response* response = nullptr;
+  const Response* ambient_response = nullptr;
   const ClothAssets* assets = nullptr;
   if (!cloth_id.empty()) {
     assets = &Assets(cloth_id);
-    response = &GetResponse(cloth_id, condition.light_source, camera_index);
+    response = &GetResponse(cloth_id, light_source, camera_index);
+    if (has_ambient) ambient_response = &GetResponse(cloth_id, kAmbient, camera_index);
   }
+  if (deformation != nullptr && deformation->IsRigid()) deformation = nullptr;
   const double tilt = settings_.light_tilt_deg * M_PI / 180.0;
   const Eigen::Vector3d to_light(std::sin(tilt), 0.0, -std::cos(tilt));
   const double flat_shade = std::cos(tilt);
@@ -201,39 +269,43 @@ cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index,
   if (assets != nullptr)
     waves = WrinkleWaves(scene_seed, settings_.wrinkle_amplitude_mm * assets->spec.wrinkle_scale,
                          settings_.wrinkle_wavelength_mm);
-  const float lux = static_cast<float>(condition.lux);
+  const float lux = static_cast<float>(lamp_lux), ambient = static_cast<float>(ambient_lux);
   for (int v = 0; v < map.rows; ++v) {
     const cv::Vec2f* m = map.ptr<cv::Vec2f>(v);
-    cv::Vec3f* o = out.ptr<cv::Vec3f>(v);
+    cv::Vec3f* o = light.lamp.ptr<cv::Vec3f>(v);
+    cv::Vec3f* oa = has_ambient ? light.ambient.ptr<cv::Vec3f>(v) : nullptr;
     for (int u = 0; u < map.cols; ++u) {
-      const float x_mm = m[u][0], y_mm = m[u][1];
-      if (std::isnan(x_mm)) continue;  // the ray misses the table: black
-      if (assets == nullptr) {
-        o[u] = sheet;
-        continue;
+      if (std::isnan(m[u][0])) continue;  // the ray misses the table: black
+      o[u] = sheet;
+      if (oa != nullptr) oa[u] = sheet_ambient;
+      if (assets == nullptr) continue;
+      // The material point of the cloth that lies here (the inverse of the re-placement).
+      double x_mm = m[u][0], y_mm = m[u][1];
+      if (deformation != nullptr) {
+        const Eigen::Vector2d p = deformation->Undeform(Eigen::Vector2d(x_mm, y_mm));
+        x_mm = p.x();
+        y_mm = p.y();
       }
       // Bilinear, alpha-premultiplied lookup of the texel responses.
       const cv::Mat& t = response->electrons;
       const double tx = x_mm / assets->texture.mm_per_texel + assets->origin_texel.x - 0.5;
       const double ty = y_mm / assets->texture.mm_per_texel + assets->origin_texel.y - 0.5;
       const int x0 = static_cast<int>(std::floor(tx)), y0 = static_cast<int>(std::floor(ty));
-      if (x0 < -1 || y0 < -1 || x0 >= t.cols || y0 >= t.rows) {
-        o[u] = sheet;
-        continue;
-      }
+      if (x0 < -1 || y0 < -1 || x0 >= t.cols || y0 >= t.rows) continue;
       const float fx = static_cast<float>(tx - x0), fy = static_cast<float>(ty - y0);
-      cv::Vec4f s(0, 0, 0, 0);
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          const int x = x0 + dx, y = y0 + dy;
-          if (x < 0 || y < 0 || x >= t.cols || y >= t.rows) continue;
-          s += t.at<cv::Vec4f>(y, x) * ((dx ? fx : 1 - fx) * (dy ? fy : 1 - fy));
-        }
+      auto sample = [&](const cv::Mat& texels) {
+        cv::Vec4f s(0, 0, 0, 0);
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) {
+            const int x = x0 + dx, y = y0 + dy;
+            if (x < 0 || y < 0 || x >= texels.cols || y >= texels.rows) continue;
+            s += texels.at<cv::Vec4f>(y, x) * ((dx ? fx : 1 - fx) * (dy ? fy : 1 - fy));
+          }
+        return s;
+      };
+      const cv::Vec4f s = sample(t);
       const float alpha = s[3];
-      if (alpha <= 0) {
-        o[u] = sheet;
-        continue;
-      }
+      if (alpha <= 0) continue;
       // Wrinkles: the height field's gradient tilts the normal (towards the viewer: -z).
       double gx = 0, gy = 0;
       for (const Wave& w : waves) {
@@ -248,7 +320,7 @@ cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index,
       cloth *= shade;
       if (assets->spec.specular > 0 && n_dot_l > 0) {
         const Eigen::Vector3d to_camera =
-            (camera_in_table - Eigen::Vector3d(x_mm, y_mm, 0)).normalized();
+            (camera_in_table - Eigen::Vector3d(m[u][0], m[u][1], 0)).normalized();
         const Eigen::Vector3d half = (to_light + to_camera).normalized();
         const double n_dot_h = std::max(0.0, normal.dot(half));
         const double spec = assets->spec.specular * (assets->spec.shininess + 8) / 8 *
@@ -256,9 +328,14 @@ cv::Mat StereoSimulator::ExpectedElectronsPerMs(int camera_index,
         cloth += response->white * static_cast<float>(alpha * spec * shade);
       }
       o[u] = cloth * lux + sheet * (1.0f - alpha);
+      if (oa != nullptr) {
+        // Diffuse light from a wide window: no shading by the wrinkles, no highlight.
+        const cv::Vec4f a = sample(ambient_response->electrons);
+        oa[u] = cv::Vec3f(a[0], a[1], a[2]) * ambient + sheet_ambient * (1.0f - alpha);
+      }
     }
   }
-  return out;
+  return light;
 }
 
 double StereoSimulator::FlickerFactor(const std::string& light_source, double exposure_ms,
@@ -271,20 +348,42 @@ double StereoSimulator::FlickerFactor(const std::string& light_source, double ex
   return 1.0 + f.depth * (std::cos(w * t0) - std::cos(w * (t0 + t))) / (w * t);
 }
 
-cv::Mat StereoSimulator::Shoot(int camera_index, const cv::Mat& electrons_per_ms,
+cv::Mat StereoSimulator::Shoot(int camera_index, const Light& light,
                                const std::string& light_source, Rng& rng, Json* meta) {
   const CameraModel& camera = Camera(camera_index);
-  const ExposureInfo info = camera.Meter(electrons_per_ms);
-  const double flicker = FlickerFactor(light_source, info.exposure_ms, rng);
-  cv::Mat rgb = camera.Develop(camera.Expose(electrons_per_ms, info, flicker, rng), info);
-  if (meta != nullptr) {
-    *meta = ExposureInfoToJson(info);
-    (*meta)["flicker_factor"] = flicker;
+  cv::Mat rgb;
+  double flicker = 1.0;
+  if (light.ambient.empty()) {
+    const ExposureInfo info = camera.Meter(light.lamp);
+    flicker = FlickerFactor(light_source, info.exposure_ms, rng);
+    rgb = camera.Develop(camera.Expose(light.lamp, info, flicker, rng), info);
+    if (meta != nullptr) *meta = ExposureInfoToJson(info);
+  } else {
+    // The camera meters the total; only the lamp flickers.
+    const cv::Mat total = light.lamp + light.ambient;
+    const ExposureInfo info = camera.Meter(total);
+    flicker = FlickerFactor(light_source, info.exposure_ms, rng);
+    const cv::Mat flickered = light.lamp * flicker + light.ambient;
+    rgb = camera.Develop(camera.Expose(flickered, info, 1.0, rng), info);
+    if (meta != nullptr) *meta = ExposureInfoToJson(info);
   }
+  if (meta != nullptr) (*meta)["flicker_factor"] = flicker;
   return rgb;
 }
 
-Pose StereoSimulator::TruePose(const std::string& cloth_id, int repeat) const {
+Pose StereoSimulator::TruePose(const std::string& cloth_id, int repeat) {
+  const Pose placement = PlacementPose(cloth_id, repeat);
+  if (!(settings_.deformation.rms_mm > 0)) return placement;
+  // Model point p lies at Deform(p) in the placement's cloth frame, best matched by BestRigid(p).
+  const PlanarRigid& fit = Deformation(cloth_id, repeat).BestRigid();
+  RigidTransform correction = RigidTransform::Identity();
+  correction.linear() =
+      Eigen::AngleAxisd(fit.angle_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  correction.translation() = Eigen::Vector3d(fit.t.x(), fit.t.y(), 0.0);
+  return TransformToPose(PoseToTransform(placement) * correction);
+}
+
+Pose StereoSimulator::PlacementPose(const std::string& cloth_id, int repeat) const {
   if (settings_.jitter_translation_mm <= 0 && settings_.jitter_rotation_deg <= 0)
     return settings_.observation_pose;
   Rng rng(DeriveSeed(settings_.seed, "pose/" + cloth_id + "/r" + std::to_string(repeat)));
@@ -305,36 +404,49 @@ StereoFrame StereoSimulator::RenderFrame(const FrameKey& key) {
   Rng rng(DeriveSeed(settings_.seed, "frame/" + key.cloth_id + "/" + key.condition.light_source +
                                          "/" + LuxText(key.condition.lux) + "/r" +
                                          std::to_string(key.repeat)));
-  return RenderAt(key, TruePose(key.cloth_id, key.repeat), rng);
+  return RenderAt(key, PlacementPose(key.cloth_id, key.repeat), rng,
+                  &Deformation(key.cloth_id, key.repeat), TruePose(key.cloth_id, key.repeat));
 }
 
 StereoFrame StereoSimulator::RenderFrameAtPose(const FrameKey& key, const Pose& hand_from_cloth,
                                                int sequence_index) {
   Rng rng(DeriveSeed(settings_.seed, "moving/" + key.ToString() + "/" + std::to_string(sequence_index)));
-  return RenderAt(key, hand_from_cloth, rng);
+  return RenderAt(key, hand_from_cloth, rng, nullptr, hand_from_cloth);
 }
 
-StereoFrame StereoSimulator::RenderAt(const FrameKey& key, const Pose& pose, Rng& rng) {
+StereoFrame StereoSimulator::RenderAt(const FrameKey& key, const Pose& placement, Rng& rng,
+                                      const ClothDeformation* deformation, const Pose& truth) {
+  ValidateLux(key.condition.lux, "condition " + key.condition.light_source);
   const uint64_t scene_seed =
       DeriveSeed(settings_.seed, "scene/" + key.cloth_id + "/r" + std::to_string(key.repeat));
+  const double ambient = AmbientLux("frame/" + key.ToString());
+  const double lamp = LampLux(key.condition.lux, ambient);
   StereoFrame frame;
   frame.meta.key = key;
   Json sides[2];
   for (int side = 0; side < 2; ++side) {
-    const RigidTransform camera_from_table = rig_[side].camera_from_hand * PoseToTransform(pose);
-    const cv::Mat expected =
-        ExpectedElectronsPerMs(side, camera_from_table, key.cloth_id, key.condition, scene_seed);
+    const RigidTransform camera_from_table =
+        rig_[side].camera_from_hand * PoseToTransform(placement);
+    const Light light = ExpectedLight(side, camera_from_table, key.cloth_id,
+                                      key.condition.light_source, lamp, ambient, scene_seed,
+                                      deformation);
     (side == 0 ? frame.left_rgb : frame.right_rgb) =
-        Shoot(side, expected, key.condition.light_source, rng, &sides[side]);
+        Shoot(side, light, key.condition.light_source, rng, &sides[side]);
   }
-  if (settings_.ground_truth) frame.meta.ground_truth = pose;
+  if (settings_.ground_truth) frame.meta.ground_truth = truth;
   if (Cloth(key.cloth_id).symmetric) frame.meta.symmetries_deg = {180.0};
-  // A lux meter (the paper's MW700: +-5 % class) reading near the nominal value.
-  frame.meta.measured_lux = key.condition.lux * (1.0 + 0.02 * rng.Normal());
+  // A lux meter (the paper's MW700: +-5 % class) at the cloth, reading the total light.
+  frame.meta.measured_lux = (lamp + ambient) * (1.0 + 0.02 * rng.Normal());
   frame.meta.extra = Json{{"simulated", true},
                           {"spd", lights_.at(key.condition.light_source).spd},
                           {"left", sides[0]},
                           {"right", sides[1]}};
+  if (settings_.ambient.lux > 0) {
+    frame.meta.extra["lamp_lux"] = lamp;
+    frame.meta.extra["ambient_lux"] = ambient;
+  }
+  if (deformation != nullptr && !deformation->IsRigid())
+    frame.meta.extra["deformation_rms_mm"] = deformation->ResidualRms();
   return frame;
 }
 
@@ -345,15 +457,20 @@ ModelImagePair StereoSimulator::RenderModelImages(const std::string& cloth_id,
   const std::string base =
       "model/" + cloth_id + "/" + condition.light_source + "/" + LuxText(condition.lux);
   const uint64_t scene_seed = DeriveSeed(settings_.seed, "model-scene/" + cloth_id);
+  ValidateLux(condition.lux, "condition " + condition.light_source);
+  const double ambient = AmbientLux(base);
+  const double lamp = LampLux(condition.lux, ambient);
   ModelImagePair images;
   Rng background_rng(DeriveSeed(settings_.seed, base + "/background"));
-  images.background_rgb =
-      Shoot(2, ExpectedElectronsPerMs(2, camera_from_table, "", condition, scene_seed),
-            condition.light_source, background_rng, nullptr);
+  images.background_rgb = Shoot(2,
+                                ExpectedLight(2, camera_from_table, "", condition.light_source,
+                                              lamp, ambient, scene_seed, nullptr),
+                                condition.light_source, background_rng, nullptr);
   Rng cloth_rng(DeriveSeed(settings_.seed, base + "/cloth"));
-  images.cloth_rgb =
-      Shoot(2, ExpectedElectronsPerMs(2, camera_from_table, cloth_id, condition, scene_seed),
-            condition.light_source, cloth_rng, nullptr);
+  images.cloth_rgb = Shoot(2,
+                           ExpectedLight(2, camera_from_table, cloth_id, condition.light_source,
+                                         lamp, ambient, scene_seed, nullptr),
+                           condition.light_source, cloth_rng, nullptr);
   return images;
 }
 

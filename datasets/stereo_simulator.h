@@ -10,12 +10,19 @@
 // once and cached (the camera response is linear in the light, so lux only scales them); the
 // plane maps of the fixed cameras are cached per pose.
 //
+// The lab (issue 15): the cloth is re-placed between the model photo and each frame (pose jitter
+// plus a smooth non-rigid deformation per (cloth, repeat), datasets/lab_deformation.h; the true
+// pose is the best rigid alignment); ambient light (daylight through a window) adds to the lamp,
+// which is dimmed so that a lux meter at the cloth reads the frame's lux; each camera meters and
+// white-balances its own picture.
+//
 // Determinism: a frame depends only on the settings and its key: the noise seed is
 // DeriveSeed(seed, "frame/" + key), the wrinkles and pose jitter DeriveSeed(seed,
 // "scene/<cloth>/r<repeat>") (the cloth lies still while the light changes), model images
 // DeriveSeed(seed, "model/<cloth>/<condition>").
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -23,6 +30,7 @@
 
 #include "datasets/camera_model.h"
 #include "datasets/cloth_spec.h"
+#include "datasets/lab_deformation.h"
 #include "datasets/simulation_settings.h"
 #include "datasets/spectrum.h"
 #include "engine/frame_source.h"
@@ -41,8 +49,19 @@ class StereoSimulator {
   const ModelCamera& GetModelCamera() const { return model_camera_; }
   std::vector<FrameKey> Keys() const { return settings_.Keys(); }
 
-  // The true pose (hand_from_cloth) of a (cloth, repeat): the observation pose plus jitter.
-  Pose TruePose(const std::string& cloth_id, int repeat) const;
+  // The true pose (hand_from_cloth) of a (cloth, repeat): the observation pose plus jitter, then
+  // the best rigid alignment of the model onto the deformed cloth (docs/formats.md).
+  Pose TruePose(const std::string& cloth_id, int repeat);
+  // Where the cloth was laid (hand_from_cloth before deformation): the observation pose + jitter.
+  Pose PlacementPose(const std::string& cloth_id, int repeat) const;
+  // The re-placement deformation of a (cloth, repeat) (rigid when deformation.rms_mm is 0).
+  const ClothDeformation& Deformation(const std::string& cloth_id, int repeat);
+  // The ambient illuminance at one frame (drawn per frame around ambient.lux) and the lamp's
+  // share of the nominal lux (the lamp dimmed so that the meter reads the total; >= 0).
+  double AmbientLux(const std::string& seed_name) const;
+  static double LampLux(double nominal_lux, double ambient_lux) {
+    return std::max(0.0, nominal_lux - ambient_lux);
+  }
   StereoFrame RenderFrame(const FrameKey& key);
   // The frame of `key` with the cloth at `hand_from_cloth` instead of its true pose: a cloth
   // moving under the hand cameras (tracking). `sequence_index` seeds the noise of each frame.
@@ -58,8 +77,10 @@ class StereoSimulator {
                                  uint64_t scene_seed);
   const CameraModel& Camera(int camera_index) const;
   const ClothSpec& Cloth(const std::string& cloth_id);
-  // The spectral irradiance on the table (W/m^2/nm) for a condition.
-  Spectrum Irradiance(const Condition& condition) const;
+  // The spectral irradiance on the table (W/m^2/nm) for a condition: the lamp, dimmed, plus the
+  // ambient light at its mean level; its illuminance is the condition's lux (unless the ambient
+  // alone is brighter).
+  Spectrum Irradiance(const Condition& condition);
 
  private:
   struct ClothAssets {
@@ -76,12 +97,22 @@ class StereoSimulator {
   const Response& GetResponse(const std::string& cloth_id, const std::string& light_source,
                               int camera_index);
   cv::Vec3f SheetResponse(const std::string& light_source, int camera_index);
+  // Expected electrons per ms from the lamp (at lamp_lux) and from the ambient light (at
+  // ambient_lux; empty when 0), kept apart because only the lamp flickers.
+  struct Light {
+    cv::Mat lamp, ambient;
+  };
+  Light ExpectedLight(int camera_index, const RigidTransform& camera_from_table,
+                      const std::string& cloth_id, const std::string& light_source,
+                      double lamp_lux, double ambient_lux, uint64_t scene_seed,
+                      const ClothDeformation* deformation);
   const Spectrum& RelativeSpd(const std::string& light_source);
   cv::Mat PlaneMap(int camera_index, const RigidTransform& camera_from_table);
   double FlickerFactor(const std::string& light_source, double exposure_ms, Rng& rng) const;
-  cv::Mat Shoot(int camera_index, const cv::Mat& electrons_per_ms, const std::string& light_source,
-                Rng& rng, Json* meta);
-  StereoFrame RenderAt(const FrameKey& key, const Pose& pose, Rng& rng);
+  cv::Mat Shoot(int camera_index, const Light& light, const std::string& light_source, Rng& rng,
+                Json* meta);
+  StereoFrame RenderAt(const FrameKey& key, const Pose& placement, Rng& rng,
+                       const ClothDeformation* deformation, const Pose& truth);
 
   SimulationSettings settings_;
   std::map<std::string, LightSpec> lights_;
@@ -95,6 +126,7 @@ class StereoSimulator {
   std::map<std::string, std::unique_ptr<Response>> responses_;
   std::map<std::string, Spectrum> spds_;
   std::map<std::string, cv::Mat> plane_maps_;
+  std::map<std::string, std::unique_ptr<ClothDeformation>> deformations_;
 };
 
 }  // namespace photomodel

@@ -28,6 +28,7 @@ add_executable(datasets_tests
   datasets/colorimetry_test.cc
   datasets/dataset_test.cc
   datasets/image_io_test.cc
+  datasets/lab_twin_test.cc
   datasets/stereo_simulator_test.cc
 )
 target_link_libraries(datasets_tests PRIVATE photomodel_datasets photomodel_warnings GTest::gtest_main)
