@@ -112,9 +112,21 @@ int Run(int argc, char** argv) {
       }
     }
   };
-  std::thread other(worker);
-  worker();
+  // An error in either thread is reported after both stopped (a thread must not throw).
+  std::string error;
+  auto guarded = [&] {
+    try {
+      worker();
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (error.empty()) error = e.what();
+      next = cloths.size();
+    }
+  };
+  std::thread other(guarded);
+  guarded();
   other.join();
+  if (!error.empty()) throw InputError(spec_path, error);
 
   auto cell_mean = [&](const std::string& cloth, const std::string& light, double lux) {
     const std::string id = cloth + "|" + light + "|" + NumberText(lux);

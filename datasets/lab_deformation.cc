@@ -13,8 +13,6 @@ namespace {
 constexpr int kModes = 6;
 constexpr double kGridMm = 4.0;
 
-Eigen::Vector2d Perp(const Eigen::Vector2d& p) { return Eigen::Vector2d(-p.y(), p.x()); }
-
 }  // namespace
 
 Eigen::Vector2d PlanarRigid::Apply(const Eigen::Vector2d& p) const {
@@ -67,20 +65,22 @@ ClothDeformation::ClothDeformation(const std::vector<Eigen::Vector2d>& points,
                           Eigen::Vector2d(a * std::cos(push), a * std::sin(push)),
                           rng.Uniform(0, 2 * M_PI)});
   }
-  // Remove the linearised rigid part (shift + small spin) of the raw field by least squares.
+  // Remove the affine part (shift, spin, uniform and one-axis stretch, shear) of the raw field by
+  // least squares: a cloth does not stretch as a whole (its fabric is nearly inextensible), and a
+  // uniform stretch would be a change of scale that the search could take for a depth or a tilt.
   scale_ = 1.0;
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 6> ata = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> atb = Eigen::Matrix<double, 6, 1>::Zero();
   for (const auto& p : points) {
-    const Eigen::Vector2d u = Displacement(p), q = Perp(p);
-    Eigen::Matrix<double, 2, 3> a;
-    a << 1, 0, q.x(), 0, 1, q.y();
+    const Eigen::Vector2d u = Displacement(p);
+    Eigen::Matrix<double, 2, 6> a;
+    a << 1, 0, p.x(), p.y(), 0, 0, 0, 1, 0, 0, p.x(), p.y();
     ata += a.transpose() * a;
     atb += a.transpose() * u;
   }
-  const Eigen::Vector3d rigid = ata.fullPivLu().solve(atb);
-  shift_ = rigid.head<2>();
-  spin_ = rigid[2];
+  const Eigen::Matrix<double, 6, 1> affine = ata.fullPivLu().solve(atb);
+  shift_ = affine.head<2>();
+  linear_ << affine[2], affine[3], affine[4], affine[5];
   // Scale to the wanted residual: nearly linear in the scale, so a few fixed-point steps suffice.
   std::vector<Eigen::Vector2d> deformed(points.size());
   for (int iteration = 0; iteration < 6; ++iteration) {
@@ -115,14 +115,13 @@ ClothDeformation::ClothDeformation(const std::vector<Eigen::Vector2d>& points,
 
 Eigen::Vector2d ClothDeformation::Displacement(const Eigen::Vector2d& p) const {
   if (scale_ == 0.0) return Eigen::Vector2d::Zero();
-  Eigen::Vector2d u = -shift_ - spin_ * Perp(p);
+  Eigen::Vector2d u = -shift_ - linear_ * p;
   for (const Mode& m : modes_) u += m.amplitude * std::cos(m.k.dot(p) + m.phase);
   return scale_ * u;
 }
 
 Eigen::Matrix2d ClothDeformation::Gradient(const Eigen::Vector2d& p) const {
-  Eigen::Matrix2d g;
-  g << 0, spin_, -spin_, 0;  // d(-spin * perp(p))/dp
+  Eigen::Matrix2d g = -linear_;
   for (const Mode& m : modes_) g -= m.amplitude * m.k.transpose() * std::sin(m.k.dot(p) + m.phase);
   return scale_ * g;
 }

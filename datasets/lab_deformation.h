@@ -1,6 +1,7 @@
 // Re-placement of a cloth between the model photo and the robot's view: a smooth, non-rigid,
 // in-plane deformation field (a sum of a few long-wave modes with random directions, phases and
-// amplitudes), with its rigid part removed and scaled so that the rms distance of the cloth's
+// amplitudes), with its affine part removed (no net stretch, shear or turn: those would be a change
+// of scale or pose, not of drape) and scaled so that the rms distance of the cloth's
 // points from their best rigid alignment is exactly the setting. The true pose of a deformed cloth
 // is that best rigid alignment: the rotation about the normal and translation minimizing
 // sum |R p + t - f(p)|^2 over the cloth's points p (docs/formats.md "Ground truth of a deformed
@@ -58,8 +59,8 @@ class ClothDeformation {
   Eigen::Vector2d SolveUndeform(const Eigen::Vector2d& q) const;
 
   std::vector<Mode> modes_;
-  Eigen::Vector2d shift_ = Eigen::Vector2d::Zero();  // the removed rigid part (linearised)
-  double spin_ = 0.0;
+  Eigen::Vector2d shift_ = Eigen::Vector2d::Zero();  // the removed affine part
+  Eigen::Matrix2d linear_ = Eigen::Matrix2d::Zero();
   double scale_ = 0.0;
   PlanarRigid best_rigid_;
   double residual_rms_ = 0.0;

@@ -112,7 +112,7 @@ SimulationSettings ParseSettings(const JsonReader& r, const std::string& base_di
   r.RejectUnknownKeys({"seed", "cloths", "light_sources", "lux", "repeats", "model_conditions",
                        "lights", "camera", "model_camera_settings", "rig", "model_camera",
                        "background_rgb", "observation_pose", "pose_jitter", "wrinkles",
-                       "light_tilt_deg", "ground_truth", "preset", "deformation", "ambient"});
+                       "light_tilt_deg", "ground_truth", "preset", "deformation", "ambient", "replacement"});
   SimulationSettings s;
   s.base_dir = base_dir;
   s.observation_pose = ObservationPose();
@@ -214,6 +214,12 @@ SimulationSettings ParseSettings(const JsonReader& r, const std::string& base_di
     s.deformation.rms_mm = d.NumberIn("rms_mm", 0, 100, s.deformation.rms_mm);
     s.deformation.wavelength_mm = d.NumberIn("wavelength_mm", 50, 5000, s.deformation.wavelength_mm);
   }
+  if (r.Has("replacement")) {
+    const std::string v = r.String("replacement");
+    if (v != "per_repeat" && v != "per_frame")
+      r.Fail("replacement", "expected \"per_repeat\" or \"per_frame\", got \"" + v + "\"");
+    s.replace_per_frame = v == "per_frame";
+  }
   if (r.Has("ambient")) {
     const JsonReader a = r.Child("ambient");
     a.RejectUnknownKeys({"lux", "spd", "cct_k", "spread"});
@@ -259,6 +265,7 @@ Json SimulationSettingsToJson(const SimulationSettings& s) {
       {"ground_truth", s.ground_truth},
       {"deformation",
        {{"rms_mm", s.deformation.rms_mm}, {"wavelength_mm", s.deformation.wavelength_mm}}},
+      {"replacement", s.replace_per_frame ? "per_frame" : "per_repeat"},
       {"ambient",
        {{"lux", s.ambient.lux},
         {"spd", s.ambient.spd},

@@ -67,6 +67,10 @@ struct SimulationSettings {
   double light_tilt_deg = 30.0;         // lamp direction from the table normal
   bool ground_truth = true;             // record the true pose with each frame
   DeformationSpec deformation;          // re-placement between the model photo and each frame
+  // "replacement": false ("per_repeat"): one placement (jitter, wrinkles, deformation) per
+  // (cloth, repeat), the cloth lying still while the light changes; true ("per_frame"): every
+  // frame is laid down anew.
+  bool replace_per_frame = false;
   AmbientSpec ambient;
   std::string preset;                   // the preset these settings started from ("": none)
   std::string base_dir;                 // for relative paths in the spec

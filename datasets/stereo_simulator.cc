@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "datasets/cloth_texture.h"
@@ -117,14 +118,19 @@ double StereoSimulator::AmbientLux(const std::string& seed_name) const {
   return a.lux * std::exp(sigma * rng.Normal() - 0.5 * sigma * sigma);
 }
 
-const ClothDeformation& StereoSimulator::Deformation(const std::string& cloth_id, int repeat) {
-  const std::string key = cloth_id + "/r" + std::to_string(repeat);
+std::string StereoSimulator::PlacementName(const FrameKey& key) const {
+  if (settings_.replace_per_frame) return key.ToString();
+  return key.cloth_id + "/r" + std::to_string(key.repeat);
+}
+
+std::shared_ptr<const ClothDeformation> StereoSimulator::Deformation(const FrameKey& frame) {
+  const std::string key = PlacementName(frame);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = deformations_.find(key);
-    if (it != deformations_.end()) return *it->second;
+    if (it != deformations_.end()) return it->second;
   }
-  const ClothAssets& a = Assets(cloth_id);
+  const ClothAssets& a = Assets(frame.cloth_id);
   std::vector<Eigen::Vector2d> points;
   if (settings_.deformation.rms_mm > 0) {
     // The cloth's points: texel centres inside it (alpha > 0.5), on a grid, in the cloth frame.
@@ -134,10 +140,11 @@ const ClothDeformation& StereoSimulator::Deformation(const std::string& cloth_id
           points.emplace_back((x + 0.5 - a.origin_texel.x) * a.texture.mm_per_texel,
                               (y + 0.5 - a.origin_texel.y) * a.texture.mm_per_texel);
   }
-  auto deformation = std::make_unique<ClothDeformation>(
+  auto deformation = std::make_shared<const ClothDeformation>(
       points, settings_.deformation, DeriveSeed(settings_.seed, "deformation/" + key));
   std::lock_guard<std::mutex> lock(mutex_);
-  return *deformations_.emplace(key, std::move(deformation)).first->second;
+  if (deformations_.size() > 64) deformations_.clear();  // frames hold their own reference
+  return deformations_.emplace(key, deformation).first->second;
 }
 
 const ClothSpec& StereoSimulator::Cloth(const std::string& cloth_id) {
@@ -372,10 +379,22 @@ cv::Mat StereoSimulator::Shoot(int camera_index, const Light& light,
 }
 
 Pose StereoSimulator::TruePose(const std::string& cloth_id, int repeat) {
-  const Pose placement = PlacementPose(cloth_id, repeat);
+  if (settings_.replace_per_frame)
+    throw std::logic_error("TruePose(cloth, repeat) with per-frame replacement: pass the frame key");
+  return TruePose(FrameKey{cloth_id, Condition{}, repeat});
+}
+
+Pose StereoSimulator::PlacementPose(const std::string& cloth_id, int repeat) const {
+  if (settings_.replace_per_frame)
+    throw std::logic_error("PlacementPose(cloth, repeat) with per-frame replacement: pass the key");
+  return PlacementPose(FrameKey{cloth_id, Condition{}, repeat});
+}
+
+Pose StereoSimulator::TruePose(const FrameKey& key) {
+  const Pose placement = PlacementPose(key);
   if (!(settings_.deformation.rms_mm > 0)) return placement;
   // Model point p lies at Deform(p) in the placement's cloth frame, best matched by BestRigid(p).
-  const PlanarRigid& fit = Deformation(cloth_id, repeat).BestRigid();
+  const PlanarRigid fit = Deformation(key)->BestRigid();
   RigidTransform correction = RigidTransform::Identity();
   correction.linear() =
       Eigen::AngleAxisd(fit.angle_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -383,10 +402,10 @@ Pose StereoSimulator::TruePose(const std::string& cloth_id, int repeat) {
   return TransformToPose(PoseToTransform(placement) * correction);
 }
 
-Pose StereoSimulator::PlacementPose(const std::string& cloth_id, int repeat) const {
+Pose StereoSimulator::PlacementPose(const FrameKey& key) const {
   if (settings_.jitter_translation_mm <= 0 && settings_.jitter_rotation_deg <= 0)
     return settings_.observation_pose;
-  Rng rng(DeriveSeed(settings_.seed, "pose/" + cloth_id + "/r" + std::to_string(repeat)));
+  Rng rng(DeriveSeed(settings_.seed, "pose/" + PlacementName(key)));
   const double t = settings_.jitter_translation_mm,
                r = settings_.jitter_rotation_deg * M_PI / 180.0;
   RigidTransform hand_from_cloth = PoseToTransform(settings_.observation_pose);
@@ -404,8 +423,8 @@ StereoFrame StereoSimulator::RenderFrame(const FrameKey& key) {
   Rng rng(DeriveSeed(settings_.seed, "frame/" + key.cloth_id + "/" + key.condition.light_source +
                                          "/" + LuxText(key.condition.lux) + "/r" +
                                          std::to_string(key.repeat)));
-  return RenderAt(key, PlacementPose(key.cloth_id, key.repeat), rng,
-                  &Deformation(key.cloth_id, key.repeat), TruePose(key.cloth_id, key.repeat));
+  const std::shared_ptr<const ClothDeformation> deformation = Deformation(key);
+  return RenderAt(key, PlacementPose(key), rng, deformation.get(), TruePose(key));
 }
 
 StereoFrame StereoSimulator::RenderFrameAtPose(const FrameKey& key, const Pose& hand_from_cloth,
@@ -418,7 +437,7 @@ StereoFrame StereoSimulator::RenderAt(const FrameKey& key, const Pose& placement
                                       const ClothDeformation* deformation, const Pose& truth) {
   ValidateLux(key.condition.lux, "condition " + key.condition.light_source);
   const uint64_t scene_seed =
-      DeriveSeed(settings_.seed, "scene/" + key.cloth_id + "/r" + std::to_string(key.repeat));
+      DeriveSeed(settings_.seed, "scene/" + PlacementName(key));
   const double ambient = AmbientLux("frame/" + key.ToString());
   const double lamp = LampLux(key.condition.lux, ambient);
   StereoFrame frame;

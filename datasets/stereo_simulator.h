@@ -17,8 +17,9 @@
 // white-balances its own picture.
 //
 // Determinism: a frame depends only on the settings and its key: the noise seed is
-// DeriveSeed(seed, "frame/" + key), the wrinkles and pose jitter DeriveSeed(seed,
-// "scene/<cloth>/r<repeat>") (the cloth lies still while the light changes), model images
+// DeriveSeed(seed, "frame/" + key), the wrinkles, pose jitter and deformation DeriveSeed(seed,
+// "scene/<placement>") etc., the placement being "<cloth>/r<repeat>" (the cloth lies still while
+// the light changes) or, with "replacement": "per_frame", the frame key; model images
 // DeriveSeed(seed, "model/<cloth>/<condition>").
 #pragma once
 
@@ -49,13 +50,19 @@ class StereoSimulator {
   const ModelCamera& GetModelCamera() const { return model_camera_; }
   std::vector<FrameKey> Keys() const { return settings_.Keys(); }
 
-  // The true pose (hand_from_cloth) of a (cloth, repeat): the observation pose plus jitter, then
-  // the best rigid alignment of the model onto the deformed cloth (docs/formats.md).
-  Pose TruePose(const std::string& cloth_id, int repeat);
+  // The true pose (hand_from_cloth) of a frame: the observation pose plus jitter, then the best
+  // rigid alignment of the model onto the deformed cloth (docs/formats.md).
+  Pose TruePose(const FrameKey& key);
   // Where the cloth was laid (hand_from_cloth before deformation): the observation pose + jitter.
+  Pose PlacementPose(const FrameKey& key) const;
+  // The re-placement deformation of a frame (rigid when deformation.rms_mm is 0).
+  std::shared_ptr<const ClothDeformation> Deformation(const FrameKey& key);
+  // The same for "replacement": "per_repeat" (the default), where they depend on (cloth, repeat)
+  // only; with "per_frame" these throw std::logic_error (use the FrameKey overloads).
+  Pose TruePose(const std::string& cloth_id, int repeat);
   Pose PlacementPose(const std::string& cloth_id, int repeat) const;
-  // The re-placement deformation of a (cloth, repeat) (rigid when deformation.rms_mm is 0).
-  const ClothDeformation& Deformation(const std::string& cloth_id, int repeat);
+  // What a placement is named in seeds: "<cloth>/r<repeat>" per repeat, the frame key per frame.
+  std::string PlacementName(const FrameKey& key) const;
   // The ambient illuminance at one frame (drawn per frame around ambient.lux) and the lamp's
   // share of the nominal lux (the lamp dimmed so that the meter reads the total; >= 0).
   double AmbientLux(const std::string& seed_name) const;
@@ -126,7 +133,7 @@ class StereoSimulator {
   std::map<std::string, std::unique_ptr<Response>> responses_;
   std::map<std::string, Spectrum> spds_;
   std::map<std::string, cv::Mat> plane_maps_;
-  std::map<std::string, std::unique_ptr<ClothDeformation>> deformations_;
+  std::map<std::string, std::shared_ptr<const ClothDeformation>> deformations_;
 };
 
 }  // namespace photomodel

@@ -79,7 +79,8 @@ TEST(LabSimulatorTest, TheTruthIsThePlacementComposedWithTheBestRigidAlignment) 
   EXPECT_EQ(PoseToJson(rigid.TruePose("No.3", 0)), PoseToJson(rigid.PlacementPose("No.3", 0)));
   s.deformation.rms_mm = 20;
   StereoSimulator deformed(s);
-  const ClothDeformation& d = deformed.Deformation("No.3", 0);
+  const FrameKey key0{"No.3", Condition{"led", 700}, 0};
+  const ClothDeformation& d = *deformed.Deformation(key0);
   EXPECT_NEAR(d.ResidualRms(), 20.0, 0.02);
   // A model point p appears at placement * Deform(p); the truth maps p to placement * BestRigid(p).
   const RigidTransform placement = PoseToTransform(deformed.PlacementPose("No.3", 0));
@@ -88,7 +89,16 @@ TEST(LabSimulatorTest, TheTruthIsThePlacementComposedWithTheBestRigidAlignment) 
   const Eigen::Vector2d q = d.BestRigid().Apply(p);
   EXPECT_LT((truth * Eigen::Vector3d(p.x(), p.y(), 0) - placement * Eigen::Vector3d(q.x(), q.y(), 0)).norm(), 1e-6);
   // Each repeat is its own re-placement; the frame records the truth.
-  EXPECT_GT((deformed.Deformation("No.3", 1).Deform(p) - d.Deform(p)).norm(), 0.1);
+  EXPECT_GT((deformed.Deformation(FrameKey{"No.3", Condition{"led", 700}, 1})->Deform(p) - d.Deform(p)).norm(), 0.1);
+  // Per repeat the cloth lies still while the light changes; per frame each frame is laid anew.
+  EXPECT_EQ(deformed.Deformation(FrameKey{"No.3", Condition{"fluorescent", 100}, 0}).get(), &d);
+  SimulationSettings per_frame = s;
+  per_frame.replace_per_frame = true;
+  StereoSimulator anew(per_frame);
+  const FrameKey other{"No.3", Condition{"fluorescent", 100}, 0};
+  EXPECT_GT((anew.Deformation(key0)->Deform(p) - anew.Deformation(other)->Deform(p)).norm(), 0.1);
+  EXPECT_NE(PoseToJson(anew.TruePose(key0)), PoseToJson(anew.TruePose(other)));
+  EXPECT_NEAR(anew.Deformation(other)->ResidualRms(), 20.0, 0.02);
   const StereoFrame frame = deformed.RenderFrame(FrameKey{"No.3", Condition{"led", 700}, 0});
   ASSERT_TRUE(frame.meta.ground_truth.has_value());
   EXPECT_EQ(PoseToJson(*frame.meta.ground_truth), PoseToJson(deformed.TruePose("No.3", 0)));
