@@ -101,6 +101,8 @@ void SimCameraSettings::Validate(const std::string& where) const {
   if (!(max_gain_db >= 0 && max_gain_db <= 48))
     throw InputError(where, "exposure.max_gain_db: expected 0-48 dB");
   if (!(blur_px >= 0 && blur_px <= 10)) throw InputError(where, "blur_px: expected 0-10 pixels");
+  if (!(chroma_blur_px >= 0 && chroma_blur_px <= 20))
+    throw InputError(where, "chroma_blur_px: expected 0-20 pixels");
   if (!(max_f_number >= f_number))
     throw InputError(where, "exposure.max_f_number: must not be below f_number");
   if (!(min_cct_k >= 1000 && max_cct_k <= 25000 && min_cct_k < max_cct_k))
@@ -144,14 +146,15 @@ Json SimCameraSettingsToJson(const SimCameraSettings& s) {
               {"color_matrix", s.color_matrix},
               {"transfer", ToString(s.transfer)},
               {"blur_px", s.blur_px},
-              {"min_illumination_lux", s.min_illumination_lux}};
+              {"min_illumination_lux", s.min_illumination_lux},
+              {"chroma_blur_px", s.chroma_blur_px}};
 }
 
 SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"sensitivity", "f_number", "pixel_pitch_um", "quantum_efficiency",
                        "optics_transmission", "exposure", "full_well_e", "read_noise_e", "noise",
                        "white_balance", "color_matrix", "transfer", "blur_px",
-                       "min_illumination_lux"});
+                       "min_illumination_lux", "chroma_blur_px"});
   SimCameraSettings s;
   s.sensitivity = r.String("sensitivity", s.sensitivity);
   s.f_number = r.NumberIn("f_number", 0.5, 64, s.f_number);
@@ -230,6 +233,7 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
     r.Fail("transfer", "expected \"bt709\", \"srgb\" or \"linear\", got \"" + transfer + "\"");
   s.blur_px = r.NumberIn("blur_px", 0, 10, s.blur_px);
   s.min_illumination_lux = r.NumberIn("min_illumination_lux", 0, 1000, s.min_illumination_lux);
+  s.chroma_blur_px = r.NumberIn("chroma_blur_px", 0, 20, s.chroma_blur_px);
   s.Validate(r.Where());
   return s;
 }
@@ -475,6 +479,18 @@ cv::Mat CameraModel::Develop(const cv::Mat& raw, const ExposureInfo& info) const
         o[x][c] = transfer_lut_[static_cast<int>(clamped * kLutSize + 0.5f)];
       }
     }
+  }
+  if (settings_.chroma_blur_px > 0) {
+    // Video chroma bandwidth: blur Cr and Cb along the lines, keep luma (BT.601 on the encoded
+    // signal, as the video encoder does).
+    cv::Mat ycrcb;
+    cv::cvtColor(out, ycrcb, cv::COLOR_RGB2YCrCb);
+    std::vector<cv::Mat> planes;
+    cv::split(ycrcb, planes);
+    for (int c = 1; c <= 2; ++c)
+      cv::GaussianBlur(planes[c], planes[c], cv::Size(0, 0), settings_.chroma_blur_px, 1e-3);
+    cv::merge(planes, ycrcb);
+    cv::cvtColor(ycrcb, out, cv::COLOR_YCrCb2RGB);
   }
   return out;
 }

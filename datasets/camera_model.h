@@ -59,6 +59,10 @@ struct SimCameraSettings {
   bool color_matrix = true;  // apply the 3x3 matrix fitted to sRGB on ColorChecker/CES under D65
   TransferCurve transfer = TransferCurve::kBt709;
   double blur_px = 0.5;  // Gaussian optical blur sigma in pixels (0: none)
+  // Horizontal Gaussian sigma (pixels) of the chroma (Cb, Cr) of the video signal: the narrow
+  // chroma bandwidth of NTSC video (Y/C: about 1.3 MHz against 4.2 MHz for luma; at 640 pixels
+  // per 52.6 us active line that is a -3 dB point at 0.107 cycles/pixel, sigma 1.24). 0: none.
+  double chroma_blur_px = 0.0;
   void Validate(const std::string& where) const;
 };
 Json SimCameraSettingsToJson(const SimCameraSettings& settings);

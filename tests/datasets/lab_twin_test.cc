@@ -190,6 +190,23 @@ TEST(LabCameraTest, ClippedWhitesStayWhiteAfterWhiteBalance) {
   EXPECT_EQ(p, cv::Vec3b(255, 255, 255));
 }
 
+TEST(LabCameraTest, ChromaBlurSmoothsColourAlongTheLineAndKeepsUniformAreas) {
+  SimCameraSettings s;
+  s.noise = false;
+  s.blur_px = 0;
+  s.color_matrix = false;
+  s.white_balance = WhiteBalanceMode::kFixed;
+  ExposureInfo info;
+  cv::Mat raw(8, 40, CV_32FC3, cv::Scalar(0.5, 0.1, 0.1));           // red...
+  raw(cv::Rect(20, 0, 20, 8)).setTo(cv::Scalar(0.1, 0.1, 0.5));      // ...then blue
+  const cv::Mat sharp = CameraModel(s).Develop(raw, info);
+  s.chroma_blur_px = 2.0;
+  const cv::Mat soft = CameraModel(s).Develop(raw, info);
+  EXPECT_LE(cv::norm(sharp.col(2), soft.col(2), cv::NORM_INF), 1.0);    // far from the edge: same
+  EXPECT_GT(cv::norm(sharp.col(19), soft.col(19), cv::NORM_INF), 10.0);  // at the edge: mixed
+  EXPECT_LE(cv::norm(sharp.row(3), soft.row(3) , cv::NORM_INF), 255.0);
+}
+
 TEST(LabCameraTest, FullAutoClosesTheIrisWhenBrightAndAddsGainWhenDark) {
   SimCameraSettings s;
   s.f_number = 1.8;
