@@ -14,7 +14,12 @@ echo '{"preset": "paper_lab"}' > "$lab"
 row() {  # name, spec, --set arguments...
   local name=$1 spec=$2
   shift 2
-  "$tool" "$spec" "$@" | awk -v name="$name" '
+  local out
+  if ! out=$("$tool" "$spec" "$@" 2>&1); then
+    printf '| %s | fails: %s | | | | |\n' "$name" "${out#*json: }"
+    return
+  fi
+  echo "$out" | awk -v name="$name" '
     /^fluorescent +mean F/ { ff=$4; fr=$12; fs=$16 }
     /^led +mean F/         { lf=$4; lr=$12; ls=$16 }
     /matched cells/        { gap=$8; p=$13; sub(/\);?/, "", p) }
