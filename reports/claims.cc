@@ -417,8 +417,10 @@ Section BuildClaimsSection(const ReportContext& c) {
       "differences. C3/C4: Spearman's rho over lux per cloth, with a bootstrap interval over the "
       "trials, and a permutation test of the mean rho across cloths. C5 uses the trials' "
       "recognised positions. C6 counts a peak at a declared symmetric turn of the truth as at the "
-      "truth. Intervals over trials show GA-seed spread on one frame per condition, not the "
-      "spread between frames. C1-C4 are also evaluated on the paper's own Tables 1 and 2."});
+      "truth. Intervals over trials resample the trials of each lux level: where a condition has "
+      "one frame that is GA-seed spread on one image, not the spread between frames (the findings "
+      "say how many conditions have one frame). C1-C4 are also evaluated on the paper's own "
+      "Tables 1 and 2."});
   for (const auto& setting : Settings(c.run->trials)) {
     Table t;
     t.id = "claims" + (Settings(c.run->trials).size() > 1 ? "_" + FileStem(setting) : "");
