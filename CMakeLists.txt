@@ -40,6 +40,7 @@ add_subdirectory(engine)
 add_subdirectory(datasets)
 add_subdirectory(hw)
 add_subdirectory(reports)
+add_subdirectory(labfit)
 add_subdirectory(apps/photomodel)
 
 if(PHOTOMODEL_BUILD_TESTS)

@@ -38,6 +38,9 @@ std::vector<std::string> GridCloths(const FitnessGrid& grid, const std::string& 
 }
 
 constexpr double kAlpha = 0.05;
+// The cloths the paper names as exceptions to C3 and C4 (paper_tables.json "claims").
+const std::vector<std::string> kC3Exceptions = {"No.2", "No.6"};
+const std::vector<std::string> kC4Exceptions = {"No.11"};
 constexpr int kPermutations = 10000;
 constexpr uint64_t kClaimsSeed = 0x636c61696d73ull;  // fixed: the same run, the same intervals
 
@@ -366,6 +369,12 @@ ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const 
   return r;
 }
 
+std::vector<ClaimResult> EvaluateTableClaims(const FitnessGrid& grid, double threshold) {
+  return {EvaluateC1(grid, threshold), EvaluateC2(grid),
+          EvaluateTrend(grid, "C3", "fluorescent", -1, kC3Exceptions),
+          EvaluateTrend(grid, "C4", "led", +1, kC4Exceptions)};
+}
+
 std::vector<ClaimResult> EvaluateClaims(const ReportContext& c, const std::string& setting) {
   const auto trials =
       Select(c.run->trials, [&](const TrialRecord& t) { return t.setting == setting; });
@@ -382,16 +391,13 @@ std::vector<ClaimResult> EvaluateClaims(const ReportContext& c, const std::strin
   std::vector<ClaimResult> claims = {
       EvaluateC1(best, c.recognition_threshold),
       EvaluateC2(means),
-      EvaluateTrend(means, "C3", "fluorescent", -1, {"No.2", "No.6"}, samples),
-      EvaluateTrend(means, "C4", "led", +1, {"No.11"}, samples),
+      EvaluateTrend(means, "C3", "fluorescent", -1, kC3Exceptions, samples),
+      EvaluateTrend(means, "C4", "led", +1, kC4Exceptions, samples),
       EvaluateC5(c, trials),
       EvaluateC6(c)};
   if (c.paper) {
-    const FitnessGrid paper = GridOfPaper(*c.paper);
-    const std::vector<ClaimResult> on_paper = {
-        EvaluateC1(paper, c.paper->recognition_threshold), EvaluateC2(paper),
-        EvaluateTrend(paper, "C3", "fluorescent", -1, {"No.2", "No.6"}),
-        EvaluateTrend(paper, "C4", "led", +1, {"No.11"})};
+    const std::vector<ClaimResult> on_paper =
+        EvaluateTableClaims(GridOfPaper(*c.paper), c.paper->recognition_threshold);
     for (size_t i = 0; i < on_paper.size(); ++i) {
       claims[i].paper_verdict = on_paper[i].verdict;
       claims[i].paper_numbers = on_paper[i].numbers;

@@ -47,6 +47,10 @@ ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const 
                           int sign, const std::vector<std::string>& exceptions,
                           const std::vector<CellSamples>& samples = {});
 
+// C1-C4 on one table of fitness values (the paper's Tables 1-2, or a simulated lab's prediction),
+// with the paper's exceptions to C3 (No.2, No.6) and C4 (No.11); `threshold` for C1.
+std::vector<ClaimResult> EvaluateTableClaims(const FitnessGrid& grid, double threshold);
+
 std::vector<ClaimResult> EvaluateClaims(const ReportContext& context, const std::string& setting);
 Section BuildClaimsSection(const ReportContext& context);
 

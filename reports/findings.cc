@@ -48,13 +48,7 @@ std::string PaperAgreement(const ReportContext& c, const std::vector<const Trial
   double sum_sq = 0;
   for (size_t i = 0; i < ours.size(); ++i) sum_sq += (ours[i] - theirs[i]) * (ours[i] - theirs[i]);
   const double mo = Mean(ours), mt = Mean(theirs);
-  double sxy = 0, sxx = 0, syy = 0;
-  for (size_t i = 0; i < ours.size(); ++i) {
-    sxy += (ours[i] - mo) * (theirs[i] - mt);
-    sxx += (ours[i] - mo) * (ours[i] - mo);
-    syy += (theirs[i] - mt) * (theirs[i] - mt);
-  }
-  const double r = sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : NAN;
+  const double r = PearsonR(ours, theirs);
   return "Against the paper's Tables 1-2 (" + std::to_string(ours.size()) +
          " cells, best of trials as the paper's one result): Pearson r = " + FormatNumber(r, 2) +
          ", RMS difference " + FormatNumber(std::sqrt(sum_sq / double(ours.size())), 3) +

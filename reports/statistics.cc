@@ -149,18 +149,22 @@ TestResult TwoProportionZTest(size_t k_a, size_t n_a, size_t k_b, size_t n_b) {
   return r;
 }
 
-double SpearmanRho(const std::vector<double>& x, const std::vector<double>& y) {
+double PearsonR(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size() || x.size() < 2) return kNan;
-  const std::vector<double> rx = AverageRanks(x), ry = AverageRanks(y);
-  const double mx = Mean(rx), my = Mean(ry);
+  const double mx = Mean(x), my = Mean(y);
   double sxy = 0, sxx = 0, syy = 0;
-  for (size_t i = 0; i < rx.size(); ++i) {
-    sxy += (rx[i] - mx) * (ry[i] - my);
-    sxx += (rx[i] - mx) * (rx[i] - mx);
-    syy += (ry[i] - my) * (ry[i] - my);
+  for (size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
   }
   if (sxx <= 0 || syy <= 0) return kNan;
   return sxy / std::sqrt(sxx * syy);
+}
+
+double SpearmanRho(const std::vector<double>& x, const std::vector<double>& y) {
+  if (x.size() != y.size() || x.size() < 2) return kNan;
+  return PearsonR(AverageRanks(x), AverageRanks(y));
 }
 
 }  // namespace photomodel

@@ -39,6 +39,8 @@ TestResult WelchTTest(const std::vector<double>& a, const std::vector<double>& b
 TestResult MannWhitneyTest(const std::vector<double>& a, const std::vector<double>& b);
 // Pooled two-proportion z test of p_b - p_a (k successes of n).
 TestResult TwoProportionZTest(size_t k_a, size_t n_a, size_t k_b, size_t n_b);
+// Pearson's correlation coefficient; NaN when n < 2 or a side is constant.
+double PearsonR(const std::vector<double>& x, const std::vector<double>& y);
 // Spearman's rank correlation (average ranks for ties); NaN when n < 2 or a side is constant.
 double SpearmanRho(const std::vector<double>& x, const std::vector<double>& y);
 

@@ -139,3 +139,18 @@ foreach(fault kill_random full_disk read_only concurrent_sessions)
   add_test(NAME fault_${fault} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}_test.sh $<TARGET_FILE:photomodel>)
   set_tests_properties(fault_${fault} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
+
+# Fitting the simulated lab to a measured table (labfit/, docs/lab_fit.md): parameter sets, the CSV
+# table, the held-out split, recovery of known parameters from a synthetic table, the preset.
+add_executable(labfit_tests
+  labfit/cell_split_test.cc
+  labfit/fit_parameters_test.cc
+  labfit/lab_fit_test.cc
+  labfit/measured_table_test.cc
+)
+target_link_libraries(labfit_tests PRIVATE photomodel_labfit photomodel_warnings GTest::gtest_main)
+target_compile_definitions(labfit_tests PRIVATE PHOTOMODEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(labfit_tests DISCOVERY_TIMEOUT 60)
+# photomodel fit-lab's bad inputs: exit 2 naming the file and field; --check on the shipped set.
+add_test(NAME labfit_cli_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit_lab_cli_test.sh $<TARGET_FILE:photomodel>
+         ${CMAKE_SOURCE_DIR})

@@ -20,5 +20,6 @@ add_executable(photomodel
   cmd_merge.cc
   cmd_run.cc
   cmd_slurm.cc
+  cmd_fit_lab.cc
 )
-target_link_libraries(photomodel PRIVATE photomodel_engine photomodel_datasets photomodel_reports photomodel_hw photomodel_warnings)
+target_link_libraries(photomodel PRIVATE photomodel_engine photomodel_datasets photomodel_reports photomodel_labfit photomodel_hw photomodel_warnings)

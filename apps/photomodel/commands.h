@@ -21,5 +21,6 @@ int RunCapture(int argc, char** argv);
 int RunRun(int argc, char** argv);
 int RunMerge(int argc, char** argv);
 int RunSlurm(int argc, char** argv);
+int RunFitLab(int argc, char** argv);
 
 }  // namespace photomodel::cli

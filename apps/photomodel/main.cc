@@ -24,6 +24,7 @@ const Command kCommands[] = {
     {"render", photomodel::cli::RunRender, "render an ideal synthetic stereo pair"},
     {"rig-import", photomodel::cli::RunRigImport, "OpenCV stereo calibration -> rig JSON"},
     {"simulate", photomodel::cli::RunSimulate, "render a dataset with the spectral stereo simulator"},
+    {"fit-lab", photomodel::cli::RunFitLab, "fit the simulated lab to a measured fitness table -> preset"},
     {"dataset", photomodel::cli::RunDataset, "check or summarise a dataset directory"},
     {"report", photomodel::cli::RunReport, "run directory -> tables, figures, report; --compare"},
     {"export-bop", photomodel::cli::RunExportBop, "run directory -> BOP dataset + results files"},

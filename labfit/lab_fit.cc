@@ -1,0 +1,114 @@
+#include "labfit/lab_fit.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <mutex>
+
+#include "datasets/simulation_settings.h"
+#include "engine/batch/progress.h"
+#include "engine/error.h"
+
+namespace photomodel {
+namespace {
+
+FitnessGrid CellsOf(const FitnessGrid& prediction, const FitnessGrid& cells) {
+  FitnessGrid out;
+  for (const auto& c : cells)
+    if (const auto v = GridLookup(prediction, c.light_source, c.cloth, c.lux))
+      out.push_back({c.light_source, c.cloth, c.lux, *v});
+  return out;
+}
+
+}  // namespace
+
+LabFitPlan PlanLabFit(const LabFitInput& input) {
+  LabFitPlan plan;
+  plan.start = input.base.is_null() ? Json::object() : input.base;
+  plan.start.merge_patch(input.parameters.simulate);
+  plan.resolved = SimulationSettingsToJson(SimulationSettingsFromJson(
+      JsonReader(plan.start, input.base_source.empty() ? "start settings" : input.base_source),
+      input.evaluation.base_dir));
+  CheckAgainstSimulator(input.parameters, plan.start, plan.resolved, input.evaluation.base_dir);
+  plan.split = SplitTable(input.table.cells, input.split, input.table.source);
+  CheckPredictable(plan.start, input.table.cells, input.evaluation);
+  plan.evaluations = input.search.Evaluations(input.parameters.parameters.size());
+  plan.frames = static_cast<size_t>(input.evaluation.repeats) *
+                (static_cast<size_t>(plan.evaluations) * plan.split.fit.size() +
+                 2 * input.table.cells.size());
+  return plan;
+}
+
+std::string DescribePlan(const LabFitInput& input, const LabFitPlan& plan) {
+  return std::to_string(input.parameters.parameters.size()) + " parameters, " +
+         std::to_string(plan.split.fit.size()) + " fit cells, " +
+         std::to_string(plan.split.held_out.size()) + " held out, " +
+         std::to_string(plan.evaluations) + " CMA-ES evaluations (population " +
+         std::to_string(input.search.PopulationFor(input.parameters.parameters.size())) + ", " +
+         std::to_string(input.search.generations) + " generations), at most " +
+         std::to_string(plan.frames) + " frames rendered";
+}
+
+LabFitResult FitLab(const LabFitInput& input) {
+  const std::clock_t cpu_start = std::clock();
+  const auto wall_start = std::chrono::steady_clock::now();
+  const LabFitPlan plan = PlanLabFit(input);
+  const SplitCells& split = plan.split;
+  const Json& resolved = plan.resolved;
+  LabFitResult result;
+  result.start = plan.start;
+  result.fit_cells = split.fit;
+  result.held_out_cells = split.held_out;
+
+  const LabEvaluator evaluator(input.evaluation);
+  const size_t dimensions = input.parameters.parameters.size();
+  const size_t frames_per_lab = static_cast<size_t>(input.evaluation.repeats);
+  ProgressReporter progress("fit-lab", plan.frames, 0, input.progress_terminal, input.progress);
+  auto step = [&] { progress.Step(); };
+
+  // The start lab on every cell: what the fit improves on.
+  result.start_prediction = evaluator.Predict(result.start, input.table.cells, step);
+  result.start_fit = Distance(CellsOf(result.start_prediction, split.fit), split.fit);
+  result.start_held_out = Distance(CellsOf(result.start_prediction, split.held_out), split.held_out);
+
+  // The objective: RMS over the fit cells. A choice parameter maps many points to one lab: each
+  // distinct lab is simulated once.
+  std::map<std::string, double> simulated;
+  const UnitObjective objective = [&](const std::vector<double>& u) {
+    const Json simulate = SimulateAt(input.parameters, result.start, resolved, u);
+    const std::string key = simulate.dump();
+    if (const auto it = simulated.find(key); it != simulated.end()) {
+      for (size_t i = 0; i < frames_per_lab * split.fit.size(); ++i) progress.Step();
+      return it->second;
+    }
+    const double rms = Distance(evaluator.Predict(simulate, split.fit, step), split.fit).rms;
+    simulated[key] = rms;
+    return rms;
+  };
+  result.search = MinimizeWithCmaes(objective, dimensions, input.search);
+  result.labs_simulated = static_cast<int64_t>(simulated.size());
+  result.fitted_unit = result.search.best;
+  for (size_t i = 0; i < dimensions; ++i)
+    result.fitted_values.push_back(input.parameters.parameters[i].ValueAt(result.fitted_unit[i]));
+  result.fitted = SimulateAt(input.parameters, result.start, resolved, result.fitted_unit);
+
+  // The fitted lab on every cell: the fit cells again (the same frames: the same F) and the
+  // held-out ones it never saw.
+  result.fitted_prediction = evaluator.Predict(result.fitted, input.table.cells, step);
+  progress.Finish();
+  result.fit = Distance(CellsOf(result.fitted_prediction, split.fit), split.fit);
+  result.held_out = Distance(CellsOf(result.fitted_prediction, split.held_out), split.held_out);
+  result.all = Distance(result.fitted_prediction, input.table.cells);
+
+  const double threshold = input.recognition_threshold;
+  result.claims_measured = EvaluateTableClaims(input.table.cells, threshold);
+  result.claims_held_out = EvaluateTableClaims(CellsOf(result.fitted_prediction, split.held_out), threshold);
+  result.claims_predicted = EvaluateTableClaims(result.fitted_prediction, threshold);
+  result.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace photomodel

@@ -1,0 +1,54 @@
+#include "labfit/lab_fit_report.h"
+
+#include "reports/table.h"
+#include "reports/trial_groups.h"
+
+namespace photomodel {
+
+std::string LabFitSummary(const LabFitInput& input, const LabFitResult& r) {
+  std::string out = "fit-lab: " + input.table.source + ", " + std::to_string(r.fit_cells.size()) +
+                    " fit cells (" + input.split.Describe() + "), " +
+                    std::to_string(r.held_out_cells.size()) + " held out\n";
+  out += "objective: RMS of F at the true pose (no GA) - measured fitness, over the fit cells\n";
+  out += "CMA-ES: " + std::to_string(r.search.evaluations) + " evaluations (" +
+         std::to_string(r.labs_simulated) + " distinct labs simulated), seed " +
+         std::to_string(input.search.seed) + "; CPU " + FormatNumber(r.cpu_seconds, 1) +
+         " s, wall " + FormatNumber(r.wall_seconds, 1) + " s\n\nfitted parameters:\n";
+  const auto& set = input.parameters.parameters;
+  for (size_t i = 0; i < set.size(); ++i) {
+    const auto& p = set[i];
+    out += "  " + p.pointer + " = " + r.fitted_values[i].dump() + "  (" + p.name + "; " +
+           (p.IsChoice() ? std::to_string(p.choices.size()) + " choices"
+                         : "bounds " + FormatNumber(p.lower, 4) + " - " + FormatNumber(p.upper, 4)) +
+           ")\n";
+  }
+  out += "\ndistance to the table:\n";
+  out += "  start lab, fit cells:      " + DescribeDistance(r.start_fit) + "\n";
+  out += "  start lab, held-out cells: " + DescribeDistance(r.start_held_out) + "\n";
+  out += "  fitted lab, fit cells:     " + DescribeDistance(r.fit) + "\n";
+  out += "  fitted lab, held-out cells: " + DescribeDistance(r.held_out) + "\n";
+  out += "  fitted lab, all cells:     " + DescribeDistance(r.all) + "\n";
+  out += "\nclaims (held-out cells | whole prediction | the measured table):\n";
+  for (size_t i = 0; i < r.claims_predicted.size(); ++i) {
+    out += "  " + r.claims_predicted[i].id + ": " + ToString(r.claims_held_out[i].verdict) + " | " +
+           ToString(r.claims_predicted[i].verdict) + " | " + ToString(r.claims_measured[i].verdict) +
+           "\n      held out: " + r.claims_held_out[i].numbers +
+           "\n      prediction: " + r.claims_predicted[i].numbers + "\n";
+  }
+  return out;
+}
+
+std::string LabFitCellsCsv(const LabFitResult& r) {
+  std::string out = "cloth,light_source,lux,part,measured,start,fitted\n";
+  for (const auto* part : {&r.fit_cells, &r.held_out_cells})
+    for (const auto& c : *part) {
+      const auto start = GridLookup(r.start_prediction, c.light_source, c.cloth, c.lux);
+      const auto fitted = GridLookup(r.fitted_prediction, c.light_source, c.cloth, c.lux);
+      out += CsvField(c.cloth) + "," + CsvField(c.light_source) + "," + LuxText(c.lux) + "," +
+             (part == &r.fit_cells ? "fit" : "held_out") + "," + FormatNumber(c.value, 4) + "," +
+             (start ? FormatNumber(*start, 4) : "") + "," + (fitted ? FormatNumber(*fitted, 4) : "") + "\n";
+    }
+  return out;
+}
+
+}  // namespace photomodel

@@ -1,0 +1,105 @@
+// End to end on a small synthetic table made by the simulator itself at known parameter values: the
+// fit must find them again, the held-out cells must be predicted, and the preset must reproduce
+// the prediction. Few cells and a small budget so it runs in seconds; deterministic (seeded
+// simulator and CMA-ES).
+#include "labfit/lab_fit.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/error.h"
+#include "labfit/lab_preset.h"
+
+namespace photomodel {
+namespace {
+
+FitnessGrid Cells(const std::vector<std::string>& cloths, const std::vector<std::string>& lights,
+                  const std::vector<double>& lux) {
+  FitnessGrid cells;
+  for (const auto& l : lights)
+    for (const auto& c : cloths)
+      for (double x : lux) cells.push_back({l, c, x, 0.0});
+  return cells;
+}
+
+// The stereo cameras' fixed red white-balance gain; the model camera keeps its calibrated one.
+Json Lab(double red_gain) {
+  return Json{{"camera", {{"white_balance", {{"mode", "fixed"}, {"gains", {red_gain, 1.0, 1.0}}}}}},
+              {"model_camera_settings", Json::object()}};
+}
+
+FitParameterSet RedGainSet() {
+  FitParameterSet set;
+  set.path = "test set";
+  set.parameters.push_back(FitParameter{"red gain", "/camera/white_balance/gains/0", 0.8, 2.6, {}, "test"});
+  return set;
+}
+
+LabFitInput SyntheticFit(double true_gain, const FitnessGrid& cells) {
+  LabFitInput in;
+  in.evaluation.jobs = 2;
+  in.parameters = RedGainSet();
+  in.base = Lab(1.0);  // the start: far from the truth
+  const LabEvaluator evaluator(in.evaluation);
+  in.table = {"synthetic", evaluator.Predict(Lab(true_gain), cells)};
+  in.split.fit_lux = {700};
+  in.search.generations = 6;
+  in.search.seed = 7;
+  return in;
+}
+
+TEST(LabFit, RecoversAKnownWhiteBalanceGainAndPredictsTheHeldOutCells) {
+  const double truth = 1.9;
+  const LabFitInput in = SyntheticFit(truth, Cells({"No.3", "No.7"}, {"fluorescent"}, {700, 1300}));
+  const LabFitResult r = FitLab(in);
+  ASSERT_EQ(r.fitted_values.size(), 1u);
+  EXPECT_NEAR(r.fitted_values[0].get<double>(), truth, 0.15);
+  EXPECT_EQ(r.fit_cells.size(), 2u);
+  EXPECT_EQ(r.held_out_cells.size(), 2u);
+  // The fit improves on the start, and the fitted lab also predicts the cells it never saw.
+  EXPECT_LT(r.fit.rms, r.start_fit.rms);
+  EXPECT_LT(r.held_out.rms, r.start_held_out.rms);
+  EXPECT_LT(r.held_out.rms, 0.05);
+  // The reported fit distance is the search's best, recomputed on the same frames.
+  EXPECT_DOUBLE_EQ(r.fit.rms, r.search.best_value);
+  EXPECT_EQ(r.search.evaluations, in.search.Evaluations(1));
+
+  // The preset is readable as a preset and reproduces the fitted lab's prediction.
+  const Json preset = LabPresetJson(in, r, "test lab", {"photomodel fit-lab --test", "2026-01-01T00:00:00Z"});
+  const Json simulate = ReadLabPresetSimulate(preset, "preset.json", "");
+  EXPECT_EQ(preset["provenance"]["parameters"][0]["pointer"], "/camera/white_balance/gains/0");
+  EXPECT_EQ(preset["provenance"]["optimizer"]["seed"], 7);
+  EXPECT_DOUBLE_EQ(preset["provenance"]["held_out"]["rms"].get<double>(), r.held_out.rms);
+  const LabEvaluator evaluator(in.evaluation);
+  const FitnessGrid again = evaluator.Predict(simulate, r.fitted_prediction);
+  for (size_t i = 0; i < again.size(); ++i) EXPECT_DOUBLE_EQ(again[i].value, r.fitted_prediction[i].value);
+}
+
+TEST(LabFit, RecoversAKnownLampSpectrumAmongChoices) {
+  LabFitInput in;
+  in.evaluation.jobs = 2;
+  in.parameters.path = "test set";
+  in.parameters.parameters.push_back(
+      FitParameter{"LED", "/lights/led/spd", 0, 0, {"LED-B1", "LED-B3", "LED-B5", "LED-V1"}, "test"});
+  const Json truth = {{"lights", {{"led", {{"spd", "LED-B5"}}}}}};
+  const LabEvaluator evaluator(in.evaluation);
+  in.table = {"synthetic", evaluator.Predict(truth, Cells({"No.11", "No.3"}, {"led"}, {700, 1000}))};
+  in.split.fit_lux = {700};
+  in.search.generations = 3;
+  const LabFitResult r = FitLab(in);
+  EXPECT_EQ(r.fitted_values[0], "LED-B5");
+  EXPECT_DOUBLE_EQ(r.fit.rms, 0.0);
+  EXPECT_DOUBLE_EQ(r.held_out.rms, 0.0);
+  EXPECT_LE(r.labs_simulated, 4);  // each choice simulated once
+}
+
+TEST(LabFit, RefusesAStartTheSimulatorRefuses) {
+  LabFitInput in;
+  in.parameters = RedGainSet();
+  in.base = Json{{"wrinkles", {{"amplitude", 1}}}};
+  in.table = {"synthetic", Cells({"No.1"}, {"fluorescent"}, {700, 1300})};
+  in.split.fit_lux = {700};
+  EXPECT_THROW(PlanLabFit(in), InputError);
+}
+
+}  // namespace
+}  // namespace photomodel
