@@ -52,7 +52,7 @@ TEST(LabFit, RecoversAKnownWhiteBalanceGainAndPredictsTheHeldOutCells) {
   const LabFitInput in = SyntheticFit(truth, Cells({"No.3", "No.7"}, {"fluorescent"}, {700, 1300}));
   const LabFitResult r = FitLab(in);
   ASSERT_EQ(r.fitted_values.size(), 1u);
-  EXPECT_NEAR(r.fitted_values[0].get<double>(), truth, 0.15);
+  EXPECT_NEAR(r.fitted_values[0].get<double>(), truth, 0.05);  // 1.878 here: F is flat near the truth
   EXPECT_EQ(r.fit_cells.size(), 2u);
   EXPECT_EQ(r.held_out_cells.size(), 2u);
   // The fit improves on the start, and the fitted lab also predicts the cells it never saw.
