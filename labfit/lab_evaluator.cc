@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <mutex>
 #include <set>
 
 #include "datasets/cloth_spec.h"
@@ -44,7 +45,8 @@ LabEvaluator::LabEvaluator(LabEvaluationOptions options) : options_(std::move(op
 }
 
 FitnessGrid LabEvaluator::Predict(const Json& simulate, const FitnessGrid& cells,
-                                  const std::function<void()>& on_frame) const {
+                                  const std::function<void()>& on_frame,
+                                  std::vector<std::string>* without_model) const {
   SimulationSettings settings =
       SimulationSettingsFromJson(JsonReader(simulate, "simulate"), options_.base_dir);
   // Only what the cells need is set up (the constructor prepares every listed cloth).
@@ -72,13 +74,26 @@ FitnessGrid LabEvaluator::Predict(const Json& simulate, const FitnessGrid& cells
   std::map<std::string, std::vector<size_t>> by_cloth;
   for (size_t i = 0; i < cells.size(); ++i) by_cloth[cells[i].cloth].push_back(i);
   FitnessGrid out = cells;
+  std::mutex missing_mutex;
+  std::vector<std::string> missing;
   for (const auto& [cloth, indices] : by_cloth) {
     pool_->Submit([&, cloth = cloth, indices = indices] {
       const ModelImagePair images = simulator.RenderModelImages(cloth, reference);
-      PhotoModel model = BuildPhotoModel(images.background_rgb, images.cloth_rgb,
-                                         simulator.GetModelCamera(), options_.model);
-      model.Validate("photo-model of " + cloth + " (" + reference.light_source + ", " +
-                     LuxText(reference.lux) + " lx)");
+      PhotoModel model;
+      try {
+        model = BuildPhotoModel(images.background_rgb, images.cloth_rgb, simulator.GetModelCamera(),
+                                options_.model);
+        model.Validate("photo-model of " + cloth);
+      } catch (const InputError&) {  // this lab cannot make the cloth's model: nothing recognised
+        for (size_t i : indices) {
+          out[i].value = 0;
+          if (on_frame)
+            for (int r = 0; r < options_.repeats; ++r) on_frame();
+        }
+        std::lock_guard<std::mutex> lock(missing_mutex);
+        missing.push_back(cloth);
+        return;
+      }
       for (size_t i : indices) {
         double sum = 0;
         for (int r = 0; r < options_.repeats; ++r) {
@@ -96,6 +111,10 @@ FitnessGrid LabEvaluator::Predict(const Json& simulate, const FitnessGrid& cells
     });
   }
   pool_->Wait();
+  if (without_model) {
+    std::sort(missing.begin(), missing.end(), NaturalLess);
+    *without_model = missing;
+  }
   return out;
 }
 

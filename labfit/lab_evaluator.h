@@ -41,8 +41,12 @@ class LabEvaluator {
   // the lab `simulate` (a "simulate" settings object). `on_frame` (may be empty) is called after
   // each rendered frame, from a worker thread. Throws InputError on settings the simulator refuses
   // or on a cell whose light source it does not know.
+  // A lab whose model photo of a cloth yields no photo-model (no pixel differs in hue from the
+  // background: a white balance that greys the cloth out) cannot recognise that cloth: its cells
+  // get F = 0, the cloth is listed in `without_model` (if given), and no frame is rendered for it.
   FitnessGrid Predict(const Json& simulate, const FitnessGrid& cells,
-                      const std::function<void()>& on_frame = {}) const;
+                      const std::function<void()>& on_frame = {},
+                      std::vector<std::string>* without_model = nullptr) const;
 
  private:
   LabEvaluationOptions options_;

@@ -68,7 +68,8 @@ LabFitResult FitLab(const LabFitInput& input) {
   auto step = [&] { progress.Step(); };
 
   // The start lab on every cell: what the fit improves on.
-  result.start_prediction = evaluator.Predict(result.start, input.table.cells, step);
+  result.start_prediction =
+      evaluator.Predict(result.start, input.table.cells, step, &result.start_without_model);
   result.start_fit = Distance(CellsOf(result.start_prediction, split.fit), split.fit);
   result.start_held_out = Distance(CellsOf(result.start_prediction, split.held_out), split.held_out);
 
@@ -82,7 +83,10 @@ LabFitResult FitLab(const LabFitInput& input) {
       for (size_t i = 0; i < frames_per_lab * split.fit.size(); ++i) progress.Step();
       return it->second;
     }
-    const double rms = Distance(evaluator.Predict(simulate, split.fit, step), split.fit).rms;
+    std::vector<std::string> without_model;
+    const double rms =
+        Distance(evaluator.Predict(simulate, split.fit, step, &without_model), split.fit).rms;
+    result.labs_without_a_model += !without_model.empty();
     simulated[key] = rms;
     return rms;
   };
@@ -95,7 +99,8 @@ LabFitResult FitLab(const LabFitInput& input) {
 
   // The fitted lab on every cell: the fit cells again (the same frames: the same F) and the
   // held-out ones it never saw.
-  result.fitted_prediction = evaluator.Predict(result.fitted, input.table.cells, step);
+  result.fitted_prediction =
+      evaluator.Predict(result.fitted, input.table.cells, step, &result.fitted_without_model);
   progress.Finish();
   result.fit = Distance(CellsOf(result.fitted_prediction, split.fit), split.fit);
   result.held_out = Distance(CellsOf(result.fitted_prediction, split.held_out), split.held_out);

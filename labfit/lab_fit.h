@@ -43,6 +43,9 @@ struct LabFitResult {
   std::vector<ClaimResult> claims_measured, claims_held_out, claims_predicted;
   CmaesSearchResult search;
   int64_t labs_simulated = 0;  // distinct settings simulated (a choice parameter repeats some)
+  // Cloths whose photo-model the lab could not make (their F counted 0; lab_evaluator.h).
+  std::vector<std::string> start_without_model, fitted_without_model;
+  int64_t labs_without_a_model = 0;  // simulated labs in the search that lost at least one cloth
   double cpu_seconds = 0, wall_seconds = 0;
 };
 

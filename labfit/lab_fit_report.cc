@@ -28,6 +28,14 @@ std::string LabFitSummary(const LabFitInput& input, const LabFitResult& r) {
   out += "  fitted lab, fit cells:     " + DescribeDistance(r.fit) + "\n";
   out += "  fitted lab, held-out cells: " + DescribeDistance(r.held_out) + "\n";
   out += "  fitted lab, all cells:     " + DescribeDistance(r.all) + "\n";
+  auto list = [](const std::vector<std::string>& cloths) {
+    std::string text;
+    for (const auto& c : cloths) text += (text.empty() ? "" : ", ") + c;
+    return text.empty() ? std::string("none") : text;
+  };
+  out += "cloths without a photo-model (F = 0): start lab " + list(r.start_without_model) +
+         "; fitted lab " + list(r.fitted_without_model) + "; " +
+         std::to_string(r.labs_without_a_model) + " of the labs searched lost at least one\n";
   out += "\nclaims (held-out cells | whole prediction | the measured table):\n";
   for (size_t i = 0; i < r.claims_predicted.size(); ++i) {
     out += "  " + r.claims_predicted[i].id + ": " + ToString(r.claims_held_out[i].verdict) + " | " +

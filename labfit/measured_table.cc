@@ -57,9 +57,11 @@ MeasuredTable ParseFitnessTableCsv(const std::string& text, const std::string& s
   int line_number = 0;
   int column_of[4] = {-1, -1, -1, -1};  // kColumns -> field index
   bool have_header = false;
-  auto where = [&](size_t field) {
-    return source + ":" + std::to_string(line_number) +
-           (field == std::string::npos ? "" : ":" + std::to_string(field + 1));
+  auto where = [&](size_t field) {  // "file:line" or "file:line:column"
+    std::string out = source;
+    out.append(":").append(std::to_string(line_number));
+    if (field != std::string::npos) out.append(":").append(std::to_string(field + 1));
+    return out;
   };
   while (std::getline(in, line)) {
     ++line_number;

@@ -195,7 +195,7 @@ int RunFitLab(int argc, char** argv) {
   a.sigma0 = args.GetDouble("sigma0", 0.3);
   if (!(a.sigma0 > 0 && a.sigma0 <= 1)) throw InputError("--sigma0", "expected 0 < value <= 1");
   a.seed = static_cast<uint64_t>(IntegerOption(args, "seed", 2019, 0, 2147483647));
-  for (int i = 0; i < argc; ++i) a.command += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i) a.command.append(i ? " " : "").append(argv[i]);
   return FitLab(a);
 }
 
