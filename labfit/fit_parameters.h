@@ -2,7 +2,7 @@
 // settings object (datasets/README.md, "Simulation spec") with bounds and the source that makes
 // them plausible, or a "choice" among listed values (a lamp spectrum among the built-in ones).
 // Read from a parameter-set file (format: docs/lab_fit.md; shipped:
-// datasets/presets/paper_lab.fit.json). At most kMaxFitParameters, so that a fit stays a fit.
+// datasets/fit_parameters/paper_lab.json). At most kMaxFitParameters, so that a fit stays a fit.
 #pragma once
 
 #include <string>

@@ -130,7 +130,7 @@ long IntegerOption(const Args& args, const std::string& name, long fallback, lon
 }  // namespace
 
 int RunFitLab(int argc, char** argv) {
-  const std::string default_parameters = DataDir() + "/datasets/presets/paper_lab.fit.json";
+  const std::string default_parameters = DataDir() + "/datasets/fit_parameters/paper_lab.json";
   Args args(
       "fit-lab",
       "Fit at most 6 unknown physical parameters of the simulated lab (a parameter-set file: JSON "
@@ -141,7 +141,7 @@ int RunFitLab(int argc, char** argv) {
       "the summary (distances, Pearson r, claims C1-C4 on the held-out cells) on stdout. "
       "docs/lab_fit.md. Usage: photomodel fit-lab --out PRESET.json [options]",
       {{"out", "PRESET.json", "the fitted lab preset to write (required unless --check)"},
-       {"parameters", "FILE", "parameter set (default datasets/presets/paper_lab.fit.json)"},
+       {"parameters", "FILE", "parameter set (default datasets/fit_parameters/paper_lab.json)"},
        {"table", "FILE.csv", "measured table, columns cloth,light_source,lux,fitness (default: the "
                              "paper's Tables 1-2, reports/data/paper_tables.json)"},
        {"base", "FILE", "simulate settings the parameters are written over (default {}: the plain lab)"},

@@ -101,7 +101,7 @@ TEST(FitParameters, WritesIntoMissingContainersKeepingArrayDefaults) {
 
 TEST(FitParameters, ShippedPaperLabSetIsValid) {
   const FitParameterSet set = ReadFitParameterSet(std::string(PHOTOMODEL_SOURCE_DIR) +
-                                                  "/datasets/presets/paper_lab.fit.json");
+                                                  "/datasets/fit_parameters/paper_lab.json");
   EXPECT_LE(set.parameters.size(), kMaxFitParameters);
   Json start = Json::object();
   start.merge_patch(set.simulate);
