@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 
+#include "datasets/simulation_preset.h"
 #include "datasets/simulation_settings.h"
 #include "engine/batch/progress.h"
 #include "engine/error.h"
@@ -25,8 +26,18 @@ FitnessGrid CellsOf(const FitnessGrid& prediction, const FitnessGrid& cells) {
 
 LabFitPlan PlanLabFit(const LabFitInput& input) {
   LabFitPlan plan;
-  plan.start = input.base.is_null() ? Json::object() : input.base;
-  plan.start.merge_patch(input.parameters.simulate);
+  plan.start = MergeJsonObjects(input.base.is_null() ? Json::object() : input.base,
+                                input.parameters.simulate);
+  // A start naming a preset is spelled out, so the fitted preset stands on its own (a preset
+  // cannot name another).
+  if (plan.start.contains("preset")) {
+    const JsonReader r(plan.start, input.base_source.empty() ? input.parameters.path : input.base_source);
+    const SimulationPreset preset = LoadSimulationPreset(r.String("preset"), r.Where("preset"));
+    plan.start_preset = preset.name;
+    Json overrides = plan.start;
+    overrides.erase("preset");
+    plan.start = MergeJsonObjects(preset.simulate, overrides);
+  }
   plan.resolved = SimulationSettingsToJson(SimulationSettingsFromJson(
       JsonReader(plan.start, input.base_source.empty() ? "start settings" : input.base_source),
       input.evaluation.base_dir));
@@ -58,6 +69,7 @@ LabFitResult FitLab(const LabFitInput& input) {
   const Json& resolved = plan.resolved;
   LabFitResult result;
   result.start = plan.start;
+  result.start_preset = plan.start_preset;
   result.fit_cells = split.fit;
   result.held_out_cells = split.held_out;
 

@@ -21,7 +21,9 @@ namespace photomodel {
 
 struct LabFitInput {
   FitParameterSet parameters;
-  Json base = Json::object();  // the --base simulate object (the parameter set's "simulate" goes over it)
+  // The --base simulate object; the parameter set's "simulate" is merged over it (objects key by
+  // key, datasets/simulation_preset.h MergeJsonObjects).
+  Json base = Json::object();
   std::string base_source;     // where `base` came from ("" : the plain clean lab, {})
   MeasuredTable table;
   CellSplit split;
@@ -34,6 +36,7 @@ struct LabFitInput {
 
 struct LabFitResult {
   Json start;                      // the simulate object the fit starts from (base + the set's)
+  std::string start_preset;        // the preset it was spelled out from, if any
   Json fitted;                     // start with the fitted values written in
   std::vector<Json> fitted_values; // one per parameter
   std::vector<double> fitted_unit; // their unit-cube coordinates
@@ -52,7 +55,8 @@ struct LabFitResult {
 // What a fit will do, checked before anything is simulated: InputError on a bad split, start
 // settings or a parameter the simulator refuses.
 struct LabFitPlan {
-  Json start;     // `base` with the parameter set's "simulate" merged over it (RFC 7386)
+  Json start;     // `base` with the parameter set's "simulate" merged over it, a preset spelled out
+  std::string start_preset;  // the preset the start named, if any
   Json resolved;  // the start with every default spelled out (SimulationSettingsToJson)
   SplitCells split;
   int64_t evaluations = 0;  // CMA-ES evaluations (population x (generations + 1))

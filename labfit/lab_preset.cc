@@ -1,8 +1,6 @@
 #include "labfit/lab_preset.h"
 
-#include "datasets/simulation_settings.h"
 #include "engine/batch/manifest.h"
-#include "engine/error.h"
 
 namespace photomodel {
 namespace {
@@ -53,7 +51,8 @@ Json LabPresetJson(const LabFitInput& input, const LabFitResult& r, const std::s
                      {"labs_simulated", r.labs_simulated},
                      {"labs_without_a_model", r.labs_without_a_model}}},
       {"cloths_without_a_model", {{"start", r.start_without_model}, {"fitted", r.fitted_without_model}}},
-      {"start", {{"settings", r.start},
+      {"start", {{"preset", r.start_preset.empty() ? Json(nullptr) : Json(r.start_preset)},
+                 {"settings", r.start},
                  {"fit", TableDistanceToJson(r.start_fit)},
                  {"held_out", TableDistanceToJson(r.start_held_out)}}},
       {"fit", TableDistanceToJson(r.fit)},
@@ -65,17 +64,6 @@ Json LabPresetJson(const LabFitInput& input, const LabFitResult& r, const std::s
       {"cpu_seconds", r.cpu_seconds},
       {"wall_seconds", r.wall_seconds}};
   return Json{{"description", description}, {"provenance", provenance}, {"simulate", r.fitted}};
-}
-
-Json ReadLabPresetSimulate(const Json& preset, const std::string& source, const std::string& base_dir) {
-  const JsonReader r(preset, source);
-  r.RequireObject();
-  r.RejectUnknownKeys({"description", "provenance", "simulate"});
-  if (r.String("description").empty()) r.Fail("description", "expected a description of the lab");
-  r.Child("provenance");
-  const JsonReader simulate = r.Child("simulate");
-  SimulationSettingsFromJson(simulate, base_dir);
-  return preset["simulate"];
 }
 
 }  // namespace photomodel

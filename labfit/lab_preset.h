@@ -1,4 +1,5 @@
-// The fitted lab as a simulation preset (the format of datasets/presets/<name>.json):
+// The fitted lab as a simulation preset (the format of datasets/presets/<name>.json, read by
+// datasets/simulation_preset.h LoadSimulationPreset):
 //   {"description": str,
 //    "provenance": {fitted parameters with their bounds and sources, fit and held-out distances,
 //                   the command, seed, date, program version},
@@ -18,10 +19,5 @@ struct PresetProvenanceFacts {
 
 Json LabPresetJson(const LabFitInput& input, const LabFitResult& result,
                    const std::string& description, const PresetProvenanceFacts& facts);
-
-// Reads a preset back: the three keys, a string description, an object provenance, and a
-// "simulate" object the simulator accepts (InputError naming the file and field otherwise).
-// Returns its "simulate" object.
-Json ReadLabPresetSimulate(const Json& preset, const std::string& source, const std::string& base_dir);
 
 }  // namespace photomodel

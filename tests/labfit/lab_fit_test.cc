@@ -5,6 +5,13 @@
 #include "labfit/lab_fit.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "datasets/simulation_preset.h"
+#include "datasets/simulation_settings.h"
 
 #include "engine/error.h"
 #include "labfit/lab_preset.h"
@@ -32,6 +39,28 @@ FitParameterSet RedGainSet() {
   set.path = "test set";
   set.parameters.push_back(FitParameter{"red gain", "/camera/white_balance/gains/0", 0.8, 2.6, {}, "test"});
   return set;
+}
+
+// Writes `preset` as datasets/presets/NAME.json of a scratch data root and reads it back the way
+// an experiment does ({"preset": NAME}); returns the simulate object the reader produced,
+// re-serialised (the data root is restored before the simulator needs cloths and spectra).
+Json SimulateThroughPresetReader(const Json& preset, const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("labfit_test_" + std::to_string(::getpid()));
+  fs::create_directories(root / "datasets" / "presets");
+  WriteJsonFile((root / "datasets" / "presets" / (name + ".json")).string(), preset);
+  const char* previous = std::getenv("PHOTOMODEL_DATA_DIR");
+  const std::string saved = previous ? previous : "";
+  ::setenv("PHOTOMODEL_DATA_DIR", root.c_str(), 1);
+  const SimulationPreset loaded = LoadSimulationPreset(name, "test");
+  const SimulationSettings settings =
+      SimulationSettingsFromJson(JsonReader(Json{{"preset", name}}, "spec"), "");
+  if (saved.empty()) ::unsetenv("PHOTOMODEL_DATA_DIR");
+  else ::setenv("PHOTOMODEL_DATA_DIR", saved.c_str(), 1);
+  fs::remove_all(root);
+  EXPECT_EQ(loaded.description, "test lab");
+  EXPECT_EQ(settings.preset, name);
+  return loaded.simulate;
 }
 
 LabFitInput SyntheticFit(double true_gain, const FitnessGrid& cells) {
@@ -63,12 +92,13 @@ TEST(LabFit, RecoversAKnownWhiteBalanceGainAndPredictsTheHeldOutCells) {
   EXPECT_DOUBLE_EQ(r.fit.rms, r.search.best_value);
   EXPECT_EQ(r.search.evaluations, in.search.Evaluations(1));
 
-  // The preset is readable as a preset and reproduces the fitted lab's prediction.
+  // The preset is readable by the project's preset reader (datasets/simulation_preset.h) and
+  // reproduces the fitted lab's prediction when an experiment names it.
   const Json preset = LabPresetJson(in, r, "test lab", {"photomodel fit-lab --test", "2026-01-01T00:00:00Z"});
-  const Json simulate = ReadLabPresetSimulate(preset, "preset.json", "");
   EXPECT_EQ(preset["provenance"]["parameters"][0]["pointer"], "/camera/white_balance/gains/0");
   EXPECT_EQ(preset["provenance"]["optimizer"]["seed"], 7);
   EXPECT_DOUBLE_EQ(preset["provenance"]["held_out"]["rms"].get<double>(), r.held_out.rms);
+  const Json simulate = SimulateThroughPresetReader(preset, "fitted_test_lab");
   const LabEvaluator evaluator(in.evaluation);
   const FitnessGrid again = evaluator.Predict(simulate, r.fitted_prediction);
   for (size_t i = 0; i < again.size(); ++i) EXPECT_DOUBLE_EQ(again[i].value, r.fitted_prediction[i].value);
