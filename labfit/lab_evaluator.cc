@@ -28,9 +28,9 @@ std::string SimulatorLight(const SimulationSettings& settings, const std::string
 }  // namespace
 
 void CheckPredictable(const Json& simulate, const FitnessGrid& cells,
-                      const LabEvaluationOptions& options) {
+                      const LabEvaluationOptions& options, const std::string& source) {
   const SimulationSettings settings =
-      SimulationSettingsFromJson(JsonReader(simulate, "simulate"), options.base_dir);
+      SimulationSettingsFromJson(JsonReader(simulate, source), options.base_dir);
   SimulatorLight(settings, options.model_reference.light_source);
   std::set<std::string> cloths;
   for (const auto& c : cells) {

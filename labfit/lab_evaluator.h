@@ -29,8 +29,9 @@ struct LabEvaluationOptions {
 
 // Throws InputError unless the simulator knows every cell's light source and cloth and the model
 // reference's light source under `simulate`: a table the lab cannot simulate is refused up front.
+// `source` names the settings in messages.
 void CheckPredictable(const Json& simulate, const FitnessGrid& cells,
-                      const LabEvaluationOptions& options);
+                      const LabEvaluationOptions& options, const std::string& source = "simulate");
 
 class LabEvaluator {
  public:

@@ -22,22 +22,50 @@ FitnessGrid CellsOf(const FitnessGrid& prediction, const FitnessGrid& cells) {
   return out;
 }
 
+// A start naming a preset is spelled out, so the fitted preset stands on its own (a preset cannot
+// name another).
+Json SpelledOut(const Json& start, const std::string& source, std::string* preset_name) {
+  if (!start.contains("preset")) return start;
+  const JsonReader r(start, source);
+  const SimulationPreset preset = LoadSimulationPreset(r.String("preset"), r.Where("preset"));
+  *preset_name = preset.name;
+  Json overrides = start;
+  overrides.erase("preset");
+  return MergeJsonObjects(preset.simulate, overrides);
+}
+
 }  // namespace
+
+LabScore ScoreLab(const LabFitInput& input) {
+  const std::clock_t cpu_start = std::clock();
+  LabScore score;
+  score.lab = SpelledOut(input.base.is_null() ? Json::object() : input.base,
+                         input.base_source.empty() ? "--base" : input.base_source, &score.preset);
+  CheckPredictable(score.lab, input.table.cells, input.evaluation,
+                   input.base_source.empty() ? "--base" : input.base_source);
+  const SplitCells split = SplitTable(input.table.cells, input.split, input.table.source);
+  ProgressReporter progress("fit-lab --evaluate",
+                            static_cast<size_t>(input.evaluation.repeats) * input.table.cells.size(),
+                            0, input.progress_terminal, input.progress);
+  const LabEvaluator evaluator(input.evaluation);
+  score.prediction = evaluator.Predict(score.lab, input.table.cells, [&] { progress.Step(); },
+                                       &score.without_model);
+  progress.Finish();
+  score.fit = Distance(CellsOf(score.prediction, split.fit), split.fit);
+  score.held_out = Distance(CellsOf(score.prediction, split.held_out), split.held_out);
+  score.all = Distance(score.prediction, input.table.cells);
+  score.claims_predicted = EvaluateTableClaims(score.prediction, input.recognition_threshold);
+  score.claims_measured = EvaluateTableClaims(input.table.cells, input.recognition_threshold);
+  score.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return score;
+}
 
 LabFitPlan PlanLabFit(const LabFitInput& input) {
   LabFitPlan plan;
-  plan.start = MergeJsonObjects(input.base.is_null() ? Json::object() : input.base,
-                                input.parameters.simulate);
-  // A start naming a preset is spelled out, so the fitted preset stands on its own (a preset
-  // cannot name another).
-  if (plan.start.contains("preset")) {
-    const JsonReader r(plan.start, input.base_source.empty() ? input.parameters.path : input.base_source);
-    const SimulationPreset preset = LoadSimulationPreset(r.String("preset"), r.Where("preset"));
-    plan.start_preset = preset.name;
-    Json overrides = plan.start;
-    overrides.erase("preset");
-    plan.start = MergeJsonObjects(preset.simulate, overrides);
-  }
+  plan.start = SpelledOut(MergeJsonObjects(input.base.is_null() ? Json::object() : input.base,
+                                           input.parameters.simulate),
+                          input.base_source.empty() ? input.parameters.path : input.base_source,
+                          &plan.start_preset);
   plan.resolved = SimulationSettingsToJson(SimulationSettingsFromJson(
       JsonReader(plan.start, input.base_source.empty() ? "start settings" : input.base_source),
       input.evaluation.base_dir));

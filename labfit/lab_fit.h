@@ -68,4 +68,17 @@ std::string DescribePlan(const LabFitInput& input, const LabFitPlan& plan);
 
 LabFitResult FitLab(const LabFitInput& input);
 
+// One lab scored without a search (`photomodel fit-lab --evaluate`): the --base settings (a
+// preset named there spelled out; the parameter set is not used) on every cell of the table.
+struct LabScore {
+  Json lab;
+  std::string preset;
+  FitnessGrid prediction;
+  std::vector<std::string> without_model;
+  TableDistance fit, held_out, all;  // on the split's fit cells, held-out cells, all cells
+  std::vector<ClaimResult> claims_predicted, claims_measured;
+  double cpu_seconds = 0;
+};
+LabScore ScoreLab(const LabFitInput& input);
+
 }  // namespace photomodel

@@ -46,6 +46,23 @@ std::string LabFitSummary(const LabFitInput& input, const LabFitResult& r) {
   return out;
 }
 
+std::string LabScoreSummary(const LabFitInput& input, const LabScore& s) {
+  std::string out = "fit-lab --evaluate: " + (input.base_source.empty() ? "{}" : input.base_source) +
+                    (s.preset.empty() ? "" : " (preset " + s.preset + ")") + " on " +
+                    input.table.source + "; CPU " + FormatNumber(s.cpu_seconds, 1) + " s\n";
+  out += "  cells of the fit part (" + input.split.Describe() + "): " + DescribeDistance(s.fit) + "\n";
+  out += "  the other cells:  " + DescribeDistance(s.held_out) + "\n";
+  out += "  all cells:        " + DescribeDistance(s.all) + "\n";
+  std::string missing;
+  for (const auto& c : s.without_model) missing += (missing.empty() ? "" : ", ") + c;
+  out += "cloths without a photo-model (F = 0): " + (missing.empty() ? std::string("none") : missing) + "\n";
+  out += "\nclaims (this lab's prediction | the measured table):\n";
+  for (size_t i = 0; i < s.claims_predicted.size(); ++i)
+    out += "  " + s.claims_predicted[i].id + ": " + ToString(s.claims_predicted[i].verdict) + " | " +
+           ToString(s.claims_measured[i].verdict) + "\n      " + s.claims_predicted[i].numbers + "\n";
+  return out;
+}
+
 std::string LabFitCellsCsv(const LabFitResult& r) {
   std::string out = "cloth,light_source,lux,part,measured,start,fitted\n";
   for (const auto* part : {&r.fit_cells, &r.held_out_cells})

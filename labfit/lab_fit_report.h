@@ -10,6 +10,7 @@
 namespace photomodel {
 
 std::string LabFitSummary(const LabFitInput& input, const LabFitResult& result);
+std::string LabScoreSummary(const LabFitInput& input, const LabScore& score);
 // One line per cell: cloth,light_source,lux,part,measured,start,fitted (part: fit or held_out).
 std::string LabFitCellsCsv(const LabFitResult& result);
 

@@ -37,7 +37,7 @@ struct FitLabArgs {
   long repeats = 1, generations = 12, population = 0, jobs = 0;
   double sigma0 = 0.3;
   uint64_t seed = 2019;
-  bool check = false, quiet = false;
+  bool check = false, quiet = false, evaluate = false;
   std::string command;  // the command line, for provenance
 };
 
@@ -69,6 +69,11 @@ LabFitInput MakeInput(const FitLabArgs& a) {
   if (a.base) {
     in.base = ReadJsonFile(*a.base, InputKind::kSpec);
     JsonReader(in.base, *a.base).RequireObject();
+    // A preset file (a fitted one, say) stands for its "simulate" object.
+    if (in.base.contains("simulate") && in.base.contains("provenance")) {
+      JsonReader(in.base, *a.base).Child("simulate");
+      in.base = Json(in.base["simulate"]);
+    }
     in.base_source = *a.base;
   }
   in.evaluation.base_dir =
@@ -104,6 +109,10 @@ LabFitInput MakeInput(const FitLabArgs& a) {
 
 int FitLab(const FitLabArgs& a) {
   const LabFitInput input = MakeInput(a);
+  if (a.evaluate) {
+    std::cout << LabScoreSummary(input, ScoreLab(input));
+    return 0;
+  }
   const LabFitPlan plan = PlanLabFit(input);
   if (a.check) {
     std::printf("%s: valid; %s\n", a.parameters.c_str(), DescribePlan(input, plan).c_str());
@@ -159,6 +168,8 @@ int RunFitLab(int argc, char** argv) {
        {"cells", "FILE.csv", "also write cloth,light_source,lux,part,measured,start,fitted per cell"},
        {"description", "TEXT", "the preset's description"},
        {"check", "", "validate the inputs, print the plan, fit nothing"},
+       {"evaluate", "", "fit nothing: score the --base lab (a simulate object or a preset file) on "
+                        "the table: distances on the fit part, the rest and all cells, and the claims"},
        {"quiet", "", "no progress output"}},
       argc, argv, 2);
   if (args.HelpRequested()) {
@@ -169,8 +180,9 @@ int RunFitLab(int argc, char** argv) {
     throw InputError("fit-lab", "unexpected argument \"" + args.Positional()[0] + "\" (see --help)");
   FitLabArgs a;
   a.check = args.Has("check");
+  a.evaluate = args.Has("evaluate");
   a.quiet = args.Has("quiet");
-  if (!a.check && !args.Has("out")) throw InputError("fit-lab", "--out PRESET.json is required");
+  if (!a.check && !a.evaluate && !args.Has("out")) throw InputError("fit-lab", "--out PRESET.json is required");
   a.out = args.Get("out", "");
   a.parameters = args.Get("parameters", default_parameters);
   auto optional = [&](const std::string& name) {

@@ -43,5 +43,12 @@ expect_exit 2 "--population" "population below pagmo's minimum" "$bin" fit-lab -
 printf '{"wrinkles": {"amplitude": 1}}\n' > "$work/base.json"
 expect_exit 2 "base.json: wrinkles" "bad --base" "$bin" fit-lab --check --base "$work/base.json"
 
+# --evaluate scores a lab without a search (two frames here: the plain lab on the small table).
+expect_exit 0 "the other cells:" "--evaluate the plain lab" \
+  "$bin" fit-lab --evaluate --table "$work/small.csv" --fit-lux 100 --quiet --jobs 1
+printf '{"description": "d", "provenance": {}, "simulate": {"ambient": {"luks": 5}}}\n' > "$work/preset.json"
+expect_exit 2 "preset.json: ambient" "--evaluate a bad preset file" \
+  "$bin" fit-lab --evaluate --table "$work/small.csv" --fit-lux 100 --base "$work/preset.json"
+
 if [ "$failures" -ne 0 ]; then echo "$failures fit-lab CLI check(s) failed"; exit 1; fi
 echo "all fit-lab CLI checks passed"
