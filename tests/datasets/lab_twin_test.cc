@@ -79,7 +79,8 @@ TEST(LabSimulatorTest, TheTruthIsThePlacementComposedWithTheBestRigidAlignment) 
   EXPECT_EQ(PoseToJson(rigid.TruePose("No.3", 0)), PoseToJson(rigid.PlacementPose("No.3", 0)));
   s.deformation.rms_mm = 20;
   StereoSimulator deformed(s);
-  const ClothDeformation& d = deformed.Deformation("No.3", 0);
+  const FrameKey key0{"No.3", Condition{"led", 700}, 0};
+  const ClothDeformation& d = *deformed.Deformation(key0);
   EXPECT_NEAR(d.ResidualRms(), 20.0, 0.02);
   // A model point p appears at placement * Deform(p); the truth maps p to placement * BestRigid(p).
   const RigidTransform placement = PoseToTransform(deformed.PlacementPose("No.3", 0));
@@ -88,7 +89,16 @@ TEST(LabSimulatorTest, TheTruthIsThePlacementComposedWithTheBestRigidAlignment) 
   const Eigen::Vector2d q = d.BestRigid().Apply(p);
   EXPECT_LT((truth * Eigen::Vector3d(p.x(), p.y(), 0) - placement * Eigen::Vector3d(q.x(), q.y(), 0)).norm(), 1e-6);
   // Each repeat is its own re-placement; the frame records the truth.
-  EXPECT_GT((deformed.Deformation("No.3", 1).Deform(p) - d.Deform(p)).norm(), 0.1);
+  EXPECT_GT((deformed.Deformation(FrameKey{"No.3", Condition{"led", 700}, 1})->Deform(p) - d.Deform(p)).norm(), 0.1);
+  // Per repeat the cloth lies still while the light changes; per frame each frame is laid anew.
+  EXPECT_EQ(deformed.Deformation(FrameKey{"No.3", Condition{"fluorescent", 100}, 0}).get(), &d);
+  SimulationSettings per_frame = s;
+  per_frame.replace_per_frame = true;
+  StereoSimulator anew(per_frame);
+  const FrameKey other{"No.3", Condition{"fluorescent", 100}, 0};
+  EXPECT_GT((anew.Deformation(key0)->Deform(p) - anew.Deformation(other)->Deform(p)).norm(), 0.1);
+  EXPECT_NE(PoseToJson(anew.TruePose(key0)), PoseToJson(anew.TruePose(other)));
+  EXPECT_NEAR(anew.Deformation(other)->ResidualRms(), 20.0, 0.02);
   const StereoFrame frame = deformed.RenderFrame(FrameKey{"No.3", Condition{"led", 700}, 0});
   ASSERT_TRUE(frame.meta.ground_truth.has_value());
   EXPECT_EQ(PoseToJson(*frame.meta.ground_truth), PoseToJson(deformed.TruePose("No.3", 0)));
@@ -178,6 +188,23 @@ TEST(LabCameraTest, ClippedWhitesStayWhiteAfterWhiteBalance) {
   const cv::Mat partly(4, 4, CV_32FC3, cv::Scalar(0.9, 1.0, 0.8));
   const cv::Vec3b p = camera.Develop(partly, info).at<cv::Vec3b>(1, 1);
   EXPECT_EQ(p, cv::Vec3b(255, 255, 255));
+}
+
+TEST(LabCameraTest, ChromaBlurSmoothsColourAlongTheLineAndKeepsUniformAreas) {
+  SimCameraSettings s;
+  s.noise = false;
+  s.blur_px = 0;
+  s.color_matrix = false;
+  s.white_balance = WhiteBalanceMode::kFixed;
+  ExposureInfo info;
+  cv::Mat raw(8, 40, CV_32FC3, cv::Scalar(0.5, 0.1, 0.1));           // red...
+  raw(cv::Rect(20, 0, 20, 8)).setTo(cv::Scalar(0.1, 0.1, 0.5));      // ...then blue
+  const cv::Mat sharp = CameraModel(s).Develop(raw, info);
+  s.chroma_blur_px = 2.0;
+  const cv::Mat soft = CameraModel(s).Develop(raw, info);
+  EXPECT_LE(cv::norm(sharp.col(2), soft.col(2), cv::NORM_INF), 1.0);    // far from the edge: same
+  EXPECT_GT(cv::norm(sharp.col(19), soft.col(19), cv::NORM_INF), 10.0);  // at the edge: mixed
+  EXPECT_LE(cv::norm(sharp.row(3), soft.row(3) , cv::NORM_INF), 255.0);
 }
 
 TEST(LabCameraTest, FullAutoClosesTheIrisWhenBrightAndAddsGainWhenDark) {
