@@ -27,6 +27,7 @@ add_executable(photomodel
   cmd_merge.cc
   cmd_run.cc
   cmd_slurm.cc
+  cmd_fit_lab.cc
 )
 target_link_libraries(photomodel PRIVATE CLI11::CLI11 photomodel_engine photomodel_datasets
-                      photomodel_reports photomodel_hw photomodel_warnings)
+                      photomodel_reports photomodel_labfit photomodel_hw photomodel_warnings)

@@ -68,7 +68,8 @@ std::string VersionText() {
 std::vector<Command> AddCommands(CLI::App& app) {
   return {AddModelCommand(app),       AddFitnessCommand(app),   AddEstimateCommand(app),
           AddScanCommand(app),        AddRenderCommand(app),    AddRigImportCommand(app),
-          AddSimulateCommand(app),    AddDatasetCommand(app),   AddReportCommand(app),
+          AddSimulateCommand(app),    AddFitLabCommand(app),    AddDatasetCommand(app),
+          AddReportCommand(app),
           AddExportBopCommand(app),   AddCalibrateCommand(app), AddCaptureTestCommand(app),
           AddArmCommand(app),         AddCaptureCommand(app),   AddRunCommand(app),
           AddMergeCommand(app),       AddSlurmCommand(app)};

@@ -28,6 +28,7 @@ Command AddScanCommand(CLI::App& parent);
 Command AddRenderCommand(CLI::App& parent);
 Command AddRigImportCommand(CLI::App& parent);
 Command AddSimulateCommand(CLI::App& parent);
+Command AddFitLabCommand(CLI::App& parent);
 Command AddDatasetCommand(CLI::App& parent);
 Command AddReportCommand(CLI::App& parent);
 Command AddExportBopCommand(CLI::App& parent);
