@@ -3,12 +3,14 @@
 // the fitted lab as a simulation preset. The work is in labfit/ (docs/lab_fit.md).
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
 #include "apps/photomodel/cli_app.h"
+#include "apps/photomodel/cli_numbers.h"
 #include "apps/photomodel/cli_options.h"
 #include "apps/photomodel/cli_common.h"
 #include "apps/photomodel/commands.h"
@@ -46,17 +48,12 @@ std::vector<std::string> CommaList(const std::string& text) {
   return items;
 }
 
+// The same strict decimal reading as every other number on the command line (cli_numbers.h).
 double ParseListNumber(const std::string& text, const std::string& option) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !(v > 0))
+  const std::optional<double> v = ParseDecimalNumber(text);
+  if (!v || !(*v > 0) || !std::isfinite(*v))
     throw InputError(option, "expected a comma-separated list of numbers > 0, got \"" + text + "\"");
-  return v;
+  return *v;
 }
 
 LabFitInput MakeInput(const FitLabArgs& a) {
@@ -88,10 +85,7 @@ LabFitInput MakeInput(const FitLabArgs& a) {
                                                 *a.model_reference + "\"");
     in.evaluation.model_reference = {parts[0], ParseListNumber(parts[1], "--model-reference")};
   }
-  if (a.fitness_options) {
-    const Json json = ReadJsonFile(*a.fitness_options, InputKind::kSpec);
-    in.evaluation.fitness = FitnessOptionsFromJson(JsonReader(json, *a.fitness_options));
-  }
+  if (a.fitness_options) in.evaluation.fitness = LoadFitnessOptions(a.fitness_options);
   in.evaluation.repeats = static_cast<int>(a.repeats.value_or(1));
   in.evaluation.jobs = static_cast<int>(a.jobs.value_or(0));
   in.search.population = static_cast<int>(a.population.value_or(0));
