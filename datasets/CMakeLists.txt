@@ -1,4 +1,6 @@
 find_package(OpenImageIO REQUIRED)
+# zlib's crc32 for the PNG chunk check (png_structure.cc); OpenCV and OpenImageIO already need it.
+find_package(ZLIB REQUIRED)
 add_library(photomodel_datasets
   camera_model.cc
   camera_sensitivity.cc
@@ -15,6 +17,7 @@ add_library(photomodel_datasets
   image_io.cc
   lab_deformation.cc
   natural_light.cc
+  png_structure.cc
   reflectance_basis.cc
   simulated_frame_source.cc
   simulation_preset.cc
@@ -24,4 +27,4 @@ add_library(photomodel_datasets
 )
 target_link_libraries(photomodel_datasets
   PUBLIC photomodel_engine OpenImageIO::OpenImageIO
-  PRIVATE photomodel_warnings)
+  PRIVATE photomodel_warnings ZLIB::ZLIB)

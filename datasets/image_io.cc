@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "datasets/png_structure.h"
 #include "engine/error.h"
 #include "engine/input_file.h"
 
@@ -14,6 +15,10 @@ cv::Mat ReadImageRaw(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "image file not found");
   // A FIFO would block the decoder, /dev/zero never end (engine/input_file.h).
   if (RequireRegularInput(path, InputKind::kImage) == 0) throw InputError(path, "image file is empty");
+  if (HasPngSignature(path)) {
+    const std::string problem = PngStructureProblem(path, /*headers_only=*/false);
+    if (!problem.empty()) throw InputError(path, "cannot decode image (damaged PNG: " + problem + ")");
+  }
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     throw InputError(path, "cannot decode image (" + OIIO::geterror() + ")");
@@ -92,6 +97,13 @@ bool ProbeImage(const std::string& path, int* width, int* height, int* channels,
     *error = e.what();
     if (error->rfind(path + ": ", 0) == 0) error->erase(0, path.size() + 2);
     return false;
+  }
+  if (HasPngSignature(path)) {
+    const std::string problem = PngStructureProblem(path, /*headers_only=*/true);
+    if (!problem.empty()) {
+      *error = "cannot decode image (damaged PNG: " + problem + ")";
+      return false;
+    }
   }
   auto in = OIIO::ImageInput::open(path);
   if (!in) {

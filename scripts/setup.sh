@@ -13,6 +13,7 @@ packages=(
   libboost-math-dev                      # reports' statistics: distributions, quantiles (docs/statistics.md)
   libnlopt-cxx-dev                       # BOBYQA / Nelder-Mead local refinement (kind "accurate")
   libcli11-dev                           # the command line: positionals in usage, validators, --help per command
+  zlib1g-dev                             # crc32 for the PNG chunk check before decoding (datasets/png_structure.h)
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox                            # report figures
   gstreamer1.0-plugins-base              # videotestsrc/appsink for the live-capture tests (hw/)

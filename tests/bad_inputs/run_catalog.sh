@@ -16,6 +16,8 @@ bad="$work/datasets"
 inputs_state() {  # the session locks (run.lock) are the runner's, not inputs
   find "$here/files" "$scene" "$bad" ! -name run.lock -printf '%p %s %T@\n' | sort; }
 before=$(inputs_state)
+# Bad input gets the project's message, not a decoder's or capture library's own lines (issue 14).
+FORBIDDEN_OUTPUT='^(libpng (error|warning)|\[ *(WARN|ERROR):|.*GStreamer-(WARNING|CRITICAL))'
 cases=0
 while IFS=$'\t' read -r name command fragment; do
   [[ -z "$name" || "$name" == \#* ]] && continue

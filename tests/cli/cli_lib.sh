@@ -17,5 +17,9 @@ expect_exit() {
   if [ -n "$fragment" ] && ! grep -qF -- "$fragment" <<<"$out"; then
     fail "$what: output lacks \"$fragment\": $out"; return
   fi
+  # Library noise (FORBIDDEN_OUTPUT, an extended regex a caller may set): our message only.
+  if [ -n "${FORBIDDEN_OUTPUT:-}" ] && grep -qE -- "$FORBIDDEN_OUTPUT" <<<"$out"; then
+    fail "$what: output has a library's own line ($FORBIDDEN_OUTPUT): $out"; return
+  fi
   pass "$what"
 }

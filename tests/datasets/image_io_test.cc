@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "datasets/png_structure.h"
 #include "engine/error.h"
 
 namespace photomodel {
@@ -67,6 +68,78 @@ TEST(ImageIoTest, MissingEmptyCorruptAndTruncatedFilesGiveClearErrors) {
   std::filesystem::copy_file(whole, truncated, std::filesystem::copy_options::overwrite_existing);
   std::filesystem::resize_file(truncated, size / 2);
   EXPECT_NE(ErrorOf(truncated.string()).find(truncated.string()), std::string::npos);
+}
+
+// A sound PNG, then damaged copies of it: the chunk walk names what is wrong, the reader throws
+// our message, and libpng prints nothing of its own on stderr (issue 14).
+class DamagedPngTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cv::Mat rgb(64, 48, CV_8UC3);
+    cv::randu(rgb, 0, 256);
+    WriteImage(whole_.string(), rgb);
+    std::ifstream in(whole_, std::ios::binary);
+    bytes_.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  std::string Damaged(const std::string& name, const std::string& bytes) {
+    const auto path = TempPath(name);
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path.string();
+  }
+  // The reader's message, with stderr captured to check that only our message was produced.
+  std::string ReadErrorAndStderr(const std::string& path, std::string* library_output) {
+    testing::internal::CaptureStderr();
+    const std::string error = ErrorOf(path);
+    *library_output = testing::internal::GetCapturedStderr();
+    return error;
+  }
+  std::filesystem::path whole_ = TempPath("sound.png");
+  std::string bytes_;
+};
+
+TEST_F(DamagedPngTest, SoundFileHasNoProblem) {
+  EXPECT_TRUE(HasPngSignature(whole_.string()));
+  EXPECT_EQ(PngStructureProblem(whole_.string(), false), "");
+  EXPECT_EQ(PngStructureProblem(whole_.string(), true), "");
+}
+
+TEST_F(DamagedPngTest, GarbageAfterTheSignatureIsAnInvalidChunkType) {
+  const std::string path = Damaged("garbage.png", bytes_.substr(0, 8) + "this is not an image");
+  EXPECT_EQ(PngStructureProblem(path, true), "chunk 1 at byte 8: invalid chunk type \"[20]is[20]\"");
+  std::string library_output;
+  const std::string error = ReadErrorAndStderr(path, &library_output);
+  EXPECT_NE(error.find(path + ": cannot decode image (damaged PNG: chunk 1"), std::string::npos) << error;
+  EXPECT_EQ(library_output, "");
+}
+
+TEST_F(DamagedPngTest, TruncatedFileEndsInsideAChunk) {
+  const std::string path = Damaged("cut.png", bytes_.substr(0, bytes_.size() / 2));
+  EXPECT_NE(PngStructureProblem(path, false).find("the file ends inside the chunk"), std::string::npos)
+      << PngStructureProblem(path, false);
+  std::string library_output;
+  EXPECT_NE(ReadErrorAndStderr(path, &library_output).find("truncated?"), std::string::npos);
+  EXPECT_EQ(library_output, "");
+}
+
+TEST_F(DamagedPngTest, FlippedPixelByteFailsTheChecksumButNotTheHeaderProbe) {
+  std::string bytes = bytes_;
+  bytes[bytes.size() - 20] ^= 0x5a;  // inside the last IDAT's data (IEND is the last 12 bytes)
+  const std::string path = Damaged("flipped.png", bytes);
+  EXPECT_NE(PngStructureProblem(path, false).find("(IDAT): CRC mismatch"), std::string::npos)
+      << PngStructureProblem(path, false);
+  EXPECT_EQ(PngStructureProblem(path, true), "");  // the header probe stops at the first IDAT
+  std::string library_output;
+  EXPECT_NE(ReadErrorAndStderr(path, &library_output).find("CRC mismatch"), std::string::npos);
+  EXPECT_EQ(library_output, "");
+}
+
+TEST_F(DamagedPngTest, FirstChunkMustBeIhdrAndTheFileMustEndWithIend) {
+  std::string bytes = bytes_;
+  bytes[12] = 'J';  // IHDR -> JHDR (a valid type byte, the wrong chunk)
+  EXPECT_NE(PngStructureProblem(Damaged("jhdr.png", bytes), true).find("the first chunk must be IHDR"),
+            std::string::npos);
+  const std::string no_iend = Damaged("no_iend.png", bytes_.substr(0, bytes_.size() - 12));
+  EXPECT_NE(PngStructureProblem(no_iend, false).find("without IEND"), std::string::npos);
 }
 
 }  // namespace
