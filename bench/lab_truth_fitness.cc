@@ -16,26 +16,18 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
-#include "datasets/simulated_frame_source.h"
+#include "datasets/simulation_settings.h"
 #include "engine/error.h"
-#include "engine/fitness.h"
 #include "engine/json_reader.h"
-#include "engine/photo_model.h"
-#include "engine/prepared_frame.h"
+#include "labfit/lab_evaluator.h"
+#include "reports/fitness_cells.h"
 #include "reports/statistics.h"
 
 namespace photomodel {
 namespace {
-
-struct Cell {
-  std::string cloth, light;
-  double lux;
-};
 
 int Run(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
@@ -72,68 +64,29 @@ int Run(int argc, char** argv) {
     }
   }
   const std::string base_dir = std::filesystem::path(spec_path).parent_path().string();
-  SimulatedFrameSource source(
-      SimulationSettingsFromJson(JsonReader(simulate, spec_path, "simulate"), base_dir));
-  const SimulationSettings& s = source.simulator().settings();
-  const std::vector<FrameKey> keys = source.Keys();
-  std::vector<std::string> cloths;
-  for (const auto& k : keys)
-    if (std::find(cloths.begin(), cloths.end(), k.cloth_id) == cloths.end())
-      cloths.push_back(k.cloth_id);
-
-  // Cloths in parallel (2 threads): one photo-model per cloth, then its frames.
-  std::map<std::string, double> sum;  // "cloth|light|lux" -> sum of F over repeats
-  std::map<std::string, int> count;
-  std::mutex mutex;
-  size_t next = 0;
-  auto worker = [&] {
-    for (;;) {
-      std::string cloth;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (next >= cloths.size()) return;
-        cloth = cloths[next++];
-      }
-      const ModelImagePair images = source.LoadModelImages(cloth, reference);
-      const PhotoModel model = BuildPhotoModel(images.background_rgb, images.cloth_rgb,
-                                               source.GetModelCamera(), ModelOptions{});
-      for (const auto& key : keys) {
-        if (key.cloth_id != cloth) continue;
-        const StereoFrame frame = source.LoadFrame(key);
-        const FitnessOptions options;
-        const FitnessEvaluator fitness(
-            model, PrepareFrame(source.Rig(), frame.left_rgb, frame.right_rgb, options.hue), options);
-        const double f = fitness.F(*frame.meta.ground_truth);
-        std::lock_guard<std::mutex> lock(mutex);
-        const std::string id = cloth + "|" + key.condition.light_source + "|" +
-                               NumberText(key.condition.lux);
-        sum[id] += f;
-        count[id] += 1;
-      }
-    }
-  };
-  // An error in either thread is reported after both stopped (a thread must not throw).
-  std::string error;
-  auto guarded = [&] {
-    try {
-      worker();
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (error.empty()) error = e.what();
-      next = cloths.size();
-    }
-  };
-  std::thread other(guarded);
-  guarded();
-  other.join();
-  if (!error.empty()) throw InputError(spec_path, error);
-
+  const SimulationSettings s =
+      SimulationSettingsFromJson(JsonReader(simulate, spec_path, "simulate"), base_dir);
+  // Every cloth x light x lux of the settings, evaluated by the fit command's own evaluator (F at
+  // the true pose, each cloth's photo-model made once under the reference), its repeats averaged.
+  const std::vector<std::string>& cloths = s.cloths;
+  FitnessGrid grid;
+  for (const auto& c : cloths)
+    for (const auto& l : s.light_sources)
+      for (double x : s.lux) grid.push_back(GridValue{l, c, x, 0.0});
+  LabEvaluationOptions options;
+  options.model_reference = reference;
+  options.repeats = s.repeats;
+  options.jobs = 2;
+  options.base_dir = base_dir;
+  std::vector<std::string> without_model;
+  grid = LabEvaluator(options).Predict(simulate, grid, {}, &without_model);
+  for (const auto& c : without_model)
+    std::printf("%s: no photo-model under the reference (F = 0 in its cells)\n", c.c_str());
   auto cell_mean = [&](const std::string& cloth, const std::string& light, double lux) {
-    const std::string id = cloth + "|" + light + "|" + NumberText(lux);
-    return sum.at(id) / count.at(id);
+    return *GridLookup(grid, light, cloth, lux);
   };
   std::printf("lab_truth_fitness %s: %zu frames (%d repeats), model under %s %g lx\n",
-              spec_path.c_str(), keys.size(), s.repeats, reference.light_source.c_str(),
+              spec_path.c_str(), grid.size() * s.repeats, s.repeats, reference.light_source.c_str(),
               reference.lux);
   if (cells) {
     std::printf("cloth");
