@@ -9,7 +9,10 @@
 #include "datasets/simulation_settings.h"
 #include "datasets/stereo_simulator.h"
 #include "engine/error.h"
+#include "engine/estimator.h"
 #include "engine/fitness.h"
+#include "engine/optim/optimizer_factory.h"
+#include "engine/rng.h"
 #include "engine/prepared_frame.h"
 #include "reports/trial_groups.h"
 
@@ -99,6 +102,17 @@ FitnessGrid LabEvaluator::Predict(const Json& simulate, const FitnessGrid& cells
         for (int r = 0; r < options_.repeats; ++r) {
           const FrameKey key{cloth, Condition{lights[i], cells[i].lux}, r};
           const StereoFrame frame = simulator.RenderFrame(key);
+          if (options_.objective == LabObjective::kGaBest) {
+            // Common random numbers: the same frame gets the same GA seed in every lab.
+            const std::unique_ptr<Optimizer> optimizer =
+                MakeOptimizer(JsonReader(options_.optimizer, "the GA objective's optimizer"));
+            sum += EstimatePose(model, simulator.Rig(), frame.left_rgb, frame.right_rgb,
+                                options_.fitness, *optimizer, SearchSpace::PaperDefault(),
+                                DeriveSeed(options_.seed, key.ToString()))
+                       .best.f;
+            if (on_frame) on_frame();
+            continue;
+          }
           const PreparedFrame prepared = PrepareFrame(simulator.Rig(), frame.left_rgb,
                                                       frame.right_rgb, options_.fitness.hue,
                                                       key.ToString());

@@ -1,8 +1,9 @@
-// What a simulated lab predicts for a measured table: per cell, the fitness F of Eq. (2)-(4) at the
-// frame's true pose (the simulator records it), with each cloth's photo-model made under the model
-// reference condition as an experiment makes it. No GA runs: the GA's best is near F at the truth
-// when it recognises the cloth, and one evaluation per frame instead of ~6000 keeps a lab fit to
-// hundreds of simulated labs (docs/lab_fit.md says what this leaves out).
+// What a simulated lab predicts for a measured table: per cell, the fitness F of Eq. (2)-(4) of each
+// frame, with each cloth's photo-model made under the model reference condition as an experiment
+// makes it. Two objectives (docs/lab_fit.md, "The objective"): F at the frame's true pose (the
+// simulator records it; one evaluation per frame), or the best F the paper's GA finds (what the
+// measured tables hold: under re-placement and deformation it lies 0.1-0.2 above F at the truth,
+// so a fit on the truth over-deforms the lab; ~6000 evaluations per frame).
 #pragma once
 
 #include <functional>
@@ -12,13 +13,23 @@
 
 #include "engine/batch/thread_pool.h"
 #include "engine/fitness_options.h"
+#include "engine/json_reader.h"
 #include "engine/frame_source.h"
 #include "engine/photo_model.h"
 #include "reports/fitness_cells.h"
 
 namespace photomodel {
 
+enum class LabObjective {
+  kTruth,   // F at the true pose
+  kGaBest,  // the best F of one GA run per frame (seeded by the frame, the same in every lab)
+};
+
 struct LabEvaluationOptions {
+  LabObjective objective = LabObjective::kTruth;
+  // The optimizer of kGaBest: the paper study's GA (experiments/paper_illumination.json).
+  Json optimizer = Json{{"kind", "ga"}, {"population", 60}, {"bits_per_gene", 12}};
+  uint64_t seed = 2019;  // kGaBest: each frame's GA seed is derived from it and the frame's key
   Condition model_reference{"fluorescent", 700};  // the paper's "ordinary illumination"
   ModelOptions model;
   FitnessOptions fitness;

@@ -86,7 +86,10 @@ std::string DescribePlan(const LabFitInput& input, const LabFitPlan& plan) {
          std::to_string(plan.evaluations) + " CMA-ES evaluations (population " +
          std::to_string(input.search.PopulationFor(input.parameters.parameters.size())) + ", " +
          std::to_string(input.search.generations) + " generations), at most " +
-         std::to_string(plan.frames) + " frames rendered";
+         std::to_string(plan.frames) + " frames rendered" +
+         (input.evaluation.objective == LabObjective::kGaBest
+              ? ", each searched by one GA run (objective ga)"
+              : ", F at each frame's true pose (objective truth)");
 }
 
 LabFitResult FitLab(const LabFitInput& input) {

@@ -35,6 +35,7 @@ struct FitLabArgs {
   std::optional<std::string> fitness_options;
   std::optional<long long> repeats, generations, population, jobs, seed;
   std::optional<double> sigma0;
+  std::string objective = "truth";
   bool check = false, quiet = false, evaluate = false;
   std::string command;  // the command line, for provenance
 };
@@ -87,6 +88,7 @@ LabFitInput MakeInput(const FitLabArgs& a) {
   }
   if (a.fitness_options) in.evaluation.fitness = LoadFitnessOptions(a.fitness_options);
   in.evaluation.repeats = static_cast<int>(a.repeats.value_or(1));
+  in.evaluation.objective = a.objective == "ga" ? LabObjective::kGaBest : LabObjective::kTruth;
   in.evaluation.jobs = static_cast<int>(a.jobs.value_or(0));
   in.search.population = static_cast<int>(a.population.value_or(0));
   in.search.generations = static_cast<int>(a.generations.value_or(12));
@@ -158,6 +160,12 @@ Command AddFitLabCommand(CLI::App& parent) {
       ->type_name("LIGHT,LUX");
   AddFitnessOptionsFile(*cmd, a->fitness_options);
   AddInteger(*cmd, "--repeats", a->repeats, 1, 100, "frames per cell, F averaged (default 1)");
+  cmd->add_option("--objective", a->objective,
+                  "what a cell's simulated F is: truth = F at the true pose (default, one "
+                  "evaluation per frame), ga = the best F of one run of the paper study's GA "
+                  "(what the paper's tables hold; ~1000x the evaluations, docs/lab_fit.md)")
+      ->check(CLI::IsMember({"truth", "ga"}))
+      ->type_name("truth|ga");
   AddInteger(*cmd, "--generations", a->generations, 0, 100000,
              "CMA-ES generations after the initial population (default 12)");
   AddInteger(*cmd, "--population", a->population, 5, 100000,

@@ -131,5 +131,28 @@ TEST(LabFit, RefusesAStartTheSimulatorRefuses) {
   EXPECT_THROW(PlanLabFit(in), InputError);
 }
 
+// The GA objective: the truth is a point of the search space, so the GA's best F is at least F at
+// the truth (up to the GA's resolution). It is above it even on the plain rigid lab (No.3: 1.28
+// against 1.10), because the paper's fitness peaks deeper than the truth (the model's S_in/S_out
+// gap, docs/ga.md): the bias the truth objective leaves in a fit. The same frames give the same
+// seeds, so a second evaluation is identical (common random numbers across labs).
+TEST(LabEvaluatorObjective, GaBestIsNearAndNotBelowTheTruthAndRepeatable) {
+  const FitnessGrid cells = Cells({"No.3", "No.10"}, {"fluorescent"}, {700});
+  LabEvaluationOptions truth_options;
+  truth_options.jobs = 2;
+  LabEvaluationOptions ga_options = truth_options;
+  ga_options.objective = LabObjective::kGaBest;
+  const FitnessGrid at_truth = LabEvaluator(truth_options).Predict(Json::object(), cells);
+  const FitnessGrid ga = LabEvaluator(ga_options).Predict(Json::object(), cells);
+  const FitnessGrid ga_again = LabEvaluator(ga_options).Predict(Json::object(), cells);
+  ASSERT_EQ(ga.size(), cells.size());
+  for (size_t i = 0; i < cells.size(); ++i) {
+    EXPECT_GT(at_truth[i].value, 0.5) << cells[i].cloth;
+    EXPECT_GE(ga[i].value, at_truth[i].value - 0.05) << cells[i].cloth;
+    EXPECT_LE(ga[i].value, at_truth[i].value + 0.3) << cells[i].cloth;
+    EXPECT_EQ(ga[i].value, ga_again[i].value) << cells[i].cloth;
+  }
+}
+
 }  // namespace
 }  // namespace photomodel
