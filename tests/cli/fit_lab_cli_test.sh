@@ -10,6 +10,9 @@ expect_exit 0 "usage: photomodel fit-lab" "fit-lab --help" "$bin" fit-lab --help
 expect_exit 0 "valid; 6 parameters, 72 fit cells, 48 held out" "fit-lab --check (shipped set, paper tables)" \
   "$bin" fit-lab --check
 expect_exit 2 "missing required option --out (unless --check or --evaluate)" "fit-lab without --out" "$bin" fit-lab
+expect_exit 0 "each searched by one GA run (objective ga)" "fit-lab --check --objective ga" \
+  "$bin" fit-lab --check --objective ga
+expect_exit 2 "--objective: bogus not in {truth,ga}" "unknown objective" "$bin" fit-lab --check --objective bogus
 
 param() {  # param FILE JSON-OF-ONE-PARAMETER-LIST
   printf '{"parameters": %s}\n' "$2" > "$1"
