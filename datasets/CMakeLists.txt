@@ -2,6 +2,7 @@ find_package(OpenImageIO REQUIRED)
 # zlib's crc32 for the PNG chunk check (png_structure.cc); OpenCV and OpenImageIO already need it.
 find_package(ZLIB REQUIRED)
 add_library(photomodel_datasets
+  bayer_mosaic.cc
   camera_model.cc
   camera_sensitivity.cc
   cloth_spec.cc

@@ -147,14 +147,15 @@ Json SimCameraSettingsToJson(const SimCameraSettings& s) {
               {"transfer", ToString(s.transfer)},
               {"blur_px", s.blur_px},
               {"min_illumination_lux", s.min_illumination_lux},
-              {"chroma_blur_px", s.chroma_blur_px}};
+              {"chroma_blur_px", s.chroma_blur_px},
+              {"bayer", ToString(s.bayer)}};
 }
 
 SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"sensitivity", "f_number", "pixel_pitch_um", "quantum_efficiency",
                        "optics_transmission", "exposure", "full_well_e", "read_noise_e", "noise",
                        "white_balance", "color_matrix", "transfer", "blur_px",
-                       "min_illumination_lux", "chroma_blur_px"});
+                       "min_illumination_lux", "chroma_blur_px", "bayer"});
   SimCameraSettings s;
   s.sensitivity = r.String("sensitivity", s.sensitivity);
   s.f_number = r.NumberIn("f_number", 0.5, 64, s.f_number);
@@ -234,6 +235,15 @@ SimCameraSettings SimCameraSettingsFromJson(const JsonReader& r) {
   s.blur_px = r.NumberIn("blur_px", 0, 10, s.blur_px);
   s.min_illumination_lux = r.NumberIn("min_illumination_lux", 0, 1000, s.min_illumination_lux);
   s.chroma_blur_px = r.NumberIn("chroma_blur_px", 0, 20, s.chroma_blur_px);
+  const std::string bayer = r.String("bayer", ToString(s.bayer));
+  if (bayer == "none")
+    s.bayer = BayerDemosaic::kNone;
+  else if (bayer == "bilinear")
+    s.bayer = BayerDemosaic::kBilinear;
+  else if (bayer == "edge_aware")
+    s.bayer = BayerDemosaic::kEdgeAware;
+  else
+    r.Fail("bayer", "expected \"none\", \"bilinear\" or \"edge_aware\", got \"" + bayer + "\"");
   s.Validate(r.Where());
   return s;
 }
@@ -431,7 +441,6 @@ cv::Mat CameraModel::Expose(const cv::Mat& electrons_per_ms, const ExposureInfo&
   cv::Mat expected = electrons_per_ms;
   if (settings_.blur_px > 0)
     cv::GaussianBlur(electrons_per_ms, expected, cv::Size(0, 0), settings_.blur_px);
-  cv::Mat raw(expected.size(), CV_32FC3);
   // The iris passes (N0 / N)^2 of the light the electron weights assume (f_number N0).
   const double iris = info.f_number > 0 ? std::pow(settings_.f_number / info.f_number, 2) : 1.0;
   const double t = info.exposure_ms * light_factor * iris;
@@ -439,21 +448,30 @@ cv::Mat CameraModel::Expose(const cv::Mat& electrons_per_ms, const ExposureInfo&
   const double to_signal = DbToLinear(info.gain_db) / full_well;
   const double read = settings_.read_noise_e;
   const bool noise = settings_.noise;
+  auto signal = [&](float expected_rate) {  // one photosite: electrons -> linear signal
+    double e = std::max(0.0, static_cast<double>(expected_rate)) * t;
+    if (noise) {
+      // Poisson shot noise by its normal approximation (exact enough above ~10 electrons; the
+      // read noise dominates below), then read noise.
+      e = std::max(0.0, e + std::sqrt(e) * rng.Normal()) + read * rng.Normal();
+    }
+    return static_cast<float>(std::clamp(e, 0.0, full_well) * to_signal);
+  };
+  if (settings_.bayer != BayerDemosaic::kNone) {  // one colour per photosite, then demosaiced
+    cv::Mat mosaic(expected.size(), CV_32FC1);
+    for (int y = 0; y < expected.rows; ++y) {
+      const cv::Vec3f* in = expected.ptr<cv::Vec3f>(y);
+      float* out = mosaic.ptr<float>(y);
+      for (int x = 0; x < expected.cols; ++x) out[x] = signal(in[x][RggbChannel(x, y)]);
+    }
+    return DemosaicRggb(mosaic, settings_.bayer);
+  }
+  cv::Mat raw(expected.size(), CV_32FC3);
   for (int y = 0; y < expected.rows; ++y) {
     const cv::Vec3f* in = expected.ptr<cv::Vec3f>(y);
     cv::Vec3f* out = raw.ptr<cv::Vec3f>(y);
-    for (int x = 0; x < expected.cols; ++x) {
-      for (int c = 0; c < 3; ++c) {
-        double e = std::max(0.0, static_cast<double>(in[x][c])) * t;
-        if (noise) {
-          // Poisson shot noise by its normal approximation (exact enough above ~10 electrons; the
-          // read noise dominates below), then read noise.
-          e = std::max(0.0, e + std::sqrt(e) * rng.Normal()) + read * rng.Normal();
-        }
-        e = std::clamp(e, 0.0, full_well);
-        out[x][c] = static_cast<float>(e * to_signal);
-      }
-    }
+    for (int x = 0; x < expected.cols; ++x)
+      for (int c = 0; c < 3; ++c) out[x][c] = signal(in[x][c]);
   }
   return raw;
 }

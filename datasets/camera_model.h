@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "datasets/bayer_mosaic.h"
 #include "datasets/camera_sensitivity.h"
 #include "engine/json_reader.h"
 #include "engine/rng.h"
@@ -63,6 +64,9 @@ struct SimCameraSettings {
   // chroma bandwidth of NTSC video (Y/C: about 1.3 MHz against 4.2 MHz for luma; at 640 pixels
   // per 52.6 us active line that is a -3 dB point at 0.107 cycles/pixel, sigma 1.24). 0: none.
   double chroma_blur_px = 0.0;
+  // An RGGB Bayer filter on the sensor and how it is demosaiced (datasets/bayer_mosaic.h); kNone:
+  // every pixel sees all three colours. The FCB-IX11A's filter is not documented in its manual.
+  BayerDemosaic bayer = BayerDemosaic::kNone;
   void Validate(const std::string& where) const;
 };
 Json SimCameraSettingsToJson(const SimCameraSettings& settings);

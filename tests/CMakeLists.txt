@@ -27,6 +27,7 @@ add_executable(datasets_tests
   datasets/camera_model_test.cc
   datasets/colorimetry_test.cc
   datasets/dataset_test.cc
+  datasets/bayer_mosaic_test.cc
   datasets/image_io_test.cc
   datasets/lab_twin_test.cc
   datasets/stereo_simulator_test.cc
