@@ -50,5 +50,11 @@ row "LED = CIE LED-B5 (about 6600 K) instead of LED-B3" "$plain" --set '/lights=
 args=()
 cam chroma_blur_px=1.24
 row "NTSC chroma bandwidth (chroma_blur_px 1.24, every camera)" "$plain" "${args[@]}"
+args=()
+cam 'bayer="bilinear"'
+row "RGGB Bayer mosaic, bilinear demosaicing (every camera; not in the preset)" "$plain" "${args[@]}"
+args=()
+cam 'bayer="edge_aware"'
+row "RGGB Bayer mosaic, edge-aware demosaicing (every camera; not in the preset)" "$plain" "${args[@]}"
 row "all of them: the paper_lab preset, 1 frame per condition" "$lab" --set /repeats=1
 row "the paper_lab preset as shipped (3 frames per condition)" "$lab"

@@ -68,11 +68,14 @@ int Run(int argc, char** argv) {
       SimulationSettingsFromJson(JsonReader(simulate, spec_path, "simulate"), base_dir);
   // Every cloth x light x lux of the settings, evaluated by the fit command's own evaluator (F at
   // the true pose, each cloth's photo-model made once under the reference), its repeats averaged.
-  const std::vector<std::string>& cloths = s.cloths;
+  std::vector<std::string> cloths;  // the settings' cloths, the catalog's when none are listed
   FitnessGrid grid;
-  for (const auto& c : cloths)
-    for (const auto& l : s.light_sources)
-      for (double x : s.lux) grid.push_back(GridValue{l, c, x, 0.0});
+  for (const FrameKey& k : s.Keys()) {
+    if (k.repeat != 0) continue;
+    if (std::find(cloths.begin(), cloths.end(), k.cloth_id) == cloths.end()) cloths.push_back(k.cloth_id);
+    grid.push_back(GridValue{k.condition.light_source, k.cloth_id, k.condition.lux, 0.0});
+  }
+  if (grid.empty()) throw InputError(spec_path, "simulate: no frames (empty cloths, light_sources or lux)");
   LabEvaluationOptions options;
   options.model_reference = reference;
   options.repeats = s.repeats;
