@@ -1,5 +1,6 @@
 # photomodel_reports: run directory (docs/run_directory.md) -> tables, figures, Markdown/HTML
-# report, run comparison, BOP export. Reads only the run directory format.
+# report, run comparison, BOP export. Reads the run directory format, and (simulated_lab.cc) the
+# description and provenance of a simulation preset the run's spec names, from datasets/presets.
 add_library(photomodel_reports
   bootstrap.cc
   bop_export.cc
@@ -31,6 +32,7 @@ add_library(photomodel_reports
   run_reader.cc
   settings_ranking.cc
   settings_section.cc
+  simulated_lab.cc
   statistics.cc
   table.cc
   timing.cc
@@ -39,5 +41,5 @@ add_library(photomodel_reports
 )
 # Boost.Math (header-only, Debian libboost-math-dev): the distributions and quantiles of the tests.
 find_package(Boost 1.74 REQUIRED)
-target_link_libraries(photomodel_reports PUBLIC photomodel_engine PRIVATE photomodel_warnings
-                      Boost::headers)
+target_link_libraries(photomodel_reports PUBLIC photomodel_engine PRIVATE photomodel_datasets
+                      photomodel_warnings Boost::headers)

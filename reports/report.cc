@@ -18,6 +18,7 @@
 #include "reports/recognition.h"
 #include "reports/report_context.h"
 #include "reports/settings_section.h"
+#include "reports/simulated_lab.h"
 #include "reports/timing.h"
 #include "reports/trial_groups.h"
 
@@ -46,6 +47,7 @@ Section OverviewSection(const RunData& run, const ReportContext& c, bool gnuplot
                         "; cloths: " + std::to_string(Cloths(run.trials).size()) +
                         "; lux levels: " + std::to_string(LuxLevels(run.trials).size()));
   facts.items.push_back("Distribution files: " + std::to_string(run.distributions.size()));
+  for (const std::string& line : SimulatedLabFacts(run.spec)) facts.items.push_back(line);
   facts.items.push_back("Recognition threshold: " + FormatNumber(c.recognition_threshold));
   facts.items.push_back(std::string("Paper's reference values: ") +
                         (c.paper ? "`reports/data/paper_tables.json`" : "not found"));

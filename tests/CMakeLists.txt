@@ -99,6 +99,7 @@ add_executable(reports_tests
   reports/run_comparison_test.cc
   reports/run_reader_test.cc
   reports/settings_ranking_test.cc
+  reports/simulated_lab_test.cc
   reports/statistics_test.cc
   reports/synthetic_run.cc
 )
