@@ -17,18 +17,22 @@ add_library(photomodel_reports
   gnuplot.cc
   html_writer.cc
   markdown_writer.cc
-  paper_tables.cc
   model_pose_accuracy.cc
   model_pose_errors.cc
   multiple_testing.cc
   paired_tests.cc
+  palettes.cc
+  paper_agreement.cc
+  paper_tables.cc
   pose_accuracy.cc
+  pose_error_ecdf.cc
   recognition.cc
   report.cc
   report_context.cc
   run_comparability.cc
   run_comparison.cc
   run_reader.cc
+  runtime_ecdf.cc
   settings_ranking.cc
   settings_section.cc
   statistics.cc

@@ -35,6 +35,21 @@ Interval MedianInterval(const std::vector<double>& values, uint64_t seed);
 // the spread between clusters, not only within them. statistic receives the pooled values.
 Interval ClusterMeanInterval(const std::vector<std::vector<double>>& clusters, uint64_t seed);
 
+// Two-level (nested) bootstrap for trials nested in frames (docs/statistics.md): each draw takes
+// as many frames as a group has, with replacement, then within each drawn frame as many of its
+// trials, with replacement; a group's drawn value is the mean of its drawn frames' means of drawn
+// trials. Every group is redrawn in each draw and `statistic` receives the groups' values (C3/C4:
+// Spearman's rho over lux of the cells' means). The estimate is the statistic of the groups'
+// means of frame means. With one frame per group this is the trials' (GA-seed) spread alone; with
+// frames that differ it is dominated by the spread between frames, as it should be.
+using FrameGroups = std::vector<std::vector<std::vector<double>>>;  // group, frame, trial
+Interval TwoLevelInterval(const FrameGroups& groups,
+                          const std::function<double(const std::vector<double>&)>& statistic,
+                          uint64_t seed, int resamples = kBootstrapResamples,
+                          double level = kIntervalLevel);
+// The mean of one group's trials nested in frames, by the two-level bootstrap.
+Interval TwoLevelMeanInterval(const std::vector<std::vector<double>>& frames, uint64_t seed);
+
 // "0.637 [0.581, 0.690]"; "-" without data.
 std::string FormatInterval(const Interval& interval, int digits = 3);
 

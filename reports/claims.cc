@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <sstream>
 
@@ -49,6 +50,17 @@ const CellSamples* FindSamples(const std::vector<CellSamples>& samples, const st
   for (const auto& s : samples)
     if (SameLight(s.light_source, light) && s.cloth == cloth && SameLux(s.lux, lux)) return &s;
   return nullptr;
+}
+
+// What the per-cloth intervals of C3/C4 resample, from the frames per cell.
+std::string IntervalKind(size_t min_frames, size_t max_frames) {
+  if (max_frames == 0) return "";
+  if (max_frames == 1)
+    return " [95% bootstrap over the trials of the one frame per cell: GA-seed spread only]";
+  return " [95% two-level bootstrap: frames (" +
+         (min_frames == max_frames ? std::to_string(max_frames)
+                                   : std::to_string(min_frames) + "-" + std::to_string(max_frames)) +
+         " per cell), then trials within them]";
 }
 
 // The spread of positions over lux: the largest distance between two lux levels' positions.
@@ -160,12 +172,7 @@ ClaimResult EvaluateC6(const ReportContext& c) {
     r.numbers = "needs angle distributions (axis z) of cloth No.11 in distributions/";
     return r;
   }
-  std::vector<double> symmetries;
-  for (const auto& t : c.run->trials)
-    if (t.cloth == "No.11" && !t.symmetries_deg.empty()) {
-      symmetries = t.symmetries_deg;
-      break;
-    }
+  const std::vector<double> symmetries = ClothSymmetries(c.run->trials, "No.11");
   std::stable_sort(scans.begin(), scans.end(), [](const Distribution* a, const Distribution* b) {
     return a->light_source != b->light_source ? a->light_source < b->light_source : a->lux < b->lux;
   });
@@ -291,33 +298,27 @@ ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const 
   std::vector<ClothTrend> tested;
   std::vector<std::string> excepted, texts;
   size_t following = 0;
+  size_t min_frames = SIZE_MAX, max_frames = 0;  // per cell, over the cells with samples
   for (const auto& cloth : GridCloths(grid, light)) {
     const auto lux = GridLux(grid, light, cloth);
     if (lux.size() < 2) continue;
     std::vector<double> values;
     for (double l : lux) values.push_back(*GridLookup(grid, light, cloth, l));
     const double rho = SpearmanRho(lux, values);
-    // The per-cloth interval over trials: resample each lux level's trials (GA-seed spread).
-    std::vector<const CellSamples*> cells;
-    for (double l : lux) cells.push_back(FindSamples(samples, light, cloth, l));
+    // The per-cloth interval: resample each lux level's frames, then the trials within them.
+    FrameGroups groups;
+    for (double l : lux)
+      if (const CellSamples* cell = FindSamples(samples, light, cloth, l)) groups.push_back(cell->frames);
     std::string text = cloth + " " + Fmt(rho, 2);
-    if (std::all_of(cells.begin(), cells.end(), [](const CellSamples* s) { return s && !s->values.empty(); })) {
-      Rng rng(DeriveSeed(kClaimsSeed, id + "/" + cloth));
-      std::vector<double> draws;
-      for (int b = 0; b < kBootstrapResamples; ++b) {
-        std::vector<double> means;
-        for (const auto* s : cells) {
-          double sum = 0;
-          for (size_t i = 0; i < s->values.size(); ++i) sum += s->values[rng.Below(s->values.size())];
-          means.push_back(sum / static_cast<double>(s->values.size()));
-        }
-        const double v = SpearmanRho(lux, means);
-        if (!std::isnan(v)) draws.push_back(v);
-      }
-      if (!draws.empty()) {
-        std::sort(draws.begin(), draws.end());
-        text += " [" + Fmt(draws[draws.size() / 40], 2) + ", " +
-                Fmt(draws[draws.size() - 1 - draws.size() / 40], 2) + "]";
+    if (groups.size() == lux.size()) {
+      const Interval interval = TwoLevelInterval(
+          groups, [&](const std::vector<double>& means) { return SpearmanRho(lux, means); },
+          DeriveSeed(kClaimsSeed, id + "/" + cloth));
+      if (!std::isnan(interval.low))
+        text += " [" + Fmt(interval.low, 2) + ", " + Fmt(interval.high, 2) + "]";
+      for (const auto& g : groups) {
+        min_frames = std::min(min_frames, g.size());
+        max_frames = std::max(max_frames, g.size());
       }
     }
     if (std::find(exceptions.begin(), exceptions.end(), cloth) != exceptions.end()) {
@@ -364,7 +365,7 @@ ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const 
               Fmt(observed, 2) + ", permutation p " + PText(p_claimed) + " (one-sided, rho " +
               (sign < 0 ? "< 0" : "> 0") + "); " + std::to_string(following) + " of " +
               std::to_string(tested.size()) + " cloths " + (sign < 0 ? "fall" : "rise") +
-              ". Per cloth rho" + (samples.empty() ? "" : " [95% bootstrap over trials]") + ": " +
+              ". Per cloth rho" + IntervalKind(min_frames, max_frames) + ": " +
               list + (except_list.empty() ? "" : "; the paper's exceptions: " + except_list);
   return r;
 }
@@ -382,10 +383,12 @@ std::vector<ClaimResult> EvaluateClaims(const ReportContext& c, const std::strin
   const FitnessGrid means = GridOfMeans(cells), best = GridOfBest(cells);
   std::vector<CellSamples> samples;
   for (const auto& cell : cells) {
-    CellSamples s{cell.light_source, cell.cloth, cell.lux, {}};
+    std::map<int, std::vector<double>> by_repeat;
     for (const auto* t : trials)
       if (t->light_source == cell.light_source && t->cloth == cell.cloth && SameLux(t->lux, cell.lux))
-        s.values.push_back(t->fitness);
+        by_repeat[t->repeat].push_back(t->fitness);
+    CellSamples s{cell.light_source, cell.cloth, cell.lux, {}};
+    for (auto& [repeat, values] : by_repeat) s.frames.push_back(std::move(values));
     samples.push_back(std::move(s));
   }
   std::vector<ClaimResult> claims = {
@@ -420,12 +423,13 @@ Section BuildClaimsSection(const ReportContext& c) {
       "(neither); docs/statistics.md. C1 uses the best of trials per cell (the paper reports one "
       "GA result per cell) and holds only if every cell does. C2 pairs the cloth x lux cells "
       "(mean over trials) under both lights: Wilcoxon signed-rank and sign test of the "
-      "differences. C3/C4: Spearman's rho over lux per cloth, with a bootstrap interval over the "
-      "trials, and a permutation test of the mean rho across cloths. C5 uses the trials' "
-      "recognised positions. C6 counts a peak at a declared symmetric turn of the truth as at the "
-      "truth. Intervals over trials resample the trials of each lux level: where a condition has "
-      "one frame that is GA-seed spread on one image, not the spread between frames (the findings "
-      "say how many conditions have one frame). C1-C4 are also evaluated on the paper's own "
+      "differences. C3/C4: Spearman's rho over lux per cloth, with a two-level bootstrap interval "
+      "(each lux level's frames resampled, then the trials within each drawn frame), and a "
+      "permutation test of the mean rho across cloths. C5 uses the trials' recognised positions "
+      "(its interval resamples the trials of each lux level). C6 counts a peak at a declared "
+      "symmetric turn of the truth as at the truth. Where a condition has one frame, an interval "
+      "is GA-seed spread on one image, not the spread between frames (the findings say how many "
+      "conditions have one frame). C1-C4 are also evaluated on the paper's own "
       "Tables 1 and 2."});
   for (const auto& setting : Settings(c.run->trials)) {
     Table t;

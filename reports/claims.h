@@ -18,11 +18,12 @@ enum class Verdict { kSupported, kContradicted, kInconclusive, kNotTestable };
 // "supported", "contradicted", "inconclusive", "not testable on this run"
 std::string ToString(Verdict verdict);
 
-// Per-trial fitness of each (light, cloth, lux) cell, for intervals over trials (GA-seed spread).
+// Per-trial fitness of each (light, cloth, lux) cell grouped by frame (repeat): trials nest in
+// frames, so intervals resample frames, then trials within them (bootstrap.h TwoLevelInterval).
 struct CellSamples {
   std::string light_source, cloth;
   double lux = 0;
-  std::vector<double> values;
+  std::vector<std::vector<double>> frames;  // per frame, its trials' fitness
 };
 
 struct ClaimResult {
@@ -40,8 +41,8 @@ ClaimResult EvaluateC1(const FitnessGrid& best, double threshold);
 // both: Wilcoxon signed-rank of the differences, their mean with a bootstrap interval over cells.
 ClaimResult EvaluateC2(const FitnessGrid& grid);
 // C3 / C4: fitness falls (C3, fluorescent) or rises (C4, LED) with lux, the paper's exceptions
-// left out: Spearman's rho over lux per cloth (with a bootstrap interval over trials when
-// `samples` has them), and a permutation test of the mean rho across cloths (lux order shuffled
+// left out: Spearman's rho over lux per cloth (with a two-level bootstrap interval, frames then
+// trials within frames, when `samples` has them), and a permutation test of the mean rho across cloths (lux order shuffled
 // within each cloth), one-sided in the claimed direction.
 ClaimResult EvaluateTrend(const FitnessGrid& grid, const std::string& id, const std::string& light,
                           int sign, const std::vector<std::string>& exceptions,

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "reports/gnuplot.h"
+#include "reports/runtime_ecdf.h"
 #include "reports/statistics.h"
 #include "reports/trial_groups.h"
 
@@ -16,11 +17,6 @@ struct Curve {
   std::string name;
   std::vector<const TrialRecord*> trials;
 };
-
-double TotalEvaluations(const TrialRecord& t) {
-  if (t.evaluations > 0) return static_cast<double>(t.evaluations);
-  return t.history.empty() ? 0 : static_cast<double>(t.history.back().evaluations);
-}
 
 std::vector<Curve> Curves(const std::vector<TrialRecord>& all) {
   std::vector<Curve> curves;
@@ -107,64 +103,12 @@ Figure EvaluationsFigure(const std::vector<Curve>& curves) {
                 data.str(), curves.empty() ? EmptyPlotScript("no history") : gp.str());
 }
 
-Figure EcdfFigure(const std::vector<TrialRecord>& all, const std::vector<double>& targets) {
-  const auto settings = Settings(all);
-  double max_evaluations = 0;
-  for (const auto& t : all) max_evaluations = std::max(max_evaluations, TotalEvaluations(t));
-  std::ostringstream data, gp;
-  data << "# evaluations, then per setting and fitness target: fraction of trials that reached the "
-          "target within the budget (ECDF of the runtime to target)\n";
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> runtimes;
-  std::vector<size_t> sizes;
-  for (const auto& setting : settings)
-    for (double target : targets) {
-      const auto trials = Select(all, [&](const TrialRecord& t) { return t.setting == setting; });
-      std::vector<double> r;
-      for (const auto* t : trials)
-        if (auto e = EvaluationsToTarget(*t, target)) r.push_back(*e);
-      names.push_back((settings.size() > 1 ? setting + ", " : std::string()) +
-                      "F >= " + FormatNumber(target, 2));
-      runtimes.push_back(r);
-      sizes.push_back(trials.size());
-    }
-  // Budgets log-spaced over three decades below the largest (COCO draws runtime ECDFs on a log
-  // axis: a method twice as fast is the same shift everywhere).
-  constexpr int kSteps = 100;
-  for (int i = 0; i <= kSteps; ++i) {
-    const double budget = max_evaluations * std::pow(10.0, -3.0 + 3.0 * i / kSteps);
-    data << DatNumber(budget);
-    for (size_t k = 0; k < runtimes.size(); ++k) {
-      const size_t reached = std::count_if(runtimes[k].begin(), runtimes[k].end(),
-                                           [&](double e) { return e <= budget; });
-      data << " " << DatNumber(sizes[k] ? double(reached) / double(sizes[k]) : NAN);
-    }
-    data << "\n";
-  }
-  gp << "set title 'Success rate against evaluations (ECDF of the runtime to a fitness target)'\n"
-     << "set xlabel 'fitness evaluations (log scale)'\nset ylabel 'fraction of trials at target'\n"
-     << (max_evaluations > 0 ? "set logscale x\n" : "")
-     << "set yrange [0:1.02]\nset grid\nset key outside right top\n";
-  if (names.empty()) {
-    gp << EmptyPlotScript("no trials");
-  } else {
-    gp << "plot \\\n";
-    for (size_t k = 0; k < names.size(); ++k)
-      gp << "  'convergence_ecdf.dat' using 1:" << k + 2 << " with steps lw 2 lc "
-         << k / targets.size() + 1 << " dt " << k % targets.size() + 1 << " title "
-         << GnuplotQuote(names[k]) << (k + 1 < names.size() ? ", \\\n" : "\n");
-  }
-  return Figure(
-      "convergence_ecdf", "Settings benchmark: success rate against evaluations",
-
-      "Fraction of trials whose best fitness reached each target within a budget of "
-      "evaluations (COCO-style runtime ECDF, log evaluations axis); one colour per setting, one "
-      "dash per target. Targets are absolute fitness values: a problem whose true pose scores "
-      "below a target can never reach it.",
-      data.str(), gp.str());
-}
-
 }  // namespace
+
+double TotalEvaluations(const TrialRecord& t) {
+  if (t.evaluations > 0) return static_cast<double>(t.evaluations);
+  return t.history.empty() ? 0 : static_cast<double>(t.history.back().evaluations);
+}
 
 double BestAtEvaluations(const TrialRecord& t, double evaluations) {
   double best = NAN;
@@ -308,7 +252,7 @@ Section BuildConvergenceSection(const ReportContext& c) {
       "evaluations (the feature peer) has no aRT and no rank (n/a, -); cpu_s_per_correct_pose "
       "(the workers' CPU seconds of all trials / correct trials) compares every method.";
   s.Add(art);
-  s.Add(EcdfFigure(all, targets));
+  AddRuntimeEcdf(c, s);
   return s;
 }
 

@@ -11,6 +11,8 @@
 
 namespace photomodel {
 
+// The trial's fitness evaluations: its record's count, else the last history entry's.
+double TotalEvaluations(const TrialRecord& trial);
 // Best fitness so far after `evaluations` (the last history entry with evaluations <= budget);
 // NaN before the first entry.
 double BestAtEvaluations(const TrialRecord& trial, double evaluations);

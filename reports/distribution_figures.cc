@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "reports/gnuplot.h"
+#include "reports/palettes.h"
 #include "reports/trial_groups.h"
 
 namespace photomodel {
@@ -20,7 +21,7 @@ Truth TruePose(const ReportContext& c, const Distribution& d) {
   if (d.base_kind == "ground_truth") return {d.base_pose, true};
   for (const auto& t : c.run->trials)
     if (t.ground_truth && t.cloth == d.cloth && SameLight(t.light_source, d.light_source) &&
-        SameLux(t.lux, d.lux))
+        SameLux(t.lux, d.lux) && (!d.repeat || t.repeat == *d.repeat))
       return {*t.ground_truth, true};
   return {d.base_pose, false};
 }
@@ -33,62 +34,152 @@ double TrueAngle(const Distribution& d, const Truth& truth) {
 
 // One colour scale for every lux level of a cloth under a light source, so the change of peak
 // height with lux (the point of Figs. 12-23) shows as a change of colour.
-std::pair<double, double> SharedFitnessRange(const ReportContext& c, const Distribution& d) {
+std::pair<double, double> SharedFitnessRange(const std::vector<const Distribution*>& scans) {
   double low = 1e300, high = -1e300;
-  for (const auto& other : c.run->distributions)
-    if (other.kind == Distribution::Kind::kXy && other.cloth == d.cloth &&
-        SameLight(other.light_source, d.light_source))
-      for (const auto& row : other.fitness)
-        for (double v : row) {
-          low = std::min(low, v);
-          high = std::max(high, v);
-        }
+  for (const auto* d : scans)
+    for (const auto& row : d->fitness)
+      for (double v : row) {
+        low = std::min(low, v);
+        high = std::max(high, v);
+      }
   if (low > high) return {0, 1};
   return {low, high > low ? high : low + 1e-9};
 }
 
-Figure XyFigure(const ReportContext& c, const Distribution& d) {
-  const Truth truth = TruePose(c, d);
-  const auto [low, high] = SharedFitnessRange(c, d);
-  const std::string id =
-      "dist_" + FileStem(d.cloth + "_" + d.light_source + "_" + LuxText(d.lux)) + "lx_xy";
+// The trials that searched the scanned frame: the scan's repeat when the file names it, else
+// every repeat of the condition.
+std::vector<const TrialRecord*> TrialsOfScan(const ReportContext& c, const Distribution& d) {
+  return Select(c.run->trials, [&](const TrialRecord& t) {
+    return t.cloth == d.cloth && SameLight(t.light_source, d.light_source) && SameLux(t.lux, d.lux) &&
+           (!d.repeat || t.repeat == *d.repeat) && HasEstimate(t);
+  });
+}
+
+std::string PaperFigureText(const std::string& cloth, const std::string& light, bool xy) {
+  const int number = PaperDistributionFigure(cloth, light, xy);
+  return number ? "Fig. " + std::to_string(number) : std::string();
+}
+
+std::string TurnsText(const std::vector<double>& turns) {
+  std::string text;
+  for (double t : turns) text += (text.empty() ? "" : ", ") + FormatNumber(t, 0);
+  return text;
+}
+
+// Grid edges: half a step beyond the outer cell centres, so `with image` shows whole cells.
+std::pair<double, double> AxisRange(const std::vector<double>& centres) {
+  if (centres.empty()) return {-1, 1};
+  const double half = centres.size() > 1 ? std::abs(centres[1] - centres[0]) / 2 : 1;
+  return {std::min(centres.front(), centres.back()) - half,
+          std::max(centres.front(), centres.back()) + half};
+}
+
+Figure XyPanelsFigure(const ReportContext& c, const std::vector<const Distribution*>& scans) {
+  const Distribution& first = *scans.front();
+  const std::string id = "dist_" + FileStem(first.cloth + "_" + first.light_source) + "_xy";
+  const auto [low, high] = SharedFitnessRange(scans);
+  const size_t n = scans.size(), columns = std::min<size_t>(n, 3), rows = (n + columns - 1) / columns;
+  const int width = 1200, height = static_cast<int>(rows) * 330 + 140;
+  const double top = 1.0 - 50.0 / height, bottom = 90.0 / height;
+  const std::vector<double> turns = ClothSymmetries(c.run->trials, first.cloth);
+
   std::ostringstream data, gp;
-  data << "# x_mm y_mm fitness (index 0: grid; index 1: true pose; index 2: peak)\n";
-  for (size_t iy = 0; iy < d.y_mm.size(); ++iy) {
-    for (size_t ix = 0; ix < d.x_mm.size(); ++ix)
-      data << DatNumber(d.x_mm[ix]) << " " << DatNumber(d.y_mm[iy]) << " "
-           << DatNumber(d.fitness[iy][ix]) << "\n";
-    data << "\n";
+  data << "# per lux panel k (ascending lux): index 4k: grid x_mm y_mm fitness; 4k+1: the trials' "
+          "estimates x_mm y_mm; 4k+2: true pose; 4k+3: peak\n";
+  gp << "unset label\nunset arrow\n"
+     << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset cblabel 'fitness F (one scale, all panels)'\n"
+     << ViridisPaletteCommand() << "set cbrange [" << DatNumber(low) << ":" << DatNumber(high)
+     << "]\nset size ratio -1\nset tics out\n"
+     << "set multiplot layout " << rows << "," << columns << " margins screen 0.06,0.86,"
+     << DatNumber(bottom) << "," << DatNumber(top) << " spacing screen 0.05,0.07 title "
+     << GnuplotQuote((PaperFigureText(first.cloth, first.light_source, true).empty()
+                          ? std::string()
+                          : PaperFigureText(first.cloth, first.light_source, true) + " (paper): ") +
+                     "F in the x-y plane, " + first.cloth + ", " + first.light_source + " light")
+     << "\n";
+  size_t estimates = 0, outside = 0;
+  std::string truth_kind = "true pose";
+  for (size_t k = 0; k < n; ++k) {
+    const Distribution& d = *scans[k];
+    const Truth truth = TruePose(c, d);
+    if (!truth.from_ground_truth) truth_kind = "base pose of the scan";
+    const auto [x0, x1] = AxisRange(d.x_mm);
+    const auto [y0, y1] = AxisRange(d.y_mm);
+    for (size_t iy = 0; iy < d.y_mm.size(); ++iy) {
+      for (size_t ix = 0; ix < d.x_mm.size(); ++ix)
+        data << DatNumber(d.x_mm[ix]) << " " << DatNumber(d.y_mm[iy]) << " "
+             << DatNumber(d.fitness[iy][ix]) << "\n";
+      data << "\n";
+    }
+    data << "\n# " << LuxText(d.lux) << " lx: estimates\n";
+    const auto trials = TrialsOfScan(c, d);
+    for (const auto* t : trials) {
+      data << DatNumber(t->best_pose.x_mm) << " " << DatNumber(t->best_pose.y_mm) << "\n";
+      outside += t->best_pose.x_mm < x0 || t->best_pose.x_mm > x1 || t->best_pose.y_mm < y0 ||
+                 t->best_pose.y_mm > y1;
+    }
+    estimates += trials.size();
+    if (trials.empty()) data << "NaN NaN\n";  // keeps the block, so the indices stay in step
+    data << "\n\n"
+         << DatNumber(truth.pose.x_mm) << " " << DatNumber(truth.pose.y_mm) << "\n\n\n"
+         << DatNumber(d.PeakX()) << " " << DatNumber(d.PeakY()) << "\n\n\n";
+    const bool last = k + 1 == n;
+    gp << "set title " << GnuplotQuote(LuxText(d.lux) + " lx (peak F " + FormatNumber(d.PeakValue(), 3) + ")")
+       << "\nset xrange [" << DatNumber(x0) << ":" << DatNumber(x1) << "]\nset yrange ["
+       << DatNumber(y0) << ":" << DatNumber(y1) << "]\n";
+    if (last)
+      gp << "set colorbox user origin screen 0.89," << DatNumber(bottom) << " size screen 0.022,"
+         << DatNumber(top - bottom - 0.04) << "\n"
+         << "set key at screen 0.46,0.012 center bottom horizontal\n";
+    else
+      gp << "unset colorbox\nunset key\n";
+    const std::string block = "'" + id + ".dat' index ";
+    // Markers with a halo (a wide line under a narrow one) stay visible on dark and light cells;
+    // the key shows the titled, dark one.
+    gp << "plot " << block << 4 * k << " using 1:2:3 with image notitle, \\\n"
+       << "  " << block << 4 * k + 1 << " using 1:2 with points pt 6 ps 1.4 lw 3.5 lc rgb 'black' "
+       << "title 'estimates (trials)', \\\n"
+       << "  " << block << 4 * k + 1 << " using 1:2 with points pt 6 ps 1.4 lw 1.2 lc rgb 'white' "
+       << "notitle, \\\n"
+       << "  " << block << 4 * k + 2 << " using 1:2 with points pt 2 ps 2.6 lw 5 lc rgb 'white' "
+       << "notitle, \\\n"
+       << "  " << block << 4 * k + 2 << " using 1:2 with points pt 2 ps 2.6 lw 2 lc rgb 'black' title "
+       << GnuplotQuote(truth_kind + (turns.empty() ? "" : " and its symmetric turns")) << ", \\\n"
+       << "  " << block << 4 * k + 3 << " using 1:2 with points pt 12 ps 2.2 lw 4 lc rgb 'white' "
+       << "notitle, \\\n"
+       << "  " << block << 4 * k + 3 << " using 1:2 with points pt 12 ps 2.2 lw 2 "
+       << SeriesLineColour(4) << " title 'peak of the scan'\n";
   }
-  data << "\n"
-       << DatNumber(truth.pose.x_mm) << " " << DatNumber(truth.pose.y_mm) << "\n\n\n"
-       << DatNumber(d.PeakX()) << " " << DatNumber(d.PeakY()) << "\n";
-  gp << "set title "
-     << GnuplotQuote("Fitness in the x-y plane: " + d.cloth + ", " + d.light_source + ", " +
-                     LuxText(d.lux) + " lx")
-     << "\n"
-     << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset cblabel 'fitness'\n"
-     << "set size ratio -1\nset autoscale fix\n"
-     // viridis (perceptually uniform, colour-blind safe) at five of its stops
-     << "set palette defined (0 '#440154', 1 '#3b528b', 2 '#21918c', 3 '#5ec962', 4 '#fde725')\n"
-     << "set cbrange [" << DatNumber(low) << ":" << DatNumber(high) << "]\n"
-     << "set key outside bottom center horizontal\nset bmargin 6\n"  // room for key and label
-     << "plot '" << id << ".dat' index 0 using 1:2:3 with image notitle, \\\n"
-     << "  '' index 1 using 1:2 with points pt 2 ps 3 lw 3 lc rgb 'black' title "
-     << GnuplotQuote(truth.from_ground_truth ? "true pose" : "base pose of the scan") << ", \\\n"
-     << "  '' index 2 using 1:2 with points pt 6 ps 3 lw 2 lc rgb 'magenta' title 'peak'\n";
+  gp << "unset multiplot\n";
+
+  const std::string paper = PaperFigureText(first.cloth, first.light_source, true);
+  std::string caption =
+      (paper.empty() ? "No counterpart in the paper (its Figs. 12-23 show No.2, No.3 and No.11). "
+                     : "The paper's " + paper + ". ") +
+      "Full search over x and y through the scan's base pose, one panel per lux (" +
+      std::to_string(n) + "), all on one viridis colour scale (F from " + FormatNumber(low, 3) +
+      " to " + FormatNumber(high, 3) +
+      "), so the change of peak height with lux shows as a change of colour. Cross: the " +
+      truth_kind + "; diamond: the scan's peak; rings: the " + std::to_string(estimates) +
+      " estimates of the trials on the scanned frame" +
+      (outside ? " (" + std::to_string(outside) + " outside the window, not drawn)" : "") + ".";
+  if (!turns.empty())
+    caption += " " + first.cloth + " declares symmetric turns of " + TurnsText(turns) +
+               " deg about its own z axis: they turn the cloth about its origin and so share the "
+               "truth's x-y position (the angle figure marks them).";
+  caption += " Scans: distributions/" + first.cloth + "_" + first.light_source + "_*lx_xy.json.";
   Figure f(id,
-           "Fitness distribution in x-y: " + d.cloth + ", " + d.light_source + ", " +
-               LuxText(d.lux) + " lx",
-           "Full search over x and y through the scan's base pose (distributions/" + d.file +
-               "); cross: " + (truth.from_ground_truth ? "true pose" : "base pose") +
-               ", circle: peak. Colour scale (viridis) shared by every lux level of " + d.cloth +
-               " under " + d.light_source + ", so peak heights compare across lux.",
-           data.str(), gp.str());
-  f.width = 700;
-  f.height = 560;
+           (paper.empty() ? std::string() : paper + ": ") + "fitness in x-y, " + first.cloth + ", " +
+               first.light_source + " light, " + std::to_string(n) + " lux levels",
+           caption, data.str(), gp.str());
+  f.width = width;
+  f.height = height;
+  f.multiplot = true;
   return f;
 }
+
+// Wraps an angle to [-180, 180).
+double Wrap180(double a) { return a - 360.0 * std::floor((a + 180.0) / 360.0); }
 
 Figure AngleFigure(const ReportContext& c, const std::vector<const Distribution*>& scans) {
   const Distribution& first = *scans.front();
@@ -105,28 +196,54 @@ Figure AngleFigure(const ReportContext& c, const std::vector<const Distribution*
   }
   const Truth truth = TruePose(c, first);
   const double true_angle = TrueAngle(first, truth);
+  // Turns about the model's own z axis show on a z scan only.
+  const std::vector<double> turns =
+      first.axis == "z" ? ClothSymmetries(c.run->trials, first.cloth) : std::vector<double>{};
+  const std::string paper = PaperFigureText(first.cloth, first.light_source, false);
   gp << "set title "
-     << GnuplotQuote("Fitness against rotation about " + first.axis + ": " + first.cloth + ", " +
-                     first.light_source)
+     << GnuplotQuote((paper.empty() ? std::string() : paper + " (paper): ") +
+                     "F against rotation about " + first.axis + ", " + first.cloth + ", " +
+                     first.light_source + " light")
      << "\n"
-     << "set xlabel 'angle (deg)'\nset ylabel 'fitness'\nset grid\nset key outside right top\n"
+     << "set xlabel 'angle (deg)'\nset ylabel 'fitness F'\nset grid\nset key outside right top\n"
      << "set arrow 1 from " << DatNumber(true_angle) << ", graph 0 to " << DatNumber(true_angle)
      << ", graph 1 nohead dt 2 lw 2 lc rgb 'black'\n"
      << "set label 1 " << GnuplotQuote(truth.from_ground_truth ? "true" : "base") << " at "
-     << DatNumber(true_angle) << ", graph 0.04 left offset 0.5, 0\n"  // the curves peak above
-     << "plot \\\n";
+     << DatNumber(true_angle) << ", graph 0.04 left offset 0.5, 0\n";  // the curves peak above
+  for (size_t i = 0; i < turns.size(); ++i) {
+    const double at = Wrap180(true_angle + turns[i]);
+    gp << "set arrow " << i + 2 << " from " << DatNumber(at) << ", graph 0 to " << DatNumber(at)
+       << ", graph 1 nohead dt 3 lw 2 lc rgb '#555555'\n"
+       << "set label " << i + 2 << " " << GnuplotQuote("turn " + FormatNumber(turns[i], 0))
+       << " at " << DatNumber(at) << ", graph 0.04 left offset 0.5, 0\n";
+  }
+  gp << "plot \\\n";
   for (size_t k = 0; k < scans.size(); ++k)
-    gp << "  '" << id << ".dat' index " << k << " using 1:2 with lines lw 2 lc " << k + 1
-       << " title '" << LuxText(scans[k]->lux) << " lx'"
-       << (k + 1 < scans.size() ? ", \\\n" : "\n");
-  return Figure(
-      id, "Fitness against angle (" + first.axis + "): " + first.cloth + ", " + first.light_source,
+    gp << "  '" << id << ".dat' index " << k << " using 1:2 with lines lw 2 " << SeriesLineColour(k)
+       << " title '" << LuxText(scans[k]->lux) << " lx'" << (k + 1 < scans.size() ? ", \\\n" : "\n");
+  std::string caption =
+      (paper.empty() ? std::string("No counterpart in the paper. ") : "The paper's " + paper + ". ") +
       "One curve per lux; dashed line: the " +
-          std::string(truth.from_ground_truth ? "true" : "base pose's") + " angle.",
-      data.str(), gp.str());
+      std::string(truth.from_ground_truth ? "true" : "base pose's") + " angle";
+  if (!turns.empty())
+    caption += "; dotted: its declared symmetric turns (" + TurnsText(turns) +
+               " deg), where a peak is as true as at the truth";
+  caption += ".";
+  return Figure(id,
+                (paper.empty() ? std::string() : paper + ": ") + "fitness against angle (" +
+                    first.axis + "), " + first.cloth + ", " + first.light_source + " light",
+                caption, data.str(), gp.str());
 }
 
 }  // namespace
+
+int PaperDistributionFigure(const std::string& cloth, const std::string& light_source, bool xy) {
+  const std::vector<std::string> cloths = {"No.2", "No.3", "No.11"};
+  const auto it = std::find(cloths.begin(), cloths.end(), cloth);
+  const int light = SameLight(light_source, "fluorescent") ? 0 : SameLight(light_source, "led") ? 1 : -1;
+  if (it == cloths.end() || light < 0) return 0;
+  return 12 + 4 * static_cast<int>(it - cloths.begin()) + 2 * light + (xy ? 0 : 1);
+}
 
 Section BuildDistributionSection(const ReportContext& c) {
   Section s("distributions", "Fitness distributions (Figs. 12-23)");
@@ -151,6 +268,7 @@ Section BuildDistributionSection(const ReportContext& c) {
                    "lux",
                    "kind",
                    "peak_fitness",
+                   "f_at_true_pose",
                    "peak_x_mm_or_deg",
                    "peak_y_mm",
                    "true_x_mm_or_deg",
@@ -164,27 +282,32 @@ Section BuildDistributionSection(const ReportContext& c) {
     const double ty = xy ? truth.pose.y_mm : NAN;
     const double offset =
         xy ? std::hypot(d.PeakX() - tx, d.PeakY() - ty) : std::abs(d.PeakX() - tx);
+    const double at_truth =
+        d.base_kind == "ground_truth" && d.fitness_at_base ? *d.fitness_at_base : NAN;
     peaks.AddRow({d.file, d.cloth, d.light_source, LuxText(d.lux), xy ? "xy" : "angle_" + d.axis,
-                  Cell::Number(d.PeakValue()), Cell::Number(d.PeakX(), 1),
+                  Cell::Number(d.PeakValue()), Cell::Number(at_truth), Cell::Number(d.PeakX(), 1),
                   Cell::Number(xy ? d.PeakY() : NAN, 1), Cell::Number(tx, 1), Cell::Number(ty, 1),
                   Cell::Number(offset, 1)});
   }
   peaks.note =
-      "peak_offset: distance of the peak from the true pose (mm for x-y, degrees for angle).";
+      "peak_offset: distance of the peak from the true pose (mm for x-y, degrees for angle); "
+      "f_at_true_pose: F at the scan's base pose when that is the ground truth.";
   s.Add(peaks);
-  // Angle scans: one figure per cloth, light and axis, a curve per lux.
-  std::map<std::string, std::vector<const Distribution*>> angle_groups;
+  // One x-y figure (a panel per lux) and one angle figure (a curve per lux) per cloth, light and
+  // axis, in the order of `all`.
+  std::map<std::string, std::vector<const Distribution*>> groups;
   std::vector<std::string> order;
   for (const Distribution* d : all) {
-    if (d->kind == Distribution::Kind::kXy) {
-      s.Add(XyFigure(c, *d));
-      continue;
-    }
-    const std::string key = d->cloth + "|" + d->light_source + "|" + d->axis;
-    if (!angle_groups.count(key)) order.push_back(key);
-    angle_groups[key].push_back(d);  // in ascending lux, as `all` is
+    const std::string key = d->cloth + "|" + d->light_source + "|" +
+                            (d->kind == Distribution::Kind::kXy ? std::string("xy") : d->axis);
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(d);  // in ascending lux, as `all` is
   }
-  for (const auto& key : order) s.Add(AngleFigure(c, angle_groups[key]));
+  for (const auto& key : order) {
+    const auto& scans = groups[key];
+    s.Add(scans.front()->kind == Distribution::Kind::kXy ? XyPanelsFigure(c, scans)
+                                                         : AngleFigure(c, scans));
+  }
   return s;
 }
 

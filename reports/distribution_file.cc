@@ -105,6 +105,10 @@ Distribution ReadDistributionFile(const std::string& path) {
   d.light_source = r.String("light_source", d.light_source);
   d.lux = r.NumberIn("lux", 0, NAN, d.lux);
   d.base_kind = r.String("base", "");
+  d.frame = r.String("frame", "");
+  static const std::regex repeat_suffix(R"(/r([0-9]{1,9})$)");
+  if (std::smatch m; std::regex_search(d.frame, m, repeat_suffix)) d.repeat = std::stoi(m[1]);
+  if (r.Has("fitness_at_base")) d.fitness_at_base = r.Number("fitness_at_base");
   if (d.kind == Distribution::Kind::kXy) {
     d.x_mm = r.NumberArray("x_mm");
     d.y_mm = r.NumberArray("y_mm");

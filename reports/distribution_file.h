@@ -22,6 +22,12 @@ struct Distribution {
   Pose base_pose;
   // What base_pose is, when the runner says (`base`): "ground_truth" or "best_found"; else "".
   std::string base_kind;
+  // The frame the scan was made on (`frame`, "No.3/fluorescent/700lx/r0") and its repeat, and F
+  // at the base pose (`fitness_at_base`): F at the true pose when base_kind is "ground_truth".
+  // Absent in files written before the runner recorded them.
+  std::string frame;
+  std::optional<int> repeat;
+  std::optional<double> fitness_at_base;
   // kXy: fitness[iy][ix] at (x_mm[ix], y_mm[iy]). kAngle: fitness[0][i] at angle_deg[i].
   std::vector<double> x_mm, y_mm, angle_deg;
   std::vector<std::vector<double>> fitness;

@@ -8,7 +8,7 @@
 #include "engine/rng.h"
 #include "reports/bootstrap.h"
 #include "reports/claims.h"
-#include "reports/fitness_cells.h"
+#include "reports/paper_agreement.h"
 #include "reports/settings_ranking.h"
 #include "reports/statistics.h"
 #include "reports/trial_groups.h"
@@ -34,26 +34,6 @@ std::vector<std::vector<double>> ByFrame(const std::vector<const TrialRecord*>& 
 
 double SuccessOf(const TrialRecord& t) { return t.correct.value_or(t.recognized) ? 1.0 : 0.0; }
 double FitnessOf(const TrialRecord& t) { return t.fitness; }
-
-std::string PaperAgreement(const ReportContext& c, const std::vector<const TrialRecord*>& trials) {
-  if (!c.paper) return "";
-  const FitnessGrid best = GridOfBest(FitnessCells(trials, c.recognition_threshold));
-  std::vector<double> ours, theirs;
-  for (const auto& v : best)
-    if (const auto p = c.paper->Fitness(v.light_source, v.lux, v.cloth)) {
-      ours.push_back(v.value);
-      theirs.push_back(*p);
-    }
-  if (ours.size() < 3) return "";
-  double sum_sq = 0;
-  for (size_t i = 0; i < ours.size(); ++i) sum_sq += (ours[i] - theirs[i]) * (ours[i] - theirs[i]);
-  const double mo = Mean(ours), mt = Mean(theirs);
-  const double r = PearsonR(ours, theirs);
-  return "Against the paper's Tables 1-2 (" + std::to_string(ours.size()) +
-         " cells, best of trials as the paper's one result): Pearson r = " + FormatNumber(r, 2) +
-         ", RMS difference " + FormatNumber(std::sqrt(sum_sq / double(ours.size())), 3) +
-         ", mean " + FormatNumber(mo, 3) + " (ours) vs " + FormatNumber(mt, 3) + " (paper).";
-}
 
 void AddRanking(Section& s, const ReportContext& c, std::vector<std::string>& lines) {
   const SettingsRanking ranking = RankSettings(c.run->trials);
@@ -109,10 +89,10 @@ Section BuildFindingsSection(const ReportContext& c) {
                   std::to_string(LuxLevels(all).size()) +
                   " lux levels). Intervals are 95% bootstrap intervals that resample frames, "
                   "the unit of replication (docs/statistics.md).");
-  Section ranking_holder;
+  Section after_box;
   if (settings.size() > 1) {
     // A settings benchmark: the ranking is the finding; per-setting numbers are in its table.
-    AddRanking(ranking_holder, c, lines);
+    AddRanking(after_box, c, lines);
   } else {
     const auto& trials = all;
     std::vector<const TrialRecord*> main_trials;
@@ -128,8 +108,10 @@ Section BuildFindingsSection(const ReportContext& c) {
                   FormatInterval(ClusterMeanInterval(ByFrame(lit, FitnessOf), DeriveSeed(kFindingsSeed, light)));
     }
     lines.push_back("Mean fitness by light source: " + by_light + ".");
-    if (const std::string agreement = PaperAgreement(c, main_trials); !agreement.empty())
-      lines.push_back(agreement);
+    if (const auto agreement = ComparePaper(c, main_trials)) {
+      lines.push_back(PaperAgreementText(*agreement));
+      after_box.Add(PaperScatterFigure(*agreement));  // right after the box
+    }
     std::string verdicts;
     for (const auto& claim : EvaluateClaims(c, settings.front()))
       verdicts += (verdicts.empty() ? "" : ", ") + claim.id + " " + ToString(claim.verdict);
@@ -144,7 +126,7 @@ Section BuildFindingsSection(const ReportContext& c) {
                     " conditions have one frame: their spread over trials is GA-seed spread on one "
                     "image, not the spread of the condition.");
   s.Add(BulletList{lines});
-  for (auto& b : ranking_holder.blocks) s.Add(std::move(b));
+  for (auto& b : after_box.blocks) s.Add(std::move(b));
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include "reports/fitness_cells.h"
 #include "reports/gnuplot.h"
+#include "reports/palettes.h"
 #include "reports/trial_groups.h"
 
 namespace photomodel {
@@ -118,23 +119,37 @@ Figure FitnessFigure(const ReportContext& c, const std::string& setting, const s
   }
   const std::string text = data.str();
 
+  // Cloths are categories: grouped points (one column of lux levels per cloth, dodged), no lines
+  // between cloths; Okabe-Ito colours and a marker shape per lux, so print in grey still works.
+  const std::vector<int> filled = {7, 5, 9, 11, 13}, open = {6, 4, 8, 10, 12};
+  const double group_width = 0.72;
   std::ostringstream gp;
   gp << "set datafile missing 'NaN'\n"
      << "set title "
      << GnuplotQuote("Fitness of each cloth, " + light + " light (setting " + setting + ")") << "\n"
      << "set xlabel 'cloth'\nset ylabel 'fitness of the best individual'\n"
      << "set key outside right top\nset grid ytics\n"
-     << "set xrange [0.5:" << cloths.size() + 0.5 << "]\n"
-     << "threshold = " << ExactNumber(c.recognition_threshold) << "\n"
+     << "set xrange [0.5:" << cloths.size() + 0.5 << "]\nset xtics (";
+  for (size_t i = 0; i < cloths.size(); ++i)
+    gp << (i ? ", " : "") << GnuplotQuote(cloths[i]) << " " << i + 1;
+  gp << ") scale 0\n";
+  for (size_t i = 1; i < cloths.size(); ++i)
+    gp << "set arrow " << i << " from " << i + 0.5 << ", graph 0 to " << i + 0.5
+       << ", graph 1 nohead lc rgb '#cccccc'\n";
+  gp << "threshold = " << ExactNumber(c.recognition_threshold) << "\n"
      << "plot \\\n";
   for (size_t k = 0; k < luxes.size(); ++k) {
     const size_t base = 3 + 4 * k;  // mean column
     const std::string l = LuxText(luxes[k]);
-    gp << "  '" << id << ".dat' using ($1+" << (static_cast<double>(k) - luxes.size() / 2.0) * 0.06
-       << "):" << base << ":" << base + 1 << (k == 0 ? ":xtic(2)" : "") << " with yerrorlines lc "
-       << k + 1 << " pt 7 title '" << l << " lx (ours, mean ± sd)', \\\n"
-       << "  '" << id << ".dat' using 1:" << base + 3 << " with linespoints dt 2 lc " << k + 1
-       << " pt 6 title '" << l << " lx (paper)', \\\n";
+    const double dodge =
+        luxes.size() > 1 ? (static_cast<double>(k) / (luxes.size() - 1) - 0.5) * group_width : 0;
+    const std::string x = "($1" + std::string(dodge < 0 ? "" : "+") + ExactNumber(dodge) + ")";
+    gp << "  '" << id << ".dat' using " << x << ":" << base << ":" << base + 1
+       << " with yerrorbars pt " << filled[k % filled.size()] << " ps 1.1 " << SeriesLineColour(k)
+       << " title '" << l << " lx (ours, mean ± sd)', \\\n"
+       << "  '" << id << ".dat' using " << x << ":" << base + 3 << " with points pt "
+       << open[k % open.size()] << " ps 1.6 lw 1.5 " << SeriesLineColour(k) << " title '" << l
+       << " lx (paper)', \\\n";
   }
   gp << "  threshold with lines dt 3 lc rgb 'black' title 'recognition threshold'\n";
 
@@ -146,8 +161,9 @@ Figure FitnessFigure(const ReportContext& c, const std::string& setting, const s
                            : "Figure") +
             std::string(": fitness per cloth, ") + light + " light";
   f.caption =
-      "Mean ± sd over trials of the best fitness for each cloth, one colour per lux; "
-      "dashed open circles: the paper's values. Setting " +
+      "Mean ± sd over trials of the best fitness for each cloth (filled markers with bars), "
+      "the paper's value at the same place (open marker of the same shape); one colour and shape per lux "
+      "(Okabe-Ito palette, colour-blind safe), grouped by cloth. Setting " +
       setting + ".";
   f.data = text;
   f.script = gp.str();

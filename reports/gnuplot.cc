@@ -56,7 +56,13 @@ std::string FullGnuplotScript(const Figure& f) {
   s +=
       "set terminal svg size " + size + " dynamic noenhanced font 'sans,10' background '#ffffff'\n";
   s += "set output '" + f.id + ".svg'\n";
-  s += "replot\nunset output\n";
+  if (f.multiplot) {
+    s += f.script;
+    if (!f.script.empty() && f.script.back() != '\n') s += "\n";
+  } else {
+    s += "replot\n";
+  }
+  s += "unset output\n";
   return s;
 }
 

@@ -42,6 +42,13 @@ struct BlockWriter {
   // A page shows at most kMaxHtmlColumns columns of a table (no sideways scrolling at 1400 px);
   // the CSV keeps them all, and the note says so.
   void operator()(const Table& t) const {
+    if (t.csv_only) {
+      out << "<p class=\"note\">" << Inline(t.title) << ": " << t.rows.size() << " rows of "
+          << t.columns.size() << " columns, in <a href=\"tables/" << HtmlEscape(t.id)
+          << ".csv\">tables/" << HtmlEscape(t.id) << ".csv</a>." << (t.note.empty() ? "" : " ")
+          << Inline(t.note) << "</p>\n";
+      return;
+    }
     const size_t shown = std::min(t.columns.size(), kMaxHtmlColumns);
     out << "<table id=\"" << HtmlEscape(t.id) << "\"><caption>" << Inline(t.title)
         << " <a href=\"tables/" << HtmlEscape(t.id) << ".csv\">CSV</a></caption>\n<tr>";

@@ -26,6 +26,12 @@ struct BlockWriter {
     out << "\n";
   }
   void operator()(const Table& t) const {
+    if (t.csv_only) {
+      out << "_" << t.title << ": " << t.rows.size() << " rows of " << t.columns.size()
+          << " columns, in [tables/" << t.id << ".csv](tables/" << t.id << ".csv)."
+          << (t.note.empty() ? "" : " " + t.note) << "_\n\n";
+      return;
+    }
     out << "**" << t.title << "** ([CSV](tables/" << t.id << ".csv))\n\n" << MarkdownTable(t);
     if (!t.note.empty()) out << "\n_" << t.note << "_\n";
     out << "\n";

@@ -7,6 +7,7 @@
 
 #include "reports/gnuplot.h"
 #include "reports/model_pose_accuracy.h"
+#include "reports/pose_error_ecdf.h"
 #include "reports/statistics.h"
 #include "reports/trial_groups.h"
 
@@ -139,8 +140,13 @@ std::optional<double> TranslationError(const TrialRecord& t) {
 
 std::optional<double> RotationError(const TrialRecord& t) {
   if (t.rotation_error_deg) return t.rotation_error_deg;
-  if (t.ground_truth) return RotationErrorDeg(t.best_pose, *t.ground_truth);
-  return std::nullopt;
+  if (!t.ground_truth) return std::nullopt;
+  // As the runner does: against the recorded turn of the truth, else the nearest declared one.
+  if (t.symmetry_deg) return RotationErrorDeg(t.best_pose, TurnedAboutModelZ(*t.ground_truth, *t.symmetry_deg));
+  double error = RotationErrorDeg(t.best_pose, *t.ground_truth);
+  for (double turn : t.symmetries_deg)
+    error = std::min(error, RotationErrorDeg(t.best_pose, TurnedAboutModelZ(*t.ground_truth, turn)));
+  return error;
 }
 
 std::vector<double> RecallCurve(const std::vector<double>& errors,
@@ -236,6 +242,7 @@ Section BuildPoseAccuracySection(const ReportContext& c) {
                      TranslationError, 50));
   s.Add(
       RecallFigure("recall_re", "Recall over rotation error re", "deg", groups, RotationError, 30));
+  AddPoseErrorEcdf(c, s);
   AddModelPoseAccuracy(c, groups, s);
   return s;
 }

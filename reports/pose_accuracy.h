@@ -15,7 +15,8 @@
 
 namespace photomodel {
 
-// te and re of a trial: the record's values, else computed from best_pose and ground_truth.
+// te and re of a trial: the record's values, else computed from best_pose and ground_truth (re
+// against the nearest of the truth's declared symmetric turns, as the runner computes it).
 std::optional<double> TranslationError(const TrialRecord& trial);
 std::optional<double> RotationError(const TrialRecord& trial);
 

@@ -28,6 +28,9 @@ struct Figure {
   std::string data;    // contents of <id>.dat
   std::string script;  // gnuplot commands after terminal and output are set; reads '<id>.dat'
   int width = 900, height = 540;
+  // The script draws several panels (`set multiplot`): gnuplot's replot repeats only the last
+  // panel, so the SVG runs the whole script again.
+  bool multiplot = false;
   bool drawn = false;  // set by DrawFigure once PNG and SVG exist
 };
 

@@ -25,6 +25,8 @@ struct Table {
   std::vector<std::string> columns;
   std::vector<std::vector<Cell>> rows;
   std::string note;  // shown under the table
+  // Too long for a page (one row per budget or per problem): the page names the CSV and its size.
+  bool csv_only = false;
 
   void AddRow(std::vector<Cell> row) { rows.push_back(std::move(row)); }
   std::string ToCsv() const;  // header line, then rows; numbers in shortest round-trip form

@@ -64,6 +64,28 @@ std::vector<double> LuxLevels(const std::vector<TrialRecord>& trials) {
   return out;
 }
 
+std::vector<CurveGroup> MethodCurveGroups(const std::vector<TrialRecord>& trials) {
+  std::vector<CurveGroup> groups;
+  const auto settings = Settings(trials);
+  for (const auto& setting : settings)
+    groups.push_back({settings.size() > 1 ? setting : "all trials",
+                      Select(trials, [&](const TrialRecord& t) { return t.setting == setting; })});
+  const auto lights = LightSources(trials);
+  if (settings.size() == 1 && lights.size() > 1)
+    for (const auto& light : lights)
+      groups.push_back({light + " light",
+                        Select(trials, [&](const TrialRecord& t) { return t.light_source == light; }),
+                        false});
+  return groups;
+}
+
+std::vector<double> ClothSymmetries(const std::vector<TrialRecord>& trials,
+                                    const std::string& cloth) {
+  for (const auto& t : trials)
+    if (t.cloth == cloth && !t.symmetries_deg.empty()) return t.symmetries_deg;
+  return {};
+}
+
 std::vector<const TrialRecord*> Select(const std::vector<TrialRecord>& trials,
                                        const std::function<bool(const TrialRecord&)>& keep) {
   std::vector<const TrialRecord*> out;

@@ -92,6 +92,7 @@ add_executable(reports_tests
   reports/bop_export_test.cc
   reports/bop_metrics_test.cc
   reports/bop_toolkit_rules.cc
+  reports/figures_test.cc
   reports/model_pose_errors_test.cc
   reports/paired_tests_test.cc
   reports/report_test.cc

@@ -62,6 +62,45 @@ TEST(Bootstrap, ClusterIntervalReflectsTheClusters) {
   EXPECT_DOUBLE_EQ(i.high, 1);
 }
 
+// Two frames that differ, trials (seeds) within them that do not: the two-level bootstrap draws
+// frames first, so its interval is the frames' range; resampling the pooled trials, as if each
+// were its own replicate, gives a narrower one.
+TEST(Bootstrap, TwoLevelIntervalResamplesFramesThenTrials) {
+  const std::vector<std::vector<double>> frames = {{1, 1, 1, 1}, {3, 3, 3, 3}};
+  const Interval two = TwoLevelMeanInterval(frames, 11);
+  EXPECT_DOUBLE_EQ(two.estimate, 2);
+  // Draws are 1, 2 or 3 with probabilities 1/4, 1/2, 1/4: the 2.5 % and 97.5 % points are 1, 3.
+  EXPECT_DOUBLE_EQ(two.low, 1);
+  EXPECT_DOUBLE_EQ(two.high, 3);
+  const Interval pooled = MeanInterval({1, 1, 1, 1, 3, 3, 3, 3}, 11);
+  EXPECT_GT(pooled.low, 1);
+  EXPECT_LT(pooled.high, 3);
+  // Frames alike, trials within them spread: the interval comes from the trials alone.
+  const Interval alike = TwoLevelMeanInterval({{1, 3}, {1, 3}, {1, 3}}, 11);
+  EXPECT_DOUBLE_EQ(alike.estimate, 2);
+  EXPECT_LT(alike.low, 2);
+  EXPECT_GT(alike.high, 2);
+  // No spread at all: no width; an empty frame: no interval.
+  const Interval flat = TwoLevelMeanInterval({{2, 2}, {2, 2}}, 11);
+  EXPECT_DOUBLE_EQ(flat.low, 2);
+  EXPECT_DOUBLE_EQ(flat.high, 2);
+  EXPECT_TRUE(std::isnan(TwoLevelMeanInterval({{1}, {}}, 11).estimate));
+}
+
+// Several groups redrawn together, each on two levels, into one statistic; seeded.
+TEST(Bootstrap, TwoLevelIntervalOfAStatisticOfGroups) {
+  const FrameGroups groups = {{{0.9, 0.91}, {0.5, 0.52}}, {{0.8, 0.8}, {0.3, 0.31}}};
+  const auto difference = [](const std::vector<double>& m) { return m[0] - m[1]; };
+  const Interval a = TwoLevelInterval(groups, difference, 5);
+  const Interval b = TwoLevelInterval(groups, difference, 5);
+  EXPECT_NEAR(a.estimate, (0.905 + 0.51) / 2 - (0.8 + 0.305) / 2, 1e-12);
+  EXPECT_EQ(a.low, b.low);
+  EXPECT_EQ(a.high, b.high);
+  // The frames differ by ~0.4 within each group: the difference can swing by that much.
+  EXPECT_LT(a.low, 0);
+  EXPECT_GT(a.high, 0.4);
+}
+
 // Holm (1979) by hand: p = (0.01, 0.04, 0.03, 0.005) -> sorted 0.005*4, 0.01*3, 0.03*2, 0.04*1
 // = 0.02, 0.03, 0.06, 0.06 (monotone).
 TEST(MultipleTesting, HolmByHand) {

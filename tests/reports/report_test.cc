@@ -95,9 +95,9 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
         "settings", "provenance"})
     EXPECT_TRUE(fs::exists(out / "tables" / (std::string(table) + ".csv"))) << table;
   for (const char* figure :
-       {"fitness_per_cloth_fluorescent", "fitness_per_cloth_led", "dist_No_11_led_100lx_xy",
+       {"fitness_per_cloth_fluorescent", "fitness_per_cloth_led", "dist_No_11_led_xy",
         "dist_No_11_led_angle_z", "convergence_generations", "convergence_evaluations",
-        "convergence_ecdf", "recall_te", "recall_re", "recall_add", "recall_mssd", "recall_mspd"}) {
+        "runtime_ecdf", "pose_error_ecdf", "recall_te", "recall_re", "recall_add", "recall_mssd", "recall_mspd"}) {
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".dat"))) << figure;
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(figure) + ".gp"))) << figure;
   }
@@ -378,6 +378,37 @@ TEST(Claims, TrendsArePermutationTestedAcrossCloths) {
       << down.numbers;
   EXPECT_EQ(EvaluateTrend(falling, "C4", "fluorescent", +1, {}).verdict, Verdict::kContradicted);
   EXPECT_EQ(EvaluateTrend(mixed, "C3", "fluorescent", -1, {}).verdict, Verdict::kInconclusive);
+}
+
+// C3/C4's per-cloth interval resamples frames, then trials: frames that disagree about the
+// trend make it wide even where the trials of each frame agree to the third decimal.
+TEST(Claims, TrendIntervalsResampleFramesThenTrials) {
+  FitnessGrid grid;
+  std::vector<CellSamples> disagreeing, agreeing;
+  const std::vector<double> lux = {100, 700, 1300};
+  for (size_t l = 0; l < lux.size(); ++l) {
+    const double shift = -0.01 * static_cast<double>(l);  // the means fall with lux
+    grid.push_back({"fluorescent", "No.1", lux[l], 0.52 + shift});
+    disagreeing.push_back({"fluorescent", "No.1", lux[l],
+                           {{1.02 + shift, 1.0201 + shift}, {0.02 + shift, 0.0201 + shift},
+                            {0.52 + shift, 0.5201 + shift}}});
+    agreeing.push_back({"fluorescent", "No.1", lux[l],
+                        {{0.52 + shift, 0.5201 + shift}, {0.52 + shift, 0.5201 + shift},
+                         {0.52 + shift, 0.5201 + shift}}});
+  }
+  const ClaimResult wide = EvaluateTrend(grid, "C3", "fluorescent", -1, {}, disagreeing);
+  EXPECT_NE(wide.numbers.find("No.1 -1.00 [-1.00, 1.00]"), std::string::npos) << wide.numbers;
+  EXPECT_NE(wide.numbers.find("two-level bootstrap: frames (3 per cell), then trials"),
+            std::string::npos)
+      << wide.numbers;
+  const ClaimResult narrow = EvaluateTrend(grid, "C3", "fluorescent", -1, {}, agreeing);
+  EXPECT_NE(narrow.numbers.find("No.1 -1.00 [-1.00, -1.00]"), std::string::npos) << narrow.numbers;
+  // One frame per cell: the interval is said to be GA-seed spread only.
+  std::vector<CellSamples> single = agreeing;
+  for (auto& cell : single) cell.frames.resize(1);
+  EXPECT_NE(EvaluateTrend(grid, "C3", "fluorescent", -1, {}, single)
+                .numbers.find("one frame per cell: GA-seed spread only"),
+            std::string::npos);
 }
 
 // The paper's own tables: C2 and C3/C4 are decided on them by the same tests.

@@ -145,10 +145,13 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& o) {
           row.push_back(1.0 - (x * x + y * y) / 1000.0 - lux / 5000.0);
         grid.push_back(row);
       }
-      WriteJsonFile(
-          stem + "xy.json",
-          Json{
-              {"kind", "xy"}, {"base_pose", truth}, {"x_mm", xs}, {"y_mm", ys}, {"fitness", grid}});
+      // As the runner writes them: the frame, the base pose is the truth, F there.
+      const Json frame = {{"frame", "No.11/" + light + "/" + std::to_string(static_cast<int>(lux)) + "lx/r0"},
+                          {"base", "ground_truth"},
+                          {"fitness_at_base", 1.0 - lux / 5000.0}};
+      Json xy{{"kind", "xy"}, {"base_pose", truth}, {"x_mm", xs}, {"y_mm", ys}, {"fitness", grid}};
+      xy.update(frame);
+      WriteJsonFile(stem + "xy.json", xy);
       // Off 0 at 1300 lx fluorescent and at 100 and 1300 lx LED (as the paper's C6 says).
       const bool off = (light == "led" && lux != 700) || (light == "fluorescent" && lux == 1300);
       Json angles = Json::array(), values = Json::array();
@@ -156,11 +159,13 @@ void WriteSyntheticRun(const std::string& dir, const SyntheticRunOptions& o) {
         angles.push_back(a);
         values.push_back(1.0 - std::abs(a - (off ? 10 : 0)) / 60.0);
       }
-      WriteJsonFile(stem + "angle_z.json", Json{{"kind", "angle"},
-                                                {"axis", "z"},
-                                                {"base_pose", truth},
-                                                {"angle_deg", angles},
-                                                {"fitness", values}});
+      Json angle{{"kind", "angle"},
+                 {"axis", "z"},
+                 {"base_pose", truth},
+                 {"angle_deg", angles},
+                 {"fitness", values}};
+      angle.update(frame);
+      WriteJsonFile(stem + "angle_z.json", angle);
     }
 }
 
