@@ -79,8 +79,16 @@ Figure XyPanelsFigure(const ReportContext& c, const std::vector<const Distributi
   const std::string id = "dist_" + FileStem(first.cloth + "_" + first.light_source) + "_xy";
   const auto [low, high] = SharedFitnessRange(scans);
   const size_t n = scans.size(), columns = std::min<size_t>(n, 3), rows = (n + columns - 1) / columns;
-  const int width = 1200, height = static_cast<int>(rows) * 330 + 140;
-  const double top = 1.0 - 50.0 / height, bottom = 90.0 / height;
+  // Pixels: square panels of 320 with 75 between them, room for the labels, the colour box at the
+  // right and the key at the bottom.
+  const int panel = 320, gap = 75, vgap = 105, left = 75, right = 150, top_px = 65;
+  const bool spare_cell = n < rows * columns;  // the key goes there, else below the panels
+  const int bottom_px = spare_cell ? 60 : 110;
+  // At least wide enough for the key's one row.
+  const int width = std::max(
+      760, left + static_cast<int>(columns) * panel + (static_cast<int>(columns) - 1) * gap + right);
+  const int height = top_px + static_cast<int>(rows) * panel + (static_cast<int>(rows) - 1) * vgap + bottom_px;
+  const double top = 1.0 - double(top_px) / height, bottom = double(bottom_px) / height;
   const std::vector<double> turns = ClothSymmetries(c.run->trials, first.cloth);
 
   std::ostringstream data, gp;
@@ -90,8 +98,10 @@ Figure XyPanelsFigure(const ReportContext& c, const std::vector<const Distributi
      << "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset cblabel 'fitness F (one scale, all panels)'\n"
      << ViridisPaletteCommand() << "set cbrange [" << DatNumber(low) << ":" << DatNumber(high)
      << "]\nset size ratio -1\nset tics out\n"
-     << "set multiplot layout " << rows << "," << columns << " margins screen 0.06,0.86,"
-     << DatNumber(bottom) << "," << DatNumber(top) << " spacing screen 0.05,0.07 title "
+     << "set multiplot layout " << rows << "," << columns << " margins screen "
+     << DatNumber(double(left) / width) << "," << DatNumber(1.0 - double(right) / width) << ","
+     << DatNumber(bottom) << "," << DatNumber(top) << " spacing screen "
+     << DatNumber(double(gap) / width) << "," << DatNumber(double(vgap) / height) << " title "
      << GnuplotQuote((PaperFigureText(first.cloth, first.light_source, true).empty()
                           ? std::string()
                           : PaperFigureText(first.cloth, first.light_source, true) + " (paper): ") +
@@ -128,19 +138,21 @@ Figure XyPanelsFigure(const ReportContext& c, const std::vector<const Distributi
        << "\nset xrange [" << DatNumber(x0) << ":" << DatNumber(x1) << "]\nset yrange ["
        << DatNumber(y0) << ":" << DatNumber(y1) << "]\n";
     if (last)
-      gp << "set colorbox user origin screen 0.89," << DatNumber(bottom) << " size screen 0.022,"
-         << DatNumber(top - bottom - 0.04) << "\n"
-         << "set key at screen 0.46,0.012 center bottom horizontal\n";
+      gp << "set colorbox user origin screen " << DatNumber(1.0 - 115.0 / width) << ","
+         << DatNumber(bottom) << " size screen " << DatNumber(18.0 / width) << ","
+         << DatNumber(top - bottom - 30.0 / height) << "\n"
+         << (spare_cell
+                 ? "set key at screen " +
+                       DatNumber((left + (n % columns) * (panel + gap) + panel / 2.0) / width) +
+                       "," + DatNumber((bottom_px + panel / 2.0) / height) + " center center vertical\n"
+                 : std::string("set key at screen 0.46,0.012 center bottom horizontal\n"));
     else
       gp << "unset colorbox\nunset key\n";
     const std::string block = "'" + id + ".dat' index ";
     // Markers with a halo (a wide line under a narrow one) stay visible on dark and light cells;
-    // the key shows the titled, dark one.
+    // the key shows the titled, dark one. The estimates come last: open rings, the truth shows
+    // through them.
     gp << "plot " << block << 4 * k << " using 1:2:3 with image notitle, \\\n"
-       << "  " << block << 4 * k + 1 << " using 1:2 with points pt 6 ps 1.4 lw 3.5 lc rgb 'black' "
-       << "title 'estimates (trials)', \\\n"
-       << "  " << block << 4 * k + 1 << " using 1:2 with points pt 6 ps 1.4 lw 1.2 lc rgb 'white' "
-       << "notitle, \\\n"
        << "  " << block << 4 * k + 2 << " using 1:2 with points pt 2 ps 2.6 lw 5 lc rgb 'white' "
        << "notitle, \\\n"
        << "  " << block << 4 * k + 2 << " using 1:2 with points pt 2 ps 2.6 lw 2 lc rgb 'black' title "
@@ -148,7 +160,11 @@ Figure XyPanelsFigure(const ReportContext& c, const std::vector<const Distributi
        << "  " << block << 4 * k + 3 << " using 1:2 with points pt 12 ps 2.2 lw 4 lc rgb 'white' "
        << "notitle, \\\n"
        << "  " << block << 4 * k + 3 << " using 1:2 with points pt 12 ps 2.2 lw 2 "
-       << SeriesLineColour(4) << " title 'peak of the scan'\n";
+       << SeriesLineColour(4) << " title 'peak of the scan', \\\n"
+       << "  " << block << 4 * k + 1 << " using 1:2 with points pt 6 ps 1.4 lw 3.5 lc rgb 'black' "
+       << "title 'estimates (trials)', \\\n"
+       << "  " << block << 4 * k + 1 << " using 1:2 with points pt 6 ps 1.4 lw 1.2 lc rgb 'white' "
+       << "notitle\n";
   }
   gp << "unset multiplot\n";
 
@@ -170,7 +186,7 @@ Figure XyPanelsFigure(const ReportContext& c, const std::vector<const Distributi
   caption += " Scans: distributions/" + first.cloth + "_" + first.light_source + "_*lx_xy.json.";
   Figure f(id,
            (paper.empty() ? std::string() : paper + ": ") + "fitness in x-y, " + first.cloth + ", " +
-               first.light_source + " light, " + std::to_string(n) + " lux levels",
+               first.light_source + " light, " + std::to_string(n) + (n == 1 ? " lux level" : " lux levels"),
            caption, data.str(), gp.str());
   f.width = width;
   f.height = height;
@@ -251,12 +267,15 @@ Section BuildDistributionSection(const ReportContext& c) {
     s.Add(Paragraph{"Not in this run: distributions/ is empty or missing."});
     return s;
   }
-  // People read them by cloth, light source and ascending lux (file names sort "1000" < "400").
+  // People read them by cloth, light source, x-y before angle (the paper's order) and ascending
+  // lux (file names sort "1000" < "400").
   std::vector<const Distribution*> all;
   for (const auto& d : c.run->distributions) all.push_back(&d);
   std::stable_sort(all.begin(), all.end(), [](const Distribution* a, const Distribution* b) {
     if (a->cloth != b->cloth) return NaturalLess(a->cloth, b->cloth);
     if (a->light_source != b->light_source) return a->light_source < b->light_source;
+    if (a->kind != b->kind) return a->kind == Distribution::Kind::kXy;
+    if (a->axis != b->axis) return a->axis < b->axis;
     return a->lux < b->lux;
   });
   Table peaks;

@@ -79,7 +79,7 @@ Figure PaperScatterFigure(const PaperAgreement& a) {
   gp << "set title 'Ours against the paper, cell by cell (Tables 1-2)'\n"
      << "set xlabel \"the paper's fitness\"\nset ylabel 'ours: best of trials'\n"
      << "set size ratio -1\nset xrange " << range.str() << "\nset yrange " << range.str() << "\n"
-     << "set grid\nset key top left\nplot \\\n"
+     << "set grid\nset key outside right top\nplot \\\n"
      << "  x with lines dt 2 lw 1.5 lc rgb '#555555' title 'y = x', \\\n";
   const int markers[] = {7, 5, 9, 11};
   for (size_t k = 0; k < a.by_light.size(); ++k)
@@ -93,7 +93,7 @@ Figure PaperScatterFigure(const PaperAgreement& a) {
            "(the paper reports one GA result per cell); dashed: y = x. " +
                PaperAgreementText(a) + " Values: tables/fitness.csv (best_fitness, paper_fitness).",
            data.str(), gp.str());
-  f.width = 640;
+  f.width = 820;
   f.height = 600;
   return f;
 }

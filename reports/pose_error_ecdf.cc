@@ -104,7 +104,7 @@ void AddPoseErrorEcdf(const ReportContext& c, Section& s) {
        << "set label 1 'tolerance' at " << DatNumber(metrics[m].tolerance)
        << ", graph 0.97 right offset -0.5, 0\n";
     if (m + 1 == metrics.size())
-      gp << "set key at screen 0.5, 0.02 center bottom horizontal maxrows 2\n";
+      gp << "set key at screen 0.5, 0.02 center bottom horizontal maxrows 1\n";
     else
       gp << "unset key\n";
     gp << "plot \\\n";

@@ -14,6 +14,10 @@ namespace photomodel {
 namespace {
 
 constexpr int kBudgetSteps = 200;
+// The summary table's budgets, as fractions of the largest.
+constexpr double kSummaryFractions[] = {0.1, 0.5, 1.0};
+
+std::string Problems(size_t n) { return std::to_string(n) + (n == 1 ? " problem" : " problems"); }
 
 // A method that spends no fitness evaluations (the feature peer) has no runtime to draw.
 bool SpendsEvaluations(const std::vector<const TrialRecord*>& trials) {
@@ -159,7 +163,7 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
   const auto budgets = Budgets(all);
   size_t from_truth = 0, usable = 0;
   for (const auto& p : problems) {
-    from_truth += p.reference_is_truth;
+    from_truth += p.reference_is_truth && p.reference > 0;
     usable += p.reference > 0;
   }
 
@@ -208,15 +212,19 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
   std::string caption =
       "In the manner of COCO's runtime ECDFs: the fraction of (trial, target) pairs whose "
       "target the trial's best fitness reached within a budget of evaluations (log axis), "
-      "aggregated over " + std::to_string(usable) +
-      " problems (one frame each: cloth x light x lux x repeat). Each problem has " +
+      "aggregated over " + Problems(usable) +
+      " (one frame each: cloth x light x lux x repeat). Each problem has " +
       std::to_string(RelativeTargets().size()) + " targets q x F_ref, q = " + TargetsText() +
-      ". F_ref is F at the true pose for " + std::to_string(from_truth) +
-      " problems (from the distribution scans through the truth) and, for the other " +
+      ". F_ref is F at the true pose for " + Problems(from_truth) +
+      " (from the distribution scans through the truth) and, for the other " +
       std::to_string(usable - std::min(usable, from_truth)) +
       ", the best F any trial of the run reached on the problem (the run records no F at their "
       "true pose; COCO's \"best known\" reference: on such a problem the run's best trial reaches "
       "every target).";
+  if (usable < problems.size())
+    caption += " Left out: " + Problems(problems.size() - usable) +
+               " whose F_ref is not positive (no trial found F > 0; relative targets need a "
+               "positive reference).";
   if (curves.curves.size() > 1 && !curves.thick.back())
     caption += " Thick: all trials; dashed: the trials under one light source.";
   if (!curves.skipped.empty()) {
@@ -237,12 +245,12 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
   summary.columns = {"curve", "trials", "pairs"};
   if (!budgets.empty()) {
     const double last = budgets.back();
-    for (double fraction : {0.01, 0.1, 1.0})
+    for (double fraction : kSummaryFractions)
       summary.columns.push_back("at " + FormatNumber(last * fraction, 0) + " evaluations");
     for (const auto& curve : curves.curves) {
       std::vector<Cell> row = {curve.name, Cell::Integer(static_cast<long long>(curve.trials)),
                                Cell::Integer(static_cast<long long>(curve.pairs))};
-      for (double fraction : {0.01, 0.1, 1.0})
+      for (double fraction : kSummaryFractions)
         row.push_back(Cell::Number(EcdfAt(curve, last * fraction)));
       summary.AddRow(row);
     }

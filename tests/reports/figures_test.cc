@@ -220,6 +220,7 @@ TEST(RuntimeEcdf, TargetsRelativeToEachProblem) {
   RunData run;
   run.trials.push_back(HistoryTrial("No.1", 0, {{60, 0.5}, {120, 0.8}, {180, 0.96}}));
   run.trials.push_back(HistoryTrial("No.2", 0, {{60, 0.3}, {120, 0.6}, {180, 0.6}}));
+  run.trials.push_back(HistoryTrial("No.9", 0, {{60, -0.2}, {120, -0.1}}));  // F_ref <= 0: left out
   Distribution scan;
   scan.cloth = "No.1";
   scan.light_source = "fluorescent";
@@ -229,7 +230,8 @@ TEST(RuntimeEcdf, TargetsRelativeToEachProblem) {
   scan.fitness_at_base = 1.0;
   run.distributions.push_back(scan);
   const auto problems = EcdfProblems(run);
-  ASSERT_EQ(problems.size(), 2u);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_DOUBLE_EQ(problems[2].reference, -0.1);
   EXPECT_EQ(problems[0].key, "No.1/fluorescent/700lx/r0");
   EXPECT_TRUE(problems[0].reference_is_truth);
   EXPECT_DOUBLE_EQ(problems[0].reference, 1.0);
@@ -241,9 +243,10 @@ TEST(RuntimeEcdf, TargetsRelativeToEachProblem) {
   run.distributions[0].repeat = 0;
 
   ASSERT_EQ(RelativeTargets().size(), 11u);  // 0.50, 0.55, ..., 0.95, 0.99
-  std::vector<const TrialRecord*> trials = {&run.trials[0], &run.trials[1]};
+  std::vector<const TrialRecord*> trials = {&run.trials[0], &run.trials[1], &run.trials[2]};
   const RuntimeEcdf curve = MakeRuntimeEcdf("all", trials, problems);
-  EXPECT_EQ(curve.pairs, 22u);
+  EXPECT_EQ(curve.pairs, 22u);  // No.9 has no relative targets
+  EXPECT_EQ(curve.trials, 2u);
   // No.1 reaches q <= 0.5 at 60, q <= 0.8 (7 targets) at 120, q <= 0.95 (10) at 180; No.2 (F_ref
   // 0.6) reaches 0.3 = 0.5 F_ref at 60 and all 11 targets at 120.
   EXPECT_DOUBLE_EQ(EcdfAt(curve, 59), 0.0);
