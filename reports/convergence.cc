@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "reports/gnuplot.h"
+#include "reports/palettes.h"
 #include "reports/runtime_ecdf.h"
 #include "reports/statistics.h"
 #include "reports/trial_groups.h"
@@ -61,9 +62,9 @@ Figure GenerationsFigure(const std::vector<Curve>& curves) {
   for (size_t k = 0; k < curves.size(); ++k) {
     const size_t m = 2 + 2 * k;
     gp << "  'convergence_generations.dat' using 1:($" << m << "-$" << m + 1 << "):($" << m << "+$"
-       << m + 1 << ") with filledcurves lc " << k + 1 << " notitle, \\\n"
-       << "  'convergence_generations.dat' using 1:" << m << " with lines lw 2 lc " << k + 1
-       << " title " << GnuplotQuote(curves[k].name) << (k + 1 < curves.size() ? ", \\\n" : "\n");
+       << m + 1 << ") with filledcurves " << SeriesLineColour(k) << " notitle, \\\n"
+       << "  'convergence_generations.dat' using 1:" << m << " with lines lw 2 "
+       << SeriesLineColour(k) << " title " << GnuplotQuote(curves[k].name) << (k + 1 < curves.size() ? ", \\\n" : "\n");
   }
   return Figure("convergence_generations", "GA convergence: best fitness against generations",
                 "Mean over trials of the best fitness found so far, per setting and light source.",
@@ -96,8 +97,8 @@ Figure EvaluationsFigure(const std::vector<Curve>& curves) {
      << "set xlabel 'fitness evaluations'\nset ylabel 'best fitness so far'\nset grid\n"
      << "set key bottom right\nplot \\\n";
   for (size_t k = 0; k < curves.size(); ++k)
-    gp << "  'convergence_evaluations.dat' using 1:" << k + 2 << " with lines lw 2 lc " << k + 1
-       << " title " << GnuplotQuote(curves[k].name) << (k + 1 < curves.size() ? ", \\\n" : "\n");
+    gp << "  'convergence_evaluations.dat' using 1:" << k + 2 << " with lines lw 2 "
+       << SeriesLineColour(k) << " title " << GnuplotQuote(curves[k].name) << (k + 1 < curves.size() ? ", \\\n" : "\n");
   return Figure("convergence_evaluations", "GA convergence: best fitness against evaluations",
                 "Mean over trials of the best fitness found within a budget of evaluations.",
                 data.str(), curves.empty() ? EmptyPlotScript("no history") : gp.str());

@@ -281,8 +281,7 @@ Section BuildDistributionSection(const ReportContext& c) {
   Table peaks;
   peaks.id = "distribution_peaks";
   peaks.title = "Peaks of the fitness distributions";
-  peaks.columns = {"file",
-                   "cloth",
+  peaks.columns = {"cloth",
                    "light_source",
                    "lux",
                    "kind",
@@ -303,14 +302,15 @@ Section BuildDistributionSection(const ReportContext& c) {
         xy ? std::hypot(d.PeakX() - tx, d.PeakY() - ty) : std::abs(d.PeakX() - tx);
     const double at_truth =
         d.base_kind == "ground_truth" && d.fitness_at_base ? *d.fitness_at_base : NAN;
-    peaks.AddRow({d.file, d.cloth, d.light_source, LuxText(d.lux), xy ? "xy" : "angle_" + d.axis,
+    peaks.AddRow({d.cloth, d.light_source, LuxText(d.lux), xy ? "xy" : "angle_" + d.axis,
                   Cell::Number(d.PeakValue()), Cell::Number(at_truth), Cell::Number(d.PeakX(), 1),
                   Cell::Number(xy ? d.PeakY() : NAN, 1), Cell::Number(tx, 1), Cell::Number(ty, 1),
                   Cell::Number(offset, 1)});
   }
   peaks.note =
       "peak_offset: distance of the peak from the true pose (mm for x-y, degrees for angle); "
-      "f_at_true_pose: F at the scan's base pose when that is the ground truth.";
+      "f_at_true_pose: F at the scan's base pose when that is the ground truth. Each row is the "
+      "file distributions/<cloth>_<light>_<lux>lx_<kind>.json.";
   s.Add(peaks);
   // One x-y figure (a panel per lux) and one angle figure (a curve per lux) per cloth, light and
   // axis, in the order of `all`.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "reports/gnuplot.h"
+#include "reports/palettes.h"
 #include "reports/model_pose_accuracy.h"
 #include "reports/pose_error_ecdf.h"
 #include "reports/statistics.h"
@@ -84,7 +85,7 @@ Figure RecallFigure(const std::string& id, const std::string& title, const std::
     const auto errors = CollectErrors(g.trials, get);
     if (errors.empty()) continue;
     names.push_back("setting " + g.setting);
-    styles.push_back("lw 3 lc " + std::to_string(curves.size() + 1));
+    styles.push_back("lw 3 " + SeriesLineColour(curves.size()));
     curves.push_back(RecallCurve(errors, thresholds));
     data << " " << FileStem(g.setting);
   }
@@ -102,7 +103,7 @@ Figure RecallFigure(const std::string& id, const std::string& title, const std::
     if (errors.empty()) continue;
     names.push_back(g.light + " " + g.lux + " lx" +
                     (g.setting == "default" ? "" : " " + g.setting));
-    styles.push_back("lw 1.5 lc " + std::to_string(index_of(luxes, g.lux) + 2) + " dt " +
+    styles.push_back("lw 1.5 " + SeriesLineColour(index_of(luxes, g.lux) + 1) + " dt " +
                      std::to_string(index_of(lights, g.light) + 1));
     curves.push_back(RecallCurve(errors, thresholds));
     data << " " << FileStem(g.light + "_" + g.lux + "_" + g.setting);
