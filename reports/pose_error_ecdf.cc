@@ -18,6 +18,8 @@ struct Metric {
   double tolerance;
 };
 
+constexpr size_t kMaxDrawn = 8;  // the Okabe-Ito palette's colours
+
 bool HasTruth(const TrialRecord& t) { return t.ground_truth || t.translation_error_mm; }
 
 // Decade below the smallest positive error (at least 0.01), decade above the largest.
@@ -62,13 +64,41 @@ void AddPoseErrorEcdf(const ReportContext& c, Section& s) {
     if (std::any_of(g.trials.begin(), g.trials.end(), [](const TrialRecord* t) { return HasTruth(*t); }))
       groups.push_back(std::move(g));
   if (groups.empty()) return;
-
-  std::ostringstream data, gp;
-  Table values;
+  Table values;  // every method, drawn or not
   values.id = "pose_error_ecdf";
   values.title = "ECDF of the pose errors per method";
   values.columns = {"curve", "metric", "error", "fraction_within", "trials_with_truth"};
   values.csv_only = true;
+  for (const auto& m : metrics)
+    for (const auto& g : groups) {
+      const ErrorEcdf e = MakeErrorEcdf(g.trials, m.error);
+      for (size_t i = 0; i < e.errors.size(); ++i)
+        values.AddRow({g.name, m.name, Cell::Number(e.errors[i], 4),
+                       Cell::Number(static_cast<double>(i + 1) / static_cast<double>(e.trials_with_truth), 4),
+                       Cell::Integer(static_cast<long long>(e.trials_with_truth))});
+    }
+  // More methods than the palette has colours: the kMaxDrawn with the most trials within both
+  // tolerances (te and re ECDFs at the tolerance, averaged), best first; the CSV keeps them all.
+  const size_t all_groups = groups.size();
+  if (groups.size() > kMaxDrawn) {
+    const auto score = [&](const CurveGroup& g) {
+      double sum = 0;
+      for (const auto& m : metrics) {
+        const double v = ErrorEcdfAt(MakeErrorEcdf(g.trials, m.error), m.tolerance);
+        sum += std::isnan(v) ? 0 : v;
+      }
+      return sum;
+    };
+    std::vector<std::pair<double, size_t>> ranked;
+    for (size_t k = 0; k < groups.size(); ++k) ranked.emplace_back(-score(groups[k]), k);
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<CurveGroup> kept;
+    for (size_t i = 0; i < kMaxDrawn; ++i) kept.push_back(groups[ranked[i].second]);
+    groups = std::move(kept);
+  }
+
+  std::ostringstream data, gp;
   data << "# index m * " << groups.size() << " + k: metric m (0 te_mm, 1 re_deg), curve k; "
           "error fraction_within (sorted errors, the ECDF's steps)\n";
   gp << "unset label\nunset arrow\n"
@@ -87,9 +117,6 @@ void AddPoseErrorEcdf(const ReportContext& c, Section& s) {
       for (size_t i = 0; i < e.errors.size(); ++i) {
         const double fraction = static_cast<double>(i + 1) / static_cast<double>(e.trials_with_truth);
         data << DatNumber(std::max(e.errors[i], low)) << " " << DatNumber(fraction) << "\n";
-        values.AddRow({groups[k].name, metrics[m].name, Cell::Number(e.errors[i], 4),
-                       Cell::Number(fraction, 4),
-                       Cell::Integer(static_cast<long long>(e.trials_with_truth))});
       }
       data << DatNumber(high) << " " << DatNumber(ErrorEcdfAt(e, high)) << "\n\n\n";
       if (groups[k].main)
@@ -125,6 +152,10 @@ void AddPoseErrorEcdf(const ReportContext& c, Section& s) {
       tolerance_text + ").";
   if (groups.size() > 1 && !groups.back().main)
     caption += " Thick: all trials; dashed: the trials under one light source.";
+  if (groups.size() < all_groups)
+    caption += " Drawn: the " + std::to_string(groups.size()) + " of " +
+               std::to_string(all_groups) +
+               " settings with the most trials within the tolerances, best first.";
   caption += " Values: tables/pose_error_ecdf.csv.";
   Figure f("pose_error_ecdf", "ECDF of the translation and rotation errors per method", caption,
            data.str(), gp.str());

@@ -62,6 +62,26 @@ std::vector<double> Budgets(const std::vector<TrialRecord>& all) {
   return budgets;
 }
 
+// More methods than the palette has colours do not make a readable figure: then the
+// kMaxDrawn with the largest area under the ECDF (its mean over the log-spaced budgets, COCO's
+// way of summarising a runtime distribution), best first.
+constexpr size_t kMaxDrawn = 8;
+
+std::vector<size_t> DrawnCurves(const Curves& curves, const std::vector<double>& budgets) {
+  std::vector<size_t> drawn(curves.curves.size());
+  for (size_t k = 0; k < drawn.size(); ++k) drawn[k] = k;
+  if (drawn.size() <= kMaxDrawn) return drawn;
+  std::vector<double> area(drawn.size(), 0);
+  for (size_t k = 0; k < drawn.size(); ++k)
+    for (double b : budgets) {
+      const double v = EcdfAt(curves.curves[k], b);
+      area[k] += (std::isnan(v) ? 0 : v) / static_cast<double>(budgets.size());
+    }
+  std::stable_sort(drawn.begin(), drawn.end(), [&](size_t a, size_t b) { return area[a] > area[b]; });
+  drawn.resize(kMaxDrawn);
+  return drawn;
+}
+
 std::string TargetsText() {
   const auto& q = RelativeTargets();
   return FormatNumber(q[0], 2) + ", " + FormatNumber(q[1], 2) + ", ..., " +
@@ -189,6 +209,7 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
   }
 
   const bool drawable = !curves.curves.empty() && !budgets.empty();
+  const std::vector<size_t> drawn = DrawnCurves(curves, budgets);
   gp << "set title 'Runtime ECDF: fraction of (trial, target) pairs reached, targets q x F_ref'\n"
      << "set xlabel 'fitness evaluations (log scale)'\n"
      << "set ylabel 'fraction of (trial, target) pairs'\n"
@@ -200,13 +221,14 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
     gp << "set logscale x\nset xrange [" << DatNumber(budgets.front()) << ":"
        << DatNumber(budgets.back()) << "]\nplot \\\n";
     size_t thick = 0, thin = 0;
-    for (size_t k = 0; k < curves.curves.size(); ++k) {
+    for (size_t i = 0; i < drawn.size(); ++i) {
+      const size_t k = drawn[i];
       const bool is_thick = curves.thick[k];
       // Methods take the palette from its start; one method's light sources follow it.
       const size_t colour = is_thick ? thick++ : 1 + thin++;
       gp << "  'runtime_ecdf.dat' using 1:" << k + 2 << " with steps "
          << (is_thick ? "lw 3 " : "lw 1.5 dt 2 ") << SeriesLineColour(colour) << " title "
-         << GnuplotQuote(curves.curves[k].name) << (k + 1 < curves.curves.size() ? ", \\\n" : "\n");
+         << GnuplotQuote(curves.curves[k].name) << (i + 1 < drawn.size() ? ", \\\n" : "\n");
     }
   }
   std::string caption =
@@ -221,6 +243,11 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
       ", the best F any trial of the run reached on the problem (the run records no F at their "
       "true pose; COCO's \"best known\" reference: on such a problem the run's best trial reaches "
       "every target).";
+  if (drawn.size() < curves.curves.size())
+    caption += " Drawn: the " + std::to_string(drawn.size()) + " of " +
+               std::to_string(curves.curves.size()) +
+               " settings with the largest area under the curve (the mean of the ECDF over the "
+               "log-spaced budgets), best first; every setting's curve is in the CSV.";
   if (usable < problems.size())
     caption += " Left out: " + Problems(problems.size() - usable) +
                " whose F_ref is not positive (no trial found F > 0; relative targets need a "

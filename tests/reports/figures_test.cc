@@ -255,6 +255,41 @@ TEST(RuntimeEcdf, TargetsRelativeToEachProblem) {
   EXPECT_DOUBLE_EQ(EcdfAt(curve, 1e9), 21.0 / 22);
 }
 
+// A sweep of 10 settings: the figure draws the 8 best (the palette has 8 colours), the CSV all.
+TEST(RuntimeEcdf, ManySettingsDrawTheEightBest) {
+  RunData run;
+  for (int k = 0; k < 10; ++k)
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      // Setting sK reaches F = 1 after 60 (K + 1) evaluations; all reach it, the later the worse.
+      TrialRecord t = HistoryTrial("No.1", repeat, {{60, 0.1}, {60 * (k + 1), 1.0}, {1000, 1.0}});
+      t.setting = "s";
+      t.setting += std::to_string(k);
+      t.ground_truth = Pose{};
+      t.translation_error_mm = 1.0 + k;  // worse settings, larger errors
+      t.rotation_error_deg = 1.0;
+      run.trials.push_back(t);
+    }
+  ReportContext c = MakeReportContext(run, nullptr);
+  Section s;
+  AddRuntimeEcdf(c, s);
+  const Figure* f = FindFigure(s, "runtime_ecdf");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(Count(f->script, "with steps"), 8u);
+  EXPECT_EQ(f->script.find("title 's8'"), std::string::npos);
+  EXPECT_EQ(f->script.find("title 's9'"), std::string::npos);
+  EXPECT_LT(f->script.find("title 's0'"), f->script.find("title 's1'"));  // best first
+  EXPECT_NE(f->caption.find("Drawn: the 8 of 10 settings"), std::string::npos) << f->caption;
+  EXPECT_EQ(FindTable(s, "runtime_ecdf")->columns.size(), 11u);
+  Section pose;
+  AddPoseErrorEcdf(c, pose);
+  const Figure* p = FindFigure(pose, "pose_error_ecdf");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(Count(p->script, "with steps"), 16u);  // 8 per panel
+  EXPECT_EQ(p->script.find("title 's9'"), std::string::npos);
+  EXPECT_NE(p->caption.find("Drawn: the 8 of 10 settings"), std::string::npos) << p->caption;
+  EXPECT_EQ(FindTable(pose, "pose_error_ecdf")->rows.size(), 2u * 10 * 2);  // metrics x settings x trials
+}
+
 TEST_F(FiguresTest, RuntimeEcdfFigureAndCsv) {
   Section s;
   AddRuntimeEcdf(context_, s);
