@@ -8,6 +8,7 @@
 #include "reports/convergence.h"
 #include "reports/gnuplot.h"
 #include "reports/palettes.h"
+#include "reports/statistics.h"
 #include "reports/trial_groups.h"
 
 namespace photomodel {
@@ -155,17 +156,20 @@ RuntimeEcdf MakeRuntimeEcdf(const std::string& name, const std::vector<const Tri
   for (const auto& p : problems) reference[p.key] = p.reference;
   RuntimeEcdf curve;
   curve.name = name;
+  std::vector<double> budgets;
   for (const auto* t : trials) {
     const auto it = reference.find(ProblemKey(*t));
     // Relative targets need a positive reference (no trial of the problem gave a pose, or F <= 0).
     if (it == reference.end() || !(it->second > 0)) continue;
     ++curve.trials;
+    budgets.push_back(TotalEvaluations(*t));
     for (double q : RelativeTargets()) {
       ++curve.pairs;
       if (const auto e = EvaluationsToTarget(*t, q * it->second)) curve.runtimes.push_back(*e);
     }
   }
   std::sort(curve.runtimes.begin(), curve.runtimes.end());
+  if (!budgets.empty()) curve.median_budget = Median(budgets);
   return curve;
 }
 
@@ -207,6 +211,10 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
     data << "\n";
     values.AddRow(row);
   }
+  data << "\n\n# index 1: per curve, its median budget and the ECDF there (COCO's cross)\n";
+  for (const auto& curve : curves.curves)
+    data << DatNumber(curve.median_budget) << " " << DatNumber(EcdfAt(curve, curve.median_budget))
+         << "\n";
 
   const bool drawable = !curves.curves.empty() && !budgets.empty();
   const std::vector<size_t> drawn = DrawnCurves(curves, budgets);
@@ -221,15 +229,21 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
     gp << "set logscale x\nset xrange [" << DatNumber(budgets.front()) << ":"
        << DatNumber(budgets.back()) << "]\nplot \\\n";
     size_t thick = 0, thin = 0;
-    for (size_t i = 0; i < drawn.size(); ++i) {
-      const size_t k = drawn[i];
+    std::vector<std::string> items;
+    for (size_t k : drawn) {
       const bool is_thick = curves.thick[k];
       // Methods take the palette from its start; one method's light sources follow it.
-      const size_t colour = is_thick ? thick++ : 1 + thin++;
-      gp << "  'runtime_ecdf.dat' using 1:" << k + 2 << " with steps "
-         << (is_thick ? "lw 3 " : "lw 1.5 dt 2 ") << SeriesLineColour(colour) << " title "
-         << GnuplotQuote(curves.curves[k].name) << (i + 1 < drawn.size() ? ", \\\n" : "\n");
+      const std::string colour = SeriesLineColour(is_thick ? thick++ : 1 + thin++);
+      items.push_back("'runtime_ecdf.dat' index 0 using 1:" + std::to_string(k + 2) +
+                      " with steps " + (is_thick ? "lw 3 " : "lw 1.5 dt 2 ") + colour +
+                      " title " + GnuplotQuote(curves.curves[k].name));
+      if (is_thick && !std::isnan(curves.curves[k].median_budget))
+        items.push_back("'runtime_ecdf.dat' index 1 every ::" + std::to_string(k) +
+                        "::" + std::to_string(k) + " using 1:2 with points pt 2 ps 2.5 lw 2.5 " +
+                        colour + " notitle");
     }
+    for (size_t i = 0; i < items.size(); ++i)
+      gp << "  " << items[i] << (i + 1 < items.size() ? ", \\\n" : "\n");
   }
   std::string caption =
       "In the manner of COCO's runtime ECDFs: the fraction of (trial, target) pairs whose "
@@ -254,6 +268,8 @@ void AddRuntimeEcdf(const ReportContext& c, Section& s) {
                "positive reference).";
   if (curves.curves.size() > 1 && !curves.thick.back())
     caption += " Thick: all trials; dashed: the trials under one light source.";
+  caption += " Crosses: the median of each curve's trials' evaluation counts (beyond it fewer than "
+             "half the trials still search).";
   if (!curves.skipped.empty()) {
     std::string names;
     for (const auto& n : curves.skipped) names += (names.empty() ? "" : ", ") + n;

@@ -47,6 +47,9 @@ struct RuntimeEcdf {
   std::vector<double> runtimes;  // sorted
   size_t pairs = 0;
   size_t trials = 0;
+  // The median of the trials' evaluation counts: beyond it fewer than half the trials still run,
+  // so COCO marks it on the curve.
+  double median_budget = NAN;
 };
 RuntimeEcdf MakeRuntimeEcdf(const std::string& name, const std::vector<const TrialRecord*>& trials,
                             const std::vector<EcdfProblem>& problems);

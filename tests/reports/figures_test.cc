@@ -247,6 +247,7 @@ TEST(RuntimeEcdf, TargetsRelativeToEachProblem) {
   const RuntimeEcdf curve = MakeRuntimeEcdf("all", trials, problems);
   EXPECT_EQ(curve.pairs, 22u);  // No.9 has no relative targets
   EXPECT_EQ(curve.trials, 2u);
+  EXPECT_DOUBLE_EQ(curve.median_budget, 180);  // COCO's cross: the median of 180 and 180
   // No.1 reaches q <= 0.5 at 60, q <= 0.8 (7 targets) at 120, q <= 0.95 (10) at 180; No.2 (F_ref
   // 0.6) reaches 0.3 = 0.5 F_ref at 60 and all 11 targets at 120.
   EXPECT_DOUBLE_EQ(EcdfAt(curve, 59), 0.0);
@@ -299,6 +300,7 @@ TEST_F(FiguresTest, RuntimeEcdfFigureAndCsv) {
   // One setting under two lights: the aggregate (thick) and one dashed curve per light.
   EXPECT_EQ(Count(f->script, "with steps lw 3"), 1u);
   EXPECT_EQ(Count(f->script, "with steps lw 1.5 dt 2"), 2u);
+  EXPECT_EQ(Count(f->script, "index 1 every ::0::0 using 1:2 with points pt 2"), 1u);  // its cross
   // The synthetic run: 12 frames, the 6 of No.11 with a scan through the truth.
   EXPECT_NE(f->caption.find("aggregated over 12 problems"), std::string::npos) << f->caption;
   EXPECT_NE(f->caption.find("F at the true pose for 6 problems"), std::string::npos) << f->caption;
