@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "reports/gnuplot.h"
+#include "reports/palettes.h"
 #include "reports/model_pose_accuracy.h"
+#include "reports/pose_error_ecdf.h"
 #include "reports/statistics.h"
 #include "reports/trial_groups.h"
 
@@ -83,7 +85,7 @@ Figure RecallFigure(const std::string& id, const std::string& title, const std::
     const auto errors = CollectErrors(g.trials, get);
     if (errors.empty()) continue;
     names.push_back("setting " + g.setting);
-    styles.push_back("lw 3 lc " + std::to_string(curves.size() + 1));
+    styles.push_back("lw 3 " + SeriesLineColour(curves.size()));
     curves.push_back(RecallCurve(errors, thresholds));
     data << " " << FileStem(g.setting);
   }
@@ -101,7 +103,7 @@ Figure RecallFigure(const std::string& id, const std::string& title, const std::
     if (errors.empty()) continue;
     names.push_back(g.light + " " + g.lux + " lx" +
                     (g.setting == "default" ? "" : " " + g.setting));
-    styles.push_back("lw 1.5 lc " + std::to_string(index_of(luxes, g.lux) + 2) + " dt " +
+    styles.push_back("lw 1.5 " + SeriesLineColour(index_of(luxes, g.lux) + 1) + " dt " +
                      std::to_string(index_of(lights, g.light) + 1));
     curves.push_back(RecallCurve(errors, thresholds));
     data << " " << FileStem(g.light + "_" + g.lux + "_" + g.setting);
@@ -139,8 +141,13 @@ std::optional<double> TranslationError(const TrialRecord& t) {
 
 std::optional<double> RotationError(const TrialRecord& t) {
   if (t.rotation_error_deg) return t.rotation_error_deg;
-  if (t.ground_truth) return RotationErrorDeg(t.best_pose, *t.ground_truth);
-  return std::nullopt;
+  if (!t.ground_truth) return std::nullopt;
+  // As the runner does: against the recorded turn of the truth, else the nearest declared one.
+  if (t.symmetry_deg) return RotationErrorDeg(t.best_pose, TurnedAboutModelZ(*t.ground_truth, *t.symmetry_deg));
+  double error = RotationErrorDeg(t.best_pose, *t.ground_truth);
+  for (double turn : t.symmetries_deg)
+    error = std::min(error, RotationErrorDeg(t.best_pose, TurnedAboutModelZ(*t.ground_truth, turn)));
+  return error;
 }
 
 std::vector<double> RecallCurve(const std::vector<double>& errors,
@@ -236,6 +243,7 @@ Section BuildPoseAccuracySection(const ReportContext& c) {
                      TranslationError, 50));
   s.Add(
       RecallFigure("recall_re", "Recall over rotation error re", "deg", groups, RotationError, 30));
+  AddPoseErrorEcdf(c, s);
   AddModelPoseAccuracy(c, groups, s);
   return s;
 }
