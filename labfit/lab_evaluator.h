@@ -25,6 +25,9 @@ enum class LabObjective {
   kGaBest,  // the best F of one GA run per frame (seeded by the frame, the same in every lab)
 };
 
+// What is minimised under `objective`, in words (the fit's summary and the preset's provenance).
+std::string ObjectiveText(LabObjective objective);
+
 struct LabEvaluationOptions {
   LabObjective objective = LabObjective::kTruth;
   // The optimizer of kGaBest: the paper study's GA (experiments/paper_illumination.json).

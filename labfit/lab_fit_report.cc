@@ -9,7 +9,7 @@ std::string LabFitSummary(const LabFitInput& input, const LabFitResult& r) {
   std::string out = "fit-lab: " + input.table.source + ", " + std::to_string(r.fit_cells.size()) +
                     " fit cells (" + input.split.Describe() + "), " +
                     std::to_string(r.held_out_cells.size()) + " held out\n";
-  out += "objective: RMS of F at the true pose (no GA) - measured fitness, over the fit cells\n";
+  out += "objective: " + ObjectiveText(input.evaluation.objective) + "\n";
   out += "CMA-ES: " + std::to_string(r.search.evaluations) + " evaluations (" +
          std::to_string(r.labs_simulated) + " distinct labs simulated), seed " +
          std::to_string(input.search.seed) + "; CPU " + FormatNumber(r.cpu_seconds, 1) +

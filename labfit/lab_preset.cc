@@ -37,11 +37,7 @@ Json LabPresetJson(const LabFitInput& input, const LabFitResult& r, const std::s
       {"split", {{"fit", input.split.Describe()},
                  {"fit_cells", r.fit_cells.size()},
                  {"held_out_cells", r.held_out_cells.size()}}},
-      {"objective", input.evaluation.objective == LabObjective::kGaBest
-                        ? "RMS of (the best F of one GA run per frame - measured best fitness) "
-                          "over the fit cells (fit-lab --objective ga)"
-                        : "RMS of (simulated F at the true pose - measured best fitness) over the "
-                          "fit cells; no GA run"},
+      {"objective", ObjectiveText(input.evaluation.objective)},
       {"model_reference", {{"light_source", input.evaluation.model_reference.light_source},
                            {"lux", input.evaluation.model_reference.lux}}},
       {"repeats", input.evaluation.repeats},

@@ -131,8 +131,9 @@ Command AddFitLabCommand(CLI::App& parent) {
   cmd->footer(
       "Fits at most 6 unknown physical parameters of the simulated lab (a parameter-set file: JSON "
       "pointers into the \"simulate\" settings with bounds and sources) to a measured fitness "
-      "table, by CMA-ES (pagmo, seeded) on the RMS distance between the simulator's fitness at the "
-      "true pose (no GA) and the table on the fit cells; predicts the held-out cells; writes the "
+      "table, by CMA-ES (pagmo, seeded) on the RMS distance between the simulator's fitness (at the "
+      "true pose, or with --objective ga the best of one GA run per frame) and the table on the "
+      "fit cells; predicts the held-out cells; writes the "
       "fitted lab as a simulation preset {description, provenance, simulate}. Progress with an ETA "
       "on stderr, the summary on stdout. docs/lab_fit.md.");
   auto a = std::make_shared<FitLabArgs>();
