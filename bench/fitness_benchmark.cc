@@ -226,7 +226,10 @@ void BM_RecognitionAccurate(benchmark::State& state) {
   const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
   uint64_t seed = 1;
   int64_t evaluations = 0;
-  for (auto _ : state) evaluations += EstimateAccurate(fitness, SearchSpace::PaperDefault(), AccurateOptions{}, seed++).summary.evaluations;
+  // The refinement on the same model, no feature seed: the search's cost alone.
+  for (auto _ : state)
+    evaluations += EstimateAccurate({fitness, fitness, SearchSpace::PaperDefault(), {}}, AccurateOptions{}, seed++)
+                       .summary.evaluations;
   state.counters["evaluations/recognition"] =
       static_cast<double>(evaluations) / static_cast<double>(state.iterations());
 }

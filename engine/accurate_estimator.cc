@@ -20,6 +20,15 @@ void AccurateOptions::Validate(const std::string& where) const {
   if (!(distinct_mm >= 0)) throw InputError(where + ".distinct_mm", "expected value >= 0");
   if (!(distinct_deg >= 0)) throw InputError(where + ".distinct_deg", "expected value >= 0");
   refine.Validate(where + ".refine");
+  if (!refine_model.is_null()) RefinementModelOptions(ModelOptions{}, *this);  // throws on a bad field
+}
+
+std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, const AccurateOptions& options) {
+  if (options.refine_model.is_null()) return std::nullopt;
+  JsonReader(options.refine_model, "accurate", "refine_model").RequireObject();
+  Json merged = ModelOptionsToJson(model);
+  merged.update(options.refine_model);
+  return ModelOptionsFromJson(JsonReader(merged, "accurate", "refine_model"));
 }
 
 Json AccurateOptionsToJson(const AccurateOptions& o) {
@@ -33,12 +42,13 @@ Json AccurateOptionsToJson(const AccurateOptions& o) {
   return Json{{"kind", kAccurateMethodKind},      {"ga", ga},
               {"stages", stages},                 {"candidates", o.candidates},
               {"turned_candidate", o.turned_candidate}, {"distinct_mm", o.distinct_mm},
-              {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)}};
+              {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)},
+              {"refine_model", o.refine_model},   {"feature_seed", o.feature_seed}};
 }
 
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "distinct_mm", "distinct_deg",
-                       "refine"});
+                       "refine", "refine_model", "feature_seed"});
   AccurateOptions o;
   if (r.Has("ga")) {
     const JsonReader ga = r.Child("ga");
@@ -61,6 +71,11 @@ AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   o.distinct_mm = r.NumberIn("distinct_mm", 0, NAN, o.distinct_mm);
   o.distinct_deg = r.NumberIn("distinct_deg", 0, 180, o.distinct_deg);
   if (r.Has("refine")) o.refine = RefineOptionsFromJson(r.Child("refine"));
+  if (r.json().contains("refine_model")) {  // null is a value here: the spec's model
+    o.refine_model = r.json()["refine_model"];
+    if (!o.refine_model.is_null()) ModelOptionsFromJson(r.Child("refine_model"));  // names a bad field
+  }
+  o.feature_seed = r.Bool("feature_seed", o.feature_seed);
   o.Validate(r.Where());
   return o;
 }
@@ -80,13 +95,15 @@ RefineResult RefineBest(const FitnessEvaluator& fitness, const std::vector<Pose>
   return best;
 }
 
-EstimateResult EstimateAccurate(const FitnessEvaluator& fitness, const SearchSpace& space,
-                                const AccurateOptions& options, uint64_t seed) {
+EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOptions& options, uint64_t seed) {
   options.Validate("accurate");
+  const FitnessEvaluator& fitness = input.fitness;
+  const SearchSpace& space = input.space;
   const auto start = std::chrono::steady_clock::now();
   EstimateResult result;
   OptimizerSummary& summary = result.summary;
   std::vector<Pose> population;
+  for (const Pose& p : input.seeds) population.push_back(CanonicalPose(p));  // the first stage's seeds
   for (size_t i = 0; i < options.stages.size(); ++i) {
     const AccurateStage& stage = options.stages[i];
     GaOptions ga_options = options.ga;
@@ -124,7 +141,9 @@ EstimateResult EstimateAccurate(const FitnessEvaluator& fitness, const SearchSpa
     ++from_population;
     if (from_population == 1 && options.turned_candidate) starts.push_back(CanonicalPose(TurnedAboutModelZ(p, 180)));
   }
-  const RefineResult refined = RefineBest(fitness, starts, options.refine);
+  for (const Pose& p : input.seeds)  // the peer's pose, even where the GA moved away from it
+    if (distinct(CanonicalPose(p))) starts.push_back(CanonicalPose(p));
+  const RefineResult refined = RefineBest(input.refine_fitness, starts, options.refine);
   summary.evaluations += refined.evaluations;
   summary.best_pose = refined.pose;
   summary.best_fitness = refined.fitness;

@@ -1,11 +1,14 @@
 // The project's most accurate recognition, optimizer kind "accurate" (docs/ga.md, "Beyond the
 // paper: accurate"): the paper's GA on a coarse-to-fine model (1/16 of the points, then 1/4, then
-// all, each stage stopping when it stops improving), then local refinement on the continuous
-// fitness from its best pose, that pose turned half a turn, and its other distinct top candidates;
-// the refined pose with the highest continuous fitness wins. The paper's GA stays the default.
+// all, each stage stopping when it stops improving), its first population seeded with the feature
+// peer's pose where the cloth has texture, then local refinement on the continuous fitness of a
+// photo-model without the S_in/S_out gap, from the GA's best pose, that pose turned half a turn,
+// its other distinct top candidates and the peer's pose; the refined pose with the highest
+// continuous fitness wins. The paper's GA and its model stay the default.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "engine/estimator.h"
@@ -31,15 +34,34 @@ struct AccurateOptions {
   double distinct_mm = 15.0;       // candidates differ by more than this...
   double distinct_deg = 8.0;       // ... or this rotation
   RefineOptions refine;
+  // Not the paper's model: the refinement's photo-model is made from the same model images with
+  // these model options changed (docs/ga.md: the spec's 6 px gap between S_in and S_out biases
+  // depth). Null: the refinement uses the spec's model.
+  Json refine_model = Json{{"outer_gap_px", 0}};
+  // Run the feature peer (engine/feature_pose.h, its default settings) first; where it finds a
+  // pose, that pose joins the GA's first population and the refinement's starts.
+  bool feature_seed = true;
   void Validate(const std::string& where) const;
 };
 Json AccurateOptionsToJson(const AccurateOptions& o);
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r);
 
-// `result.best` is the paper fitness at the chosen pose (like every method's record);
-// summary.best_fitness the continuous fitness it was chosen by.
-EstimateResult EstimateAccurate(const FitnessEvaluator& fitness, const SearchSpace& space,
-                                const AccurateOptions& options, uint64_t seed);
+// The refinement's model options: `model` (the spec's) with `options.refine_model` applied, or
+// nullopt when the refinement uses the spec's model itself.
+std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, const AccurateOptions& options);
+
+struct AccurateInput {
+  const FitnessEvaluator& fitness;         // the spec's model: the global search, the record's F
+  const FitnessEvaluator& refine_fitness;  // the refinement's model (may be `fitness` itself)
+  const SearchSpace& space;
+  std::vector<Pose> seeds;  // e.g. the feature peer's pose: in the first population and refined
+};
+
+// `result.best` is the paper fitness of the spec's model at the chosen pose (like every method's
+// record); summary.best_fitness the continuous fitness of the refinement's model it was chosen by.
+// `options.refine_model` and `feature_seed` are the caller's to honour (they need the model
+// images): `input` says which model refines and what seeds there are.
+EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOptions& options, uint64_t seed);
 
 // The candidates' refinement alone, for tracking: refines each start on the continuous fitness
 // and returns the best.

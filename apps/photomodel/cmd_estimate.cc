@@ -8,6 +8,7 @@
 #include "apps/photomodel/live_input.h"
 #include "engine/error.h"
 #include "engine/accurate_estimator.h"
+#include "engine/batch/trial_method.h"
 #include "engine/estimator.h"
 #include "engine/optim/summary_json.h"
 #include "engine/pose_json.h"
@@ -84,12 +85,12 @@ int Estimate(const EstimateArgs& a) {
   if (truth) space.RequireContains(*truth, "--truth");
 
   StereoInputs in;
+  std::optional<ModelImagePair> model_images;  // with --demo: kind "accurate" builds its own views
   if (a.demo) {
     const PlanarCloth shirt = DemoShirt();
     const Pose demo_truth = PoseFromEulerDeg(20, -15, kObservationDistanceMm, 30);
-    const ModelImagePair model_images =
-        RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
-    in.model = BuildPhotoModel(model_images.background_rgb, model_images.cloth_rgb,
+    model_images = RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
+    in.model = BuildPhotoModel(model_images->background_rgb, model_images->cloth_rgb,
                                DefaultModelCamera(), ModelOptions{});
     in.rig = DefaultRig();
     const StereoFrame frame = RenderIdealStereoFrame(in.rig, shirt, demo_truth, DefaultBackgroundRgb());
@@ -116,7 +117,23 @@ int Estimate(const EstimateArgs& a) {
   EstimateResult result;
   if (accurate) {
     const PreparedFrame frame = PrepareFrame(in.rig, in.left_rgb, in.right_rgb, fitness_options.hue);
-    result = EstimateAccurate(FitnessEvaluator(in.model, frame, fitness_options), space, accurate_options, seed);
+    const FitnessEvaluator fitness(in.model, frame, fitness_options);
+    // Its refinement model and the feature peer need the model images; a model file has none.
+    std::optional<FitnessEvaluator> refine;
+    std::vector<Pose> seeds;
+    if (model_images) {
+      if (const auto options = RefinementModelOptions(in.model.options, accurate_options))
+        refine.emplace(BuildPhotoModel(model_images->background_rgb, model_images->cloth_rgb, DefaultModelCamera(),
+                                       *options),
+                       frame, fitness_options);
+      if (accurate_options.feature_seed)
+        seeds = PeerSeeds(FeaturePoseEstimator(*model_images, DefaultModelCamera(), in.model.options)
+                              .Estimate(in.rig, in.left_rgb, in.right_rgb));
+    } else if (!accurate_options.refine_model.is_null() || accurate_options.feature_seed) {
+      std::fprintf(stderr, "note: --method accurate with a model file (no model images): the refinement "
+                           "uses that model and there is no feature seed (docs/ga.md)\n");
+    }
+    result = EstimateAccurate({fitness, refine ? *refine : fitness, space, seeds}, accurate_options, seed);
   } else {
     result = EstimatePose(in.model, in.rig, in.left_rgb, in.right_rgb, fitness_options, *optimizer, space, seed,
                           progress);

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -40,14 +41,19 @@ std::string DefaultDatasetHash(const ExperimentSpec& spec, const FrameSource& so
   return HexHash(HashString(text));
 }
 
+// Kind "accurate"'s refinement models: per cloth, per "refine_model" setting (its JSON text).
+using RefineModels = std::map<std::string, std::map<std::string, PhotoModel>>;
+
+std::string RefineModelKey(const AccurateOptions& o) { return o.refine_model.dump(); }
+
 // Frames prepared once, shared read-only by every trial on them, released after their last use.
 class FrameCache {
  public:
   // `keep_images`: the colour images stay with the prepared frame (for the feature peer).
   FrameCache(FrameSource& source, std::mutex& source_mutex, const FitnessOptions& fitness,
-             const std::map<std::string, PhotoModel>& models, bool keep_images)
+             const std::map<std::string, PhotoModel>& models, const RefineModels& refine_models, bool keep_images)
       : source_(source), source_mutex_(source_mutex), fitness_(fitness), models_(models),
-        keep_images_(keep_images) {}
+        refine_models_(refine_models), keep_images_(keep_images) {}
 
   void AddUse(const FrameKey& key) {
     auto& e = entries_[key.ToString()];
@@ -60,6 +66,8 @@ class FrameCache {
     std::optional<Pose> ground_truth;
     std::vector<double> symmetries_deg;
     std::shared_ptr<const StereoFrame> images;  // only with keep_images
+    // The same frame on each refinement model of the cloth, by RefineModelKey.
+    std::map<std::string, std::shared_ptr<const FitnessEvaluator>> refine;
   };
 
   Use Acquire(const FrameKey& key) {
@@ -75,11 +83,14 @@ class FrameCache {
                                                   fitness_.hue, key.ToString());
       e.fitness =
           std::make_shared<const FitnessEvaluator>(models_.at(key.cloth_id), prepared, fitness_);
+      if (const auto it = refine_models_.find(key.cloth_id); it != refine_models_.end())
+        for (const auto& [name, model] : it->second)
+          e.refine[name] = std::make_shared<const FitnessEvaluator>(model, prepared, fitness_);
       e.ground_truth = frame.meta.ground_truth;
       e.symmetries_deg = frame.meta.symmetries_deg;
       if (keep_images_) e.images = std::make_shared<const StereoFrame>(std::move(frame));
     }
-    return Use{e.fitness, e.ground_truth, e.symmetries_deg, e.images};
+    return Use{e.fitness, e.ground_truth, e.symmetries_deg, e.images, e.refine};
   }
 
   void Release(const FrameKey& key) {
@@ -88,6 +99,7 @@ class FrameCache {
     if (--e.pending == 0) {
       e.fitness.reset();
       e.images.reset();
+      e.refine.clear();
     }
   }
 
@@ -99,11 +111,13 @@ class FrameCache {
     std::optional<Pose> ground_truth;
     std::vector<double> symmetries_deg;
     std::shared_ptr<const StereoFrame> images;
+    std::map<std::string, std::shared_ptr<const FitnessEvaluator>> refine;
   };
   FrameSource& source_;
   std::mutex& source_mutex_;
   const FitnessOptions& fitness_;
   const std::map<std::string, PhotoModel>& models_;
+  const RefineModels& refine_models_;
   const bool keep_images_;
   std::map<std::string, std::unique_ptr<Entry>> entries_;  // filled before the run, then fixed
 };
@@ -177,10 +191,19 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
                         {"skipped", trials.size() - pending.size()}});
 
   // Photo-models: once per cloth that has work, under the reference condition; so is the feature
-  // peer's model view, per cloth and sweep point of kind "features".
-  const bool features_used = std::any_of(points.begin(), points.end(),
-                                         [](const SweepPoint& p) { return IsFeatureMethod(p.optimizer); });
+  // peer's model view, per cloth and sweep point of kind "features" or "accurate" with its
+  // feature seed, and kind "accurate"'s refinement models.
+  std::vector<std::optional<AccurateOptions>> accurate(points.size());
+  for (size_t p = 0; p < points.size(); ++p)
+    if (IsAccurateMethod(points[p].optimizer))
+      accurate[p] = AccurateOptionsFromJson(JsonReader(points[p].optimizer, "resolved spec", "optimizer"));
+  auto uses_features = [&](size_t p) {
+    return IsFeatureMethod(points[p].optimizer) || (accurate[p] && accurate[p]->feature_seed);
+  };
+  bool features_used = false;
+  for (size_t p = 0; p < points.size(); ++p) features_used = features_used || uses_features(p);
   std::map<std::string, PhotoModel> models;
+  RefineModels refine_models;
   std::map<std::pair<std::string, int>, std::unique_ptr<FeaturePoseEstimator>> feature_estimators;
   std::mutex source_mutex;
   {
@@ -193,15 +216,26 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
                                       source.GetModelCamera(), spec.model);
       models[cloth].Validate("photo-model of " + cloth + " (" + spec.model_reference.light_source +
                              ", " + LuxName(spec.model_reference.lux) + " lx)");
-      for (size_t p = 0; p < points.size(); ++p)
+      for (size_t p = 0; p < points.size(); ++p) {
         if (IsFeatureMethod(points[p].optimizer))
           feature_estimators[{cloth, static_cast<int>(p)}] =
               MakeFeatureEstimator(points[p].optimizer, images, source.GetModelCamera(), spec.model);
+        else if (uses_features(p))
+          feature_estimators[{cloth, static_cast<int>(p)}] =
+              std::make_unique<FeaturePoseEstimator>(images, source.GetModelCamera(), spec.model);
+        if (!accurate[p]) continue;
+        const std::optional<ModelOptions> refine = RefinementModelOptions(spec.model, *accurate[p]);
+        const std::string key = RefineModelKey(*accurate[p]);
+        if (!refine || refine_models[cloth].count(key)) continue;
+        PhotoModel& model = refine_models[cloth][key] =
+            BuildPhotoModel(images.background_rgb, images.cloth_rgb, source.GetModelCamera(), *refine);
+        model.Validate("refinement photo-model of " + cloth + " (" + key + ")");
+      }
     }
   }
   WriteRunModels(dir, models, source.Rig());
 
-  FrameCache cache(source, source_mutex, spec.fitness, models, features_used);
+  FrameCache cache(source, source_mutex, spec.fitness, models, refine_models, features_used);
   for (const auto* t : pending) cache.AddUse(t->frame);
   for (const auto* d : pending_distributions) cache.AddUse(d->frame);
 
@@ -250,10 +284,13 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         if (IsFeatureMethod(point.optimizer)) {
           result = RunFeatureTrial({*feature_estimators.at({t->frame.cloth_id, t->sweep_point}), source.Rig(),
                                     *use.images, *use.fitness, spec.search, point.optimizer, t->seed});
-        } else if (IsAccurateMethod(point.optimizer)) {
-          result = EstimateAccurate(*use.fitness, spec.search,
-                                    AccurateOptionsFromJson(JsonReader(point.optimizer, "resolved spec", "optimizer")),
-                                    t->seed);
+        } else if (const auto& accurate_options = accurate[static_cast<size_t>(t->sweep_point)]) {
+          const auto estimator = feature_estimators.find({t->frame.cloth_id, t->sweep_point});
+          const bool own_model = !accurate_options->refine_model.is_null();
+          result = RunAccurateTrial({estimator == feature_estimators.end() ? nullptr : estimator->second.get(),
+                                     source.Rig(), use.images.get(), *use.fitness,
+                                     own_model ? *use.refine.at(RefineModelKey(*accurate_options)) : *use.fitness,
+                                     spec.search, point.optimizer, t->seed});
         } else {
           auto optimizer = MakeOptimizer(JsonReader(point.optimizer, "resolved spec", "optimizer"));
           result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); },

@@ -88,7 +88,7 @@ EstimateResult RunFeatureTrial(const FeatureTrialInput& in) {
     // the fitness finds better); without one, the GA searches alone. Either way there is a pose.
     GaOptions options = GaOptionsFromJson(JsonReader(in.settings["refine"], "resolved spec", "optimizer.refine"));
     GeneticAlgorithm ga(options);
-    if (found.found) ga.SetInitialPoses({CanonicalPose(found.pose)});
+    ga.SetInitialPoses(PeerSeeds(found));
     result.summary = ga.Maximize([&](const Pose& p) { return in.fitness.F(p); }, in.space, in.seed);
     result.best = in.fitness.Evaluate(result.summary.best_pose);
     return result;
@@ -105,6 +105,18 @@ EstimateResult RunFeatureTrial(const FeatureTrialInput& in) {
   result.best = in.fitness.Evaluate(s.best_pose);
   s.best_fitness = result.best.f;
   return result;
+}
+
+std::vector<Pose> PeerSeeds(const FeaturePoseResult& found) {
+  if (!found.found) return {};
+  return {CanonicalPose(found.pose)};
+}
+
+EstimateResult RunAccurateTrial(const AccurateTrialInput& in) {
+  const AccurateOptions options = AccurateOptionsFromJson(JsonReader(in.settings, "resolved spec", "optimizer"));
+  std::vector<Pose> seeds;
+  if (in.estimator) seeds = PeerSeeds(in.estimator->Estimate(in.rig, in.frame->left_rgb, in.frame->right_rgb));
+  return EstimateAccurate({in.fitness, in.refine_fitness, in.space, seeds}, options, in.seed);
 }
 
 }  // namespace photomodel

@@ -55,4 +55,22 @@ struct FeatureTrialInput {
 };
 EstimateResult RunFeatureTrial(const FeatureTrialInput& input);
 
+// The peer's pose as seeds for a search: none without one, else its canonical pose. Shared by the
+// hybrid above and kind "accurate".
+std::vector<Pose> PeerSeeds(const FeaturePoseResult& found);
+
+// Kind "accurate" on one frame (engine/accurate_estimator.h): with `estimator` (its
+// "feature_seed"), the peer runs first, inside the trial's time, and seeds the search.
+struct AccurateTrialInput {
+  const FeaturePoseEstimator* estimator = nullptr;  // null: no feature seed
+  const StereoRig& rig;
+  const StereoFrame* frame = nullptr;  // the images, with `estimator`
+  const FitnessEvaluator& fitness;         // the spec's model
+  const FitnessEvaluator& refine_fitness;  // the model of its "refine_model"
+  const SearchSpace& space;
+  const Json& settings;  // the resolved method
+  uint64_t seed = 0;
+};
+EstimateResult RunAccurateTrial(const AccurateTrialInput& input);
+
 }  // namespace photomodel

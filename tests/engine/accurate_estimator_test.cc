@@ -50,7 +50,7 @@ TEST(AccurateEstimatorTest, FindsTheRenderedShirtToTwoMillimetresAndTwoDegrees) 
   const auto& s = SharedScene();
   const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
   for (uint64_t seed : {1, 2, 3}) {
-    const EstimateResult r = EstimateAccurate(fitness, SearchSpace::PaperDefault(), AccurateOptions{}, seed);
+    const EstimateResult r = EstimateAccurate({fitness, fitness, SearchSpace::PaperDefault(), {}}, AccurateOptions{}, seed);
     const double te = TranslationErrorMm(r.summary.best_pose, s.truth), re = RotationErrorDeg(r.summary.best_pose, s.truth);
     std::printf("seed %llu: te %.2f mm (depth %+.2f), re %.2f deg, %lld evaluations\n",
                 static_cast<unsigned long long>(seed), te, r.summary.best_pose.z_mm - s.truth.z_mm, re,
@@ -61,6 +61,52 @@ TEST(AccurateEstimatorTest, FindsTheRenderedShirtToTwoMillimetresAndTwoDegrees) 
     EXPECT_EQ(r.best.f, fitness.Evaluate(r.summary.best_pose).f);  // the record's F is the paper's
     EXPECT_EQ(r.summary.best_fitness, fitness.EvaluateContinuous(r.summary.best_pose).f);
   }
+}
+
+// The refinement on a photo-model without the S_in/S_out gap (the accurate kind's default
+// "refine_model") against the refinement on the spec's model: same scene, same GA, same seeds.
+TEST(AccurateEstimatorTest, TheGapFreeRefinementModelLowersTheDepthError) {
+  const auto& s = SharedScene();
+  const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
+  const AccurateOptions options;
+  const std::optional<ModelOptions> refine_options = RefinementModelOptions(s.model.options, options);
+  ASSERT_TRUE(refine_options.has_value());
+  EXPECT_EQ(refine_options->outer_gap_px, 0);
+  EXPECT_EQ(refine_options->sampling_step_px, s.model.options.sampling_step_px);  // only the gap changes
+  const PhotoModel gap_free = BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), *refine_options);
+  EXPECT_EQ(gap_free.inner_count(), s.model.inner_count());
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  const FitnessEvaluator refine(gap_free, s.prepared, FitnessOptions{});
+  double spec_sum = 0, gap_free_sum = 0;
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    const EstimateResult a = EstimateAccurate({fitness, fitness, SearchSpace::PaperDefault(), {}}, options, seed);
+    const EstimateResult b = EstimateAccurate({fitness, refine, SearchSpace::PaperDefault(), {}}, options, seed);
+    const double da = a.summary.best_pose.z_mm - s.truth.z_mm, db = b.summary.best_pose.z_mm - s.truth.z_mm;
+    std::printf("seed %llu: depth error %+.2f mm on the spec's model, %+.2f mm gap-free (te %.2f / %.2f mm, re "
+                "%.2f / %.2f deg)\n",
+                static_cast<unsigned long long>(seed), da, db, TranslationErrorMm(a.summary.best_pose, s.truth),
+                TranslationErrorMm(b.summary.best_pose, s.truth), RotationErrorDeg(a.summary.best_pose, s.truth),
+                RotationErrorDeg(b.summary.best_pose, s.truth));
+    spec_sum += std::abs(da);
+    gap_free_sum += std::abs(db);
+    EXPECT_EQ(b.best.f, fitness.Evaluate(b.summary.best_pose).f);  // the record's F: the spec's model
+    EXPECT_EQ(b.summary.best_fitness, refine.EvaluateContinuous(b.summary.best_pose).f);
+  }
+  EXPECT_LT(gap_free_sum, 0.5 * spec_sum);
+}
+
+// The peer's pose (here: the truth itself, as a stand-in) is refined even when the GA finds
+// nothing near it: a search on no generations at all still lands at the seed.
+TEST(AccurateEstimatorTest, ASeedIsRefinedEvenWithoutAGlobalSearch) {
+  const auto& s = SharedScene();
+  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
+  AccurateOptions options;
+  options.stages = {{16, 0, 0}};  // the random first population only
+  options.candidates = 1;
+  const Pose seed_pose = PoseFromEulerDeg(17, -8, kObservationDistanceMm + 3, 26);
+  const EstimateResult r = EstimateAccurate({fitness, fitness, SearchSpace::PaperDefault(), {seed_pose}}, options, 5);
+  EXPECT_LT(TranslationErrorMm(r.summary.best_pose, s.truth), 3.0);
+  EXPECT_LT(RotationErrorDeg(r.summary.best_pose, s.truth), 2.0);
 }
 
 TEST(AccurateEstimatorTest, SettingsRoundTripAndBadFieldsAreNamed) {
@@ -79,6 +125,20 @@ TEST(AccurateEstimatorTest, SettingsRoundTripAndBadFieldsAreNamed) {
   }
   const Json bad_method = {{"kind", "accurate"}, {"refine", {{"method", "newton"}}}};
   EXPECT_THROW(AccurateOptionsFromJson(JsonReader(bad_method, "spec.json")), InputError);
+  for (const Json& bad_model : {Json{{"outer_gap", 0}}, Json{{"outer_gap_px", -1}}, Json(3)}) {
+    try {
+      AccurateOptionsFromJson(JsonReader({{"kind", "accurate"}, {"refine_model", bad_model}}, "spec.json"));
+      FAIL() << "expected InputError for " << bad_model.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("refine_model"), std::string::npos) << e.what();
+    }
+  }
+  AccurateOptions spec_model;
+  spec_model.refine_model = nullptr;
+  spec_model.feature_seed = false;
+  const Json j2 = AccurateOptionsToJson(spec_model);
+  EXPECT_TRUE(j2["refine_model"].is_null());
+  EXPECT_FALSE(RefinementModelOptions(ModelOptions{}, AccurateOptionsFromJson(JsonReader(j2, "test"))).has_value());
 }
 
 }  // namespace
