@@ -21,11 +21,21 @@ constexpr int kStartUpFrames = 10;  // errors are averaged after the start from 
 
 struct Sequence {
   PhotoModel model;
+  PhotoModel gap_free_model;  // the same model images without the S_in/S_out gap (refinement 2)
   StereoRig rig;
   std::vector<StereoFrame> frames;
 };
 
-// range(0): GA generations per frame; range(1): 1 to refine each frame on the continuous fitness.
+// The model and its gap-free twin (kind "accurate"'s refinement model) from one pair of images.
+std::pair<PhotoModel, PhotoModel> Models(const ModelImagePair& images, const ModelCamera& camera) {
+  ModelOptions gap_free;
+  gap_free.outer_gap_px = 0;
+  return {BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{}),
+          BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, gap_free)};
+}
+
+// range(0): GA generations per frame; range(1): 0 the GA alone, 1 refined each frame on the
+// continuous fitness of the tracked model, 2 of its gap-free twin.
 void TrackSequence(benchmark::State& state, const Sequence& s) {
   TrackingOptions options;
   options.generations_per_frame = static_cast<int>(state.range(0));
@@ -35,6 +45,7 @@ void TrackSequence(benchmark::State& state, const Sequence& s) {
   for (auto _ : state) {
     state.PauseTiming();
     PoseTracker tracker(s.model, s.rig, FitnessOptions{}, SearchSpace::PaperDefault(), options, 1);
+    if (state.range(1) == 2) tracker.SetRefinementModel(s.gap_free_model);
     state.ResumeTiming();
     for (size_t i = 0; i < s.frames.size(); ++i) {
       const TrackingStep step = tracker.Step(s.frames[i].left_rgb, s.frames[i].right_rgb);
@@ -60,12 +71,12 @@ void BM_TrackingIdeal(benchmark::State& state) {
   static const Sequence s = [] {
     const PlanarCloth shirt = DemoShirt();
     const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
-    return Sequence{BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), ModelOptions{}),
-                    DefaultRig(), RenderMovingCloth(kFrames)};
+    auto [model, gap_free] = Models(images, DefaultModelCamera());
+    return Sequence{std::move(model), std::move(gap_free), DefaultRig(), RenderMovingCloth(kFrames)};
   }();
   TrackSequence(state, s);
 }
-BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 // The simulator's cloth moving along MovingClothPose, one noise draw per frame.
 const Sequence& SimulatedSequence(const std::string& cloth, const std::string& light, double lux) {
@@ -77,8 +88,8 @@ const Sequence& SimulatedSequence(const std::string& cloth, const std::string& l
   settings.cloths = {cloth};
   StereoSimulator simulator(settings);
   const ModelImagePair images = simulator.RenderModelImages(cloth, Condition{"fluorescent", 700});
-  Sequence s{BuildPhotoModel(images.background_rgb, images.cloth_rgb, simulator.GetModelCamera(), ModelOptions{}),
-             simulator.Rig(), {}};
+  auto [model, gap_free] = Models(images, simulator.GetModelCamera());
+  Sequence s{std::move(model), std::move(gap_free), simulator.Rig(), {}};
   const FrameKey key{cloth, Condition{light, lux}, 0};
   for (int i = 0; i < kFrames; ++i) {
     const Pose pose = MovingClothPose(i, kFrames);
@@ -93,11 +104,11 @@ void BM_TrackingSimulated(benchmark::State& state, const char* cloth, const char
   TrackSequence(state, SimulatedSequence(cloth, light, lux));
 }
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_fluorescent_700lx, "No.3", "fluorescent", 700)
-    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_led_100lx, "No.3", "led", 100)
-    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No10_led_100lx, "No.10", "led", 100)
-    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace photomodel

@@ -20,6 +20,7 @@ void AccurateOptions::Validate(const std::string& where) const {
   if (!(distinct_mm >= 0)) throw InputError(where + ".distinct_mm", "expected value >= 0");
   if (!(distinct_deg >= 0)) throw InputError(where + ".distinct_deg", "expected value >= 0");
   refine.Validate(where + ".refine");
+  if (screen_evaluations < 0) throw InputError(where + ".screen_evaluations", "expected value >= 0");
   if (!refine_model.is_null()) RefinementModelOptions(ModelOptions{}, *this);  // throws on a bad field
 }
 
@@ -43,12 +44,13 @@ Json AccurateOptionsToJson(const AccurateOptions& o) {
               {"stages", stages},                 {"candidates", o.candidates},
               {"turned_candidate", o.turned_candidate}, {"distinct_mm", o.distinct_mm},
               {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)},
-              {"refine_model", o.refine_model},   {"feature_seed", o.feature_seed}};
+              {"screen_evaluations", o.screen_evaluations}, {"refine_model", o.refine_model},
+              {"feature_seed", o.feature_seed ? FeaturePoseSettingsToJson(*o.feature_seed) : Json(nullptr)}};
 }
 
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "distinct_mm", "distinct_deg",
-                       "refine", "refine_model", "feature_seed"});
+                       "refine", "screen_evaluations", "refine_model", "feature_seed"});
   AccurateOptions o;
   if (r.Has("ga")) {
     const JsonReader ga = r.Child("ga");
@@ -71,11 +73,21 @@ AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   o.distinct_mm = r.NumberIn("distinct_mm", 0, NAN, o.distinct_mm);
   o.distinct_deg = r.NumberIn("distinct_deg", 0, 180, o.distinct_deg);
   if (r.Has("refine")) o.refine = RefineOptionsFromJson(r.Child("refine"));
+  o.screen_evaluations = r.IntegerIn("screen_evaluations", 0, 100000000, o.screen_evaluations);
   if (r.json().contains("refine_model")) {  // null is a value here: the spec's model
     o.refine_model = r.json()["refine_model"];
     if (!o.refine_model.is_null()) ModelOptionsFromJson(r.Child("refine_model"));  // names a bad field
   }
-  o.feature_seed = r.Bool("feature_seed", o.feature_seed);
+  if (r.json().contains("feature_seed")) {  // null or false: none; true: the peer's defaults
+    const Json& f = r.json()["feature_seed"];
+    if (f.is_null() || f == false) {
+      o.feature_seed.reset();
+    } else if (!f.is_boolean()) {
+      const JsonReader settings = r.Child("feature_seed");
+      settings.RejectUnknownKeys({"features", "max_features", "ratio", "ransac_threshold_px", "min_inliers"});
+      o.feature_seed = FeaturePoseSettingsFromJson(settings);
+    }
+  }
   o.Validate(r.Where());
   return o;
 }
@@ -143,7 +155,18 @@ EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOption
   }
   for (const Pose& p : input.seeds)  // the peer's pose, even where the GA moved away from it
     if (distinct(CanonicalPose(p))) starts.push_back(CanonicalPose(p));
-  const RefineResult refined = RefineBest(input.refine_fitness, starts, options.refine);
+  RefineResult refined;
+  if (options.screen_evaluations > 0 && options.screen_evaluations < options.refine.max_evaluations) {
+    RefineOptions screen = options.refine;
+    screen.max_evaluations = options.screen_evaluations;
+    const RefineResult best = RefineBest(input.refine_fitness, starts, screen);
+    RefineOptions rest = options.refine;
+    rest.max_evaluations -= options.screen_evaluations;
+    refined = RefineBest(input.refine_fitness, {best.pose}, rest);
+    refined.evaluations += best.evaluations;
+  } else {
+    refined = RefineBest(input.refine_fitness, starts, options.refine);
+  }
   summary.evaluations += refined.evaluations;
   summary.best_pose = refined.pose;
   summary.best_fitness = refined.fitness;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/estimator.h"
+#include "engine/feature_pose.h"
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
 #include "engine/optim/local_refinement.h"
@@ -34,13 +35,17 @@ struct AccurateOptions {
   double distinct_mm = 15.0;       // candidates differ by more than this...
   double distinct_deg = 8.0;       // ... or this rotation
   RefineOptions refine;
+  // Every start is refined with at most this many evaluations, and only the best of them on to
+  // refine.max_evaluations (0: every start gets the whole budget).
+  int screen_evaluations = 100;
   // Not the paper's model: the refinement's photo-model is made from the same model images with
   // these model options changed (docs/ga.md: the spec's 6 px gap between S_in and S_out biases
   // depth). Null: the refinement uses the spec's model.
   Json refine_model = Json{{"outer_gap_px", 0}};
-  // Run the feature peer (engine/feature_pose.h, its default settings) first; where it finds a
-  // pose, that pose joins the GA's first population and the refinement's starts.
-  bool feature_seed = true;
+  // Run the feature peer (engine/feature_pose.h) with these settings first; where it finds a
+  // pose, that pose joins the GA's first population and the refinement's starts. Nullopt: no
+  // feature seed.
+  std::optional<FeaturePoseOptions> feature_seed = FeaturePoseOptions{};
   void Validate(const std::string& where) const;
 };
 Json AccurateOptionsToJson(const AccurateOptions& o);

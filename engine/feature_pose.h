@@ -27,6 +27,11 @@ struct FeaturePoseOptions {
   void Validate(const std::string& where) const;
 };
 
+// The peer's own settings as JSON (docs: experiments/README.md), without a "kind": the trial
+// method's and kind "accurate"'s readers reject unknown keys, each with its own extra ones.
+Json FeaturePoseSettingsToJson(const FeaturePoseOptions& o);
+FeaturePoseOptions FeaturePoseSettingsFromJson(const JsonReader& r);
+
 struct FeaturePoseResult {
   bool found = false;                 // at least one view had enough inliers
   Pose pose;                          // hand_from_model

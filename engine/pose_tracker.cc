@@ -26,6 +26,11 @@ PoseTracker::PoseTracker(PhotoModel model, StereoRig rig, FitnessOptions fitness
   options_.ga.stall_generations = 0;
 }
 
+void PoseTracker::SetRefinementModel(PhotoModel model) {
+  model.Validate("tracking refinement model");
+  refine_model_ = std::move(model);
+}
+
 TrackingStep PoseTracker::Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb) {
   const PreparedFrame frame = PrepareFrame(rig_, left_rgb, right_rgb, fitness_options_.hue);
   const FitnessEvaluator fitness(model_, frame, fitness_options_);
@@ -36,7 +41,10 @@ TrackingStep PoseTracker::Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb
       ga.Maximize([&](const Pose& p) { return fitness.F(p); }, space_, seed);
   population_ = ga.FinalPopulation();
   if (!options_.refine) return TrackingStep{summary.best_pose, summary.best_fitness, summary.evaluations};
-  const RefineResult refined = RefineBest(fitness, {summary.best_pose}, options_.refine_options);
+  const RefineResult refined =
+      refine_model_ ? RefineBest(FitnessEvaluator(*refine_model_, frame, fitness_options_), {summary.best_pose},
+                                 options_.refine_options)
+                    : RefineBest(fitness, {summary.best_pose}, options_.refine_options);
   if (!population_.empty()) population_.front() = refined.pose;  // the fittest slot (sorted)
   return TrackingStep{refined.pose, fitness.Evaluate(refined.pose).f, summary.evaluations + refined.evaluations};
 }

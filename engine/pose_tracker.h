@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <optional>
 #include <vector>
 
 #include "engine/fitness.h"
@@ -53,11 +54,15 @@ class PoseTracker {
  public:
   PoseTracker(PhotoModel model, StereoRig rig, FitnessOptions fitness_options, SearchSpace space,
               TrackingOptions options, uint64_t seed);
+  // Not the paper's: with TrackingOptions::refine, refine on this model instead of the tracked
+  // one (kind "accurate"'s gap-free model, AccurateOptions::refine_model; docs/ga.md).
+  void SetRefinementModel(PhotoModel model);
   // Processes the next stereo frame (RGB, the rig's size).
   TrackingStep Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb);
 
  private:
   PhotoModel model_;
+  std::optional<PhotoModel> refine_model_;
   StereoRig rig_;
   FitnessOptions fitness_options_;
   SearchSpace space_;

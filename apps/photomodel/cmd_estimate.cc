@@ -127,7 +127,8 @@ int Estimate(const EstimateArgs& a) {
                                        *options),
                        frame, fitness_options);
       if (accurate_options.feature_seed)
-        seeds = PeerSeeds(FeaturePoseEstimator(*model_images, DefaultModelCamera(), in.model.options)
+        seeds = PeerSeeds(FeaturePoseEstimator(*model_images, DefaultModelCamera(), in.model.options,
+                                               *accurate_options.feature_seed)
                               .Estimate(in.rig, in.left_rgb, in.right_rgb));
     } else if (!accurate_options.refine_model.is_null() || accurate_options.feature_seed) {
       std::fprintf(stderr, "note: --method accurate with a model file (no model images): the refinement "

@@ -221,8 +221,8 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
           feature_estimators[{cloth, static_cast<int>(p)}] =
               MakeFeatureEstimator(points[p].optimizer, images, source.GetModelCamera(), spec.model);
         else if (uses_features(p))
-          feature_estimators[{cloth, static_cast<int>(p)}] =
-              std::make_unique<FeaturePoseEstimator>(images, source.GetModelCamera(), spec.model);
+          feature_estimators[{cloth, static_cast<int>(p)}] = std::make_unique<FeaturePoseEstimator>(
+              images, source.GetModelCamera(), spec.model, *accurate[p]->feature_seed);
         if (!accurate[p]) continue;
         const std::optional<ModelOptions> refine = RefinementModelOptions(spec.model, *accurate[p]);
         const std::string key = RefineModelKey(*accurate[p]);

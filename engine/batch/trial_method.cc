@@ -18,28 +18,13 @@ FeaturePoseOptions FeaturePoseOptionsFromJson(const JsonReader& r) {
   // "refine" is the trial method's (ResolveTrialMethod), not the peer's.
   r.RejectUnknownKeys({"kind", "features", "max_features", "ratio", "ransac_threshold_px", "min_inliers",
                        "refine"});
-  FeaturePoseOptions o;
-  if (r.Has("features")) {
-    const std::string name = r.String("features");
-    if (name == "orb") o.features = FeatureKind::kOrb;
-    else if (name == "akaze") o.features = FeatureKind::kAkaze;
-    else r.Fail("features", "unknown feature kind \"" + name + "\", expected orb or akaze");
-  }
-  o.max_features = r.IntegerIn("max_features", 10, 1000000, o.max_features);
-  o.ratio = r.NumberIn("ratio", 1e-9, 1, o.ratio);
-  o.ransac_threshold_px = r.NumberIn("ransac_threshold_px", 1e-9, NAN, o.ransac_threshold_px);
-  o.min_inliers = r.IntegerIn("min_inliers", 4, 1000000, o.min_inliers);
-  o.Validate(r.Where());
-  return o;
+  return FeaturePoseSettingsFromJson(r);
 }
 
 Json FeaturePoseOptionsToJson(const FeaturePoseOptions& o) {
-  return Json{{"kind", kFeatureMethodKind},
-              {"features", ToString(o.features)},
-              {"max_features", o.max_features},
-              {"ratio", o.ratio},
-              {"ransac_threshold_px", o.ransac_threshold_px},
-              {"min_inliers", o.min_inliers}};
+  Json j = FeaturePoseSettingsToJson(o);
+  j["kind"] = kFeatureMethodKind;
+  return j;
 }
 
 Json ResolveTrialMethod(const JsonReader& r) {

@@ -135,9 +135,17 @@ TEST(AccurateEstimatorTest, SettingsRoundTripAndBadFieldsAreNamed) {
   }
   AccurateOptions spec_model;
   spec_model.refine_model = nullptr;
-  spec_model.feature_seed = false;
+  spec_model.feature_seed.reset();
   const Json j2 = AccurateOptionsToJson(spec_model);
   EXPECT_TRUE(j2["refine_model"].is_null());
+  EXPECT_TRUE(j2["feature_seed"].is_null());
+  EXPECT_FALSE(AccurateOptionsFromJson(JsonReader({{"feature_seed", false}}, "test")).feature_seed.has_value());
+  EXPECT_EQ(AccurateOptionsFromJson(JsonReader({{"feature_seed", true}}, "test")).feature_seed->max_features,
+            FeaturePoseOptions{}.max_features);
+  EXPECT_EQ(AccurateOptionsFromJson(JsonReader({{"feature_seed", {{"max_features", 500}}}}, "test"))
+                .feature_seed->max_features,
+            500);
+  EXPECT_THROW(AccurateOptionsFromJson(JsonReader({{"feature_seed", {{"refine", {}}}}}, "test")), InputError);
   EXPECT_FALSE(RefinementModelOptions(ModelOptions{}, AccurateOptionsFromJson(JsonReader(j2, "test"))).has_value());
 }
 

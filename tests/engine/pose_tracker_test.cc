@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "engine/error.h"
 #include "engine/moving_cloth.h"
 #include "tests/engine/test_scene.h"
 
@@ -29,6 +30,39 @@ TEST(PoseTrackerTest, FollowsAMovingClothWithAFewGenerationsPerFrame) {
   }
   // After the first half (the population converging from a random start) it holds on.
   EXPECT_GE(tracked, n / 2 - 1);
+}
+
+// Refinement each frame on the gap-free twin of the model (kind "accurate"'s refinement model)
+// against refinement on the tracked model itself: same frames, same seed.
+TEST(PoseTrackerTest, RefiningOnTheGapFreeModelTracksCloserToTheTruth) {
+  const int n = 16;
+  const std::vector<StereoFrame> frames = RenderMovingCloth(n);
+  const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
+  ModelOptions gap_free;
+  gap_free.outer_gap_px = 0;
+  TrackingOptions options;
+  options.refine = true;
+  PoseTracker tracked_model(testing::SharedScene().model, DefaultRig(), FitnessOptions{}, SearchSpace::PaperDefault(),
+                            options, 5);
+  PoseTracker twin(tracked_model);
+  twin.SetRefinementModel(BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), gap_free));
+  EXPECT_THROW(PoseTracker(tracked_model).SetRefinementModel(PhotoModel{}), InputError);
+  double te[2] = {0, 0}, re[2] = {0, 0};
+  for (int i = 0; i < n; ++i) {
+    const Pose& truth = *frames[i].meta.ground_truth;
+    const Pose a = tracked_model.Step(frames[i].left_rgb, frames[i].right_rgb).pose;
+    const Pose b = twin.Step(frames[i].left_rgb, frames[i].right_rgb).pose;
+    std::printf("frame %2d: te %.2f / %.2f mm, re %.2f / %.2f deg (tracked model / gap-free)\n", i,
+                TranslationErrorMm(a, truth), TranslationErrorMm(b, truth), RotationErrorDeg(a, truth),
+                RotationErrorDeg(b, truth));
+    if (i < n / 2) continue;
+    te[0] += TranslationErrorMm(a, truth) / (n / 2);
+    te[1] += TranslationErrorMm(b, truth) / (n / 2);
+    re[0] += RotationErrorDeg(a, truth) / (n / 2);
+    re[1] += RotationErrorDeg(b, truth) / (n / 2);
+  }
+  std::printf("mean over the second half: te %.2f / %.2f mm, re %.2f / %.2f deg\n", te[0], te[1], re[0], re[1]);
+  EXPECT_LT(te[1], te[0]);
 }
 
 }  // namespace
