@@ -1,11 +1,27 @@
 #include "engine/accurate_estimator.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <chrono>
 
 #include "engine/error.h"
 #include "engine/rng.h"
 
 namespace photomodel {
+namespace {
+
+// The centroid (pixels) of `mask` with its holes filled: everything not reachable from the
+// image's border through unmasked pixels.
+cv::Point2d FilledCentroid(const cv::Mat& mask) {
+  cv::Mat padded;
+  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(128));
+  const cv::Mat filled = padded(cv::Rect(1, 1, mask.cols, mask.rows)) != 128;
+  const cv::Moments m = cv::moments(filled, true);
+  return {m.m10 / m.m00, m.m01 / m.m00};
+}
+
+}  // namespace
 
 void AccurateOptions::Validate(const std::string& where) const {
   ga.Validate(where + ".ga");
@@ -20,6 +36,8 @@ void AccurateOptions::Validate(const std::string& where) const {
   if (!(distinct_mm >= 0)) throw InputError(where + ".distinct_mm", "expected value >= 0");
   if (!(distinct_deg >= 0)) throw InputError(where + ".distinct_deg", "expected value >= 0");
   refine.Validate(where + ".refine");
+  if (refine_origin != "silhouette" && refine_origin != "s_in")
+    throw InputError(where + ".refine_origin", "expected \"silhouette\" or \"s_in\", got \"" + refine_origin + "\"");
   if (screen_evaluations < 0) throw InputError(where + ".screen_evaluations", "expected value >= 0");
   if (!refine_model.is_null()) RefinementModelOptions(ModelOptions{}, *this);  // throws on a bad field
 }
@@ -30,6 +48,32 @@ std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, co
   Json merged = ModelOptionsToJson(model);
   merged.update(options.refine_model);
   return ModelOptionsFromJson(JsonReader(merged, "accurate", "refine_model"));
+}
+
+std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images, const ModelCamera& camera,
+                                                    const ModelOptions& spec_model, const AccurateOptions& options) {
+  const std::optional<ModelOptions> own = RefinementModelOptions(spec_model, options);
+  if (!own && options.refine_origin == "s_in") return std::nullopt;
+  ModelImages spec_images, own_images;
+  BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, spec_model, &spec_images);
+  RefinementModel r;
+  r.model = BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, own.value_or(spec_model), &own_images);
+  const cv::Point2d origin =
+      options.refine_origin == "silhouette" ? FilledCentroid(own_images.mask_in) : own_images.origin_px;
+  const double sx = camera.MmPerPixelX(), sy = camera.MmPerPixelY();
+  const auto shift_x = static_cast<float>((own_images.origin_px.x - origin.x) * sx);
+  const auto shift_y = static_cast<float>((own_images.origin_px.y - origin.y) * sy);
+  for (ModelPoint& p : r.model.points) {
+    p.x_mm += shift_x;
+    p.y_mm += shift_y;
+  }
+  r.origin_mm = {(origin.x - spec_images.origin_px.x) * sx, (origin.y - spec_images.origin_px.y) * sy};
+  return r;
+}
+
+Pose WithModelOrigin(const Pose& hand_from_model, const Eigen::Vector2d& origin_mm) {
+  return CanonicalPose(
+      TransformToPose(PoseToTransform(hand_from_model) * Eigen::Translation3d(origin_mm.x(), origin_mm.y(), 0.0)));
 }
 
 Json AccurateOptionsToJson(const AccurateOptions& o) {
@@ -45,12 +89,13 @@ Json AccurateOptionsToJson(const AccurateOptions& o) {
               {"turned_candidate", o.turned_candidate}, {"distinct_mm", o.distinct_mm},
               {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)},
               {"screen_evaluations", o.screen_evaluations}, {"refine_model", o.refine_model},
+              {"refine_origin", o.refine_origin},
               {"feature_seed", o.feature_seed ? FeaturePoseSettingsToJson(*o.feature_seed) : Json(nullptr)}};
 }
 
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "distinct_mm", "distinct_deg",
-                       "refine", "screen_evaluations", "refine_model", "feature_seed"});
+                       "refine", "screen_evaluations", "refine_model", "refine_origin", "feature_seed"});
   AccurateOptions o;
   if (r.Has("ga")) {
     const JsonReader ga = r.Child("ga");
@@ -73,6 +118,7 @@ AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   o.distinct_mm = r.NumberIn("distinct_mm", 0, NAN, o.distinct_mm);
   o.distinct_deg = r.NumberIn("distinct_deg", 0, 180, o.distinct_deg);
   if (r.Has("refine")) o.refine = RefineOptionsFromJson(r.Child("refine"));
+  o.refine_origin = r.String("refine_origin", o.refine_origin);
   o.screen_evaluations = r.IntegerIn("screen_evaluations", 0, 100000000, o.screen_evaluations);
   if (r.json().contains("refine_model")) {  // null is a value here: the spec's model
     o.refine_model = r.json()["refine_model"];
@@ -155,6 +201,7 @@ EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOption
   }
   for (const Pose& p : input.seeds)  // the peer's pose, even where the GA moved away from it
     if (distinct(CanonicalPose(p))) starts.push_back(CanonicalPose(p));
+  for (Pose& p : starts) p = WithModelOrigin(p, input.refine_origin_mm);  // into the refinement's frame
   RefineResult refined;
   if (options.screen_evaluations > 0 && options.screen_evaluations < options.refine.max_evaluations) {
     RefineOptions screen = options.refine;
@@ -170,7 +217,7 @@ EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOption
   summary.evaluations += refined.evaluations;
   summary.best_pose = refined.pose;
   summary.best_fitness = refined.fitness;
-  result.best = fitness.Evaluate(summary.best_pose);
+  result.best = fitness.Evaluate(WithModelOrigin(summary.best_pose, -input.refine_origin_mm));
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

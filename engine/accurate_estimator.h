@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/estimator.h"
+#include "engine/frame_source.h"
 #include "engine/feature_pose.h"
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
@@ -42,6 +43,11 @@ struct AccurateOptions {
   // these model options changed (docs/ga.md: the spec's 6 px gap between S_in and S_out biases
   // depth). Null: the refinement uses the spec's model.
   Json refine_model = Json{{"outer_gap_px", 0}};
+  // Not the paper's frame: "silhouette" puts the refinement model's origin at the centroid of S_in
+  // with its holes filled (parts of the cloth coloured like the background, such as No.3's blue
+  // star, leave holes in S_in that move the paper's origin off the cloth's centre; docs/ga.md),
+  // and the pose is reported in that frame; "s_in": the paper's origin.
+  std::string refine_origin = "silhouette";
   // Run the feature peer (engine/feature_pose.h) with these settings first; where it finds a
   // pose, that pose joins the GA's first population and the refinement's starts. Nullopt: no
   // feature seed.
@@ -52,18 +58,33 @@ Json AccurateOptionsToJson(const AccurateOptions& o);
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r);
 
 // The refinement's model options: `model` (the spec's) with `options.refine_model` applied, or
-// nullopt when the refinement uses the spec's model itself.
+// nullopt when the refinement uses the spec's model options.
 std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, const AccurateOptions& options);
+
+// The refinement's photo-model, from the same model images as the spec's, and where its origin
+// lies in the spec model's frame (mm on the cloth plane).
+struct RefinementModel {
+  PhotoModel model;
+  Eigen::Vector2d origin_mm = Eigen::Vector2d::Zero();
+};
+// Nullopt: the refinement uses the spec's model as it is (refine_model null, origin "s_in").
+std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images, const ModelCamera& camera,
+                                                    const ModelOptions& spec_model, const AccurateOptions& options);
+
+// The same physical pose in a model frame whose origin lies at `origin_mm` of the pose's frame.
+Pose WithModelOrigin(const Pose& hand_from_model, const Eigen::Vector2d& origin_mm);
 
 struct AccurateInput {
   const FitnessEvaluator& fitness;         // the spec's model: the global search, the record's F
   const FitnessEvaluator& refine_fitness;  // the refinement's model (may be `fitness` itself)
   const SearchSpace& space;
   std::vector<Pose> seeds;  // e.g. the feature peer's pose: in the first population and refined
+  Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();  // RefinementModel::origin_mm
 };
 
 // `result.best` is the paper fitness of the spec's model at the chosen pose (like every method's
-// record); summary.best_fitness the continuous fitness of the refinement's model it was chosen by.
+// record); summary.best_fitness the continuous fitness of the refinement's model it was chosen by;
+// summary.best_pose is in the refinement model's frame.
 // `options.refine_model` and `feature_seed` are the caller's to honour (they need the model
 // images): `input` says which model refines and what seeds there are.
 EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOptions& options, uint64_t seed);

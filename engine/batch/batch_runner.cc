@@ -42,9 +42,9 @@ std::string DefaultDatasetHash(const ExperimentSpec& spec, const FrameSource& so
 }
 
 // Kind "accurate"'s refinement models: per cloth, per "refine_model" setting (its JSON text).
-using RefineModels = std::map<std::string, std::map<std::string, PhotoModel>>;
+using RefineModels = std::map<std::string, std::map<std::string, RefinementModel>>;
 
-std::string RefineModelKey(const AccurateOptions& o) { return o.refine_model.dump(); }
+std::string RefineModelKey(const AccurateOptions& o) { return o.refine_model.dump() + " " + o.refine_origin; }
 
 // Frames prepared once, shared read-only by every trial on them, released after their last use.
 class FrameCache {
@@ -84,8 +84,8 @@ class FrameCache {
       e.fitness =
           std::make_shared<const FitnessEvaluator>(models_.at(key.cloth_id), prepared, fitness_);
       if (const auto it = refine_models_.find(key.cloth_id); it != refine_models_.end())
-        for (const auto& [name, model] : it->second)
-          e.refine[name] = std::make_shared<const FitnessEvaluator>(model, prepared, fitness_);
+        for (const auto& [name, refine] : it->second)
+          e.refine[name] = std::make_shared<const FitnessEvaluator>(refine.model, prepared, fitness_);
       e.ground_truth = frame.meta.ground_truth;
       e.symmetries_deg = frame.meta.symmetries_deg;
       if (keep_images_) e.images = std::make_shared<const StereoFrame>(std::move(frame));
@@ -224,12 +224,12 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
           feature_estimators[{cloth, static_cast<int>(p)}] = std::make_unique<FeaturePoseEstimator>(
               images, source.GetModelCamera(), spec.model, *accurate[p]->feature_seed);
         if (!accurate[p]) continue;
-        const std::optional<ModelOptions> refine = RefinementModelOptions(spec.model, *accurate[p]);
         const std::string key = RefineModelKey(*accurate[p]);
-        if (!refine || refine_models[cloth].count(key)) continue;
-        PhotoModel& model = refine_models[cloth][key] =
-            BuildPhotoModel(images.background_rgb, images.cloth_rgb, source.GetModelCamera(), *refine);
-        model.Validate("refinement photo-model of " + cloth + " (" + key + ")");
+        if (refine_models[cloth].count(key)) continue;
+        if (auto refine = BuildRefinementModel(images, source.GetModelCamera(), spec.model, *accurate[p])) {
+          refine->model.Validate("refinement photo-model of " + cloth + " (" + key + ")");
+          refine_models[cloth][key] = std::move(*refine);
+        }
       }
     }
   }
@@ -286,11 +286,15 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
                                     *use.images, *use.fitness, spec.search, point.optimizer, t->seed});
         } else if (const auto& accurate_options = accurate[static_cast<size_t>(t->sweep_point)]) {
           const auto estimator = feature_estimators.find({t->frame.cloth_id, t->sweep_point});
-          const bool own_model = !accurate_options->refine_model.is_null();
+          const std::string key = RefineModelKey(*accurate_options);
+          const auto& cloth_models = refine_models[t->frame.cloth_id];  // filled before the run
+          const auto own = cloth_models.find(key);
+          const bool own_model = own != cloth_models.end();
           result = RunAccurateTrial({estimator == feature_estimators.end() ? nullptr : estimator->second.get(),
                                      source.Rig(), use.images.get(), *use.fitness,
-                                     own_model ? *use.refine.at(RefineModelKey(*accurate_options)) : *use.fitness,
-                                     spec.search, point.optimizer, t->seed});
+                                     own_model ? *use.refine.at(key) : *use.fitness,
+                                     own_model ? own->second.origin_mm : Eigen::Vector2d::Zero(), spec.search,
+                                     point.optimizer, t->seed});
         } else {
           auto optimizer = MakeOptimizer(JsonReader(point.optimizer, "resolved spec", "optimizer"));
           result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); },

@@ -67,6 +67,7 @@ struct AccurateTrialInput {
   const StereoFrame* frame = nullptr;  // the images, with `estimator`
   const FitnessEvaluator& fitness;         // the spec's model
   const FitnessEvaluator& refine_fitness;  // the model of its "refine_model"
+  Eigen::Vector2d refine_origin_mm;        // and that model's origin (RefinementModel::origin_mm)
   const SearchSpace& space;
   const Json& settings;  // the resolved method
   uint64_t seed = 0;
