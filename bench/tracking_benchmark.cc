@@ -35,11 +35,13 @@ std::pair<PhotoModel, PhotoModel> Models(const ModelImagePair& images, const Mod
 }
 
 // range(0): GA generations per frame; range(1): 0 the GA alone, 1 refined each frame on the
-// continuous fitness of the tracked model, 2 of its gap-free twin.
-void TrackSequence(benchmark::State& state, const Sequence& s) {
+// continuous fitness of the tracked model, 2 of its gap-free twin; range(2), when given: the
+// refinement's evaluations per frame (default TrackingRefineDefaults()).
+void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evaluations = 0) {
   TrackingOptions options;
   options.generations_per_frame = static_cast<int>(state.range(0));
   options.refine = state.range(1) != 0;
+  if (refine_evaluations > 0) options.refine_options.max_evaluations = refine_evaluations;
   double error_sum = 0, angle_sum = 0, te_sum = 0, re_sum = 0;
   int64_t measured = 0, steps = 0;
   for (auto _ : state) {
@@ -78,6 +80,16 @@ void BM_TrackingIdeal(benchmark::State& state) {
 }
 BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
+void BM_TrackingIdealBudget(benchmark::State& state) {
+  static const Sequence s = [] {
+    const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
+    auto [model, gap_free] = Models(images, DefaultModelCamera());
+    return Sequence{std::move(model), std::move(gap_free), DefaultRig(), RenderMovingCloth(kFrames)};
+  }();
+  TrackSequence(state, s, static_cast<int>(state.range(2)));
+}
+BENCHMARK(BM_TrackingIdealBudget)->ArgsProduct({{8}, {2}, {40, 160, 320}})->Unit(benchmark::kMillisecond);
+
 // The simulator's cloth moving along MovingClothPose, one noise draw per frame.
 const Sequence& SimulatedSequence(const std::string& cloth, const std::string& light, double lux) {
   static std::map<std::string, Sequence> cache;
@@ -103,12 +115,18 @@ const Sequence& SimulatedSequence(const std::string& cloth, const std::string& l
 void BM_TrackingSimulated(benchmark::State& state, const char* cloth, const char* light, double lux) {
   TrackSequence(state, SimulatedSequence(cloth, light, lux));
 }
+
+void BM_TrackingSimulatedBudget(benchmark::State& state, const char* cloth, const char* light, double lux) {
+  TrackSequence(state, SimulatedSequence(cloth, light, lux), static_cast<int>(state.range(2)));
+}
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_fluorescent_700lx, "No.3", "fluorescent", 700)
     ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_led_100lx, "No.3", "led", 100)
     ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No10_led_100lx, "No.10", "led", 100)
     ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrackingSimulatedBudget, No3_fluorescent_700lx, "No.3", "fluorescent", 700)
+    ->ArgsProduct({{8}, {2}, {40, 160, 320}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace photomodel

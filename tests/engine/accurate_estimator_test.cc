@@ -3,6 +3,7 @@
 #include "engine/accurate_estimator.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <cstdio>
 
@@ -64,35 +65,47 @@ TEST(AccurateEstimatorTest, FindsTheRenderedShirtToTwoMillimetresAndTwoDegrees) 
 }
 
 // The refinement on a photo-model without the S_in/S_out gap (the accurate kind's default
-// "refine_model") against the refinement on the spec's model: same scene, same GA, same seeds.
+// "refine_model") against the refinement on the spec's model, from starts too deep by 3-6 mm (the
+// side the gap leaves flat: a model that looks smaller loses no S_in vote and gains no S_out
+// penalty until the gap is used up). No GA generations: the start is the seed.
 TEST(AccurateEstimatorTest, TheGapFreeRefinementModelLowersTheDepthError) {
   const auto& s = SharedScene();
   const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
-  const AccurateOptions options;
+  AccurateOptions options;
+  options.stages = {{16, 0, 0}};
+  options.candidates = 1;
+  options.turned_candidate = false;
   const std::optional<ModelOptions> refine_options = RefinementModelOptions(s.model.options, options);
   ASSERT_TRUE(refine_options.has_value());
   EXPECT_EQ(refine_options->outer_gap_px, 0);
   EXPECT_EQ(refine_options->sampling_step_px, s.model.options.sampling_step_px);  // only the gap changes
   const PhotoModel gap_free = BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), *refine_options);
   EXPECT_EQ(gap_free.inner_count(), s.model.inner_count());
-  const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
-  const FitnessEvaluator refine(gap_free, s.prepared, FitnessOptions{});
-  double spec_sum = 0, gap_free_sum = 0;
-  for (uint64_t seed : {1, 2, 3, 4}) {
-    const EstimateResult a = EstimateAccurate({fitness, fitness, SearchSpace::PaperDefault(), {}}, options, seed);
-    const EstimateResult b = EstimateAccurate({fitness, refine, SearchSpace::PaperDefault(), {}}, options, seed);
+  // The pair blurred as a lens would (sigma 1.5 px): on the sharp ideal pair both models refine to
+  // within 0.6 mm of depth, on the blurred one the spec's stays 3.2 mm deep and the gap-free one
+  // ends 1.6-1.9 mm too close (its S_out touches the blurred edge), measured when this was written.
+  cv::Mat left, right;
+  cv::GaussianBlur(s.frame.left_rgb, left, cv::Size(0, 0), 1.5);
+  cv::GaussianBlur(s.frame.right_rgb, right, cv::Size(0, 0), 1.5);
+  const PreparedFrame prepared = PrepareFrame(s.rig, left, right, HueOptions{});
+  const FitnessEvaluator fitness(s.model, prepared, FitnessOptions{});
+  const FitnessEvaluator refine(gap_free, prepared, FitnessOptions{});
+  for (double deeper : {3.0, 4.0, 5.0, 6.0}) {
+    Pose start = s.truth;
+    start.z_mm += deeper;
+    const EstimateResult a = EstimateAccurate({fitness, fitness, SearchSpace::PaperDefault(), {start}}, options, 1);
+    const EstimateResult b = EstimateAccurate({fitness, refine, SearchSpace::PaperDefault(), {start}}, options, 1);
     const double da = a.summary.best_pose.z_mm - s.truth.z_mm, db = b.summary.best_pose.z_mm - s.truth.z_mm;
-    std::printf("seed %llu: depth error %+.2f mm on the spec's model, %+.2f mm gap-free (te %.2f / %.2f mm, re "
+    std::printf("start %+.0f mm: depth error %+.2f mm on the spec's model, %+.2f mm gap-free (te %.2f / %.2f mm, re "
                 "%.2f / %.2f deg)\n",
-                static_cast<unsigned long long>(seed), da, db, TranslationErrorMm(a.summary.best_pose, s.truth),
+                deeper, da, db, TranslationErrorMm(a.summary.best_pose, s.truth),
                 TranslationErrorMm(b.summary.best_pose, s.truth), RotationErrorDeg(a.summary.best_pose, s.truth),
                 RotationErrorDeg(b.summary.best_pose, s.truth));
-    spec_sum += std::abs(da);
-    gap_free_sum += std::abs(db);
+    EXPECT_GT(da, 2.0) << deeper;                             // the spec's model: still on the plateau
+    EXPECT_LT(std::abs(db), std::abs(da) - 1.0) << deeper;   // gap-free: at least 1 mm closer to the truth
     EXPECT_EQ(b.best.f, fitness.Evaluate(b.summary.best_pose).f);  // the record's F: the spec's model
     EXPECT_EQ(b.summary.best_fitness, refine.EvaluateContinuous(b.summary.best_pose).f);
   }
-  EXPECT_LT(gap_free_sum, 0.5 * spec_sum);
 }
 
 // The peer's pose (here: the truth itself, as a stand-in) is refined even when the GA finds
@@ -107,6 +120,59 @@ TEST(AccurateEstimatorTest, ASeedIsRefinedEvenWithoutAGlobalSearch) {
   const EstimateResult r = EstimateAccurate({fitness, fitness, SearchSpace::PaperDefault(), {seed_pose}}, options, 5);
   EXPECT_LT(TranslationErrorMm(r.summary.best_pose, s.truth), 3.0);
   EXPECT_LT(RotationErrorDeg(r.summary.best_pose, s.truth), 2.0);
+}
+
+// A patch coloured like the background inside the shirt leaves a hole in S_in, which moves the
+// paper's origin (S_in's centroid) off the cloth's centre, the frame the truth is given in. The
+// "silhouette" origin fills the hole; the pose is reported in that frame.
+TEST(AccurateEstimatorTest, TheSilhouetteOriginIsTheClothsCentreDespiteAPatchLikeTheBackground) {
+  const cv::Vec3b background = DefaultBackgroundRgb();
+  PlanarCloth cloth = DemoShirt();
+  cv::rectangle(cloth.texture_rgba, cv::Rect(230, 200, 70, 80),
+                cv::Scalar(background[0], background[1], background[2], 255), cv::FILLED);
+  const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), cloth, background);
+  const PhotoModel spec = BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), ModelOptions{});
+  AccurateOptions silhouette, paper_origin;
+  paper_origin.refine_origin = "s_in";
+  const auto a = BuildRefinementModel(images, DefaultModelCamera(), ModelOptions{}, paper_origin);
+  const auto b = BuildRefinementModel(images, DefaultModelCamera(), ModelOptions{}, silhouette);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->origin_mm.norm(), 0.0);
+  EXPECT_GT(b->origin_mm.norm(), 3.0);
+  AccurateOptions neither = paper_origin;
+  neither.refine_model = nullptr;
+  EXPECT_FALSE(BuildRefinementModel(images, DefaultModelCamera(), ModelOptions{}, neither).has_value());
+
+  const Pose truth = PoseFromEulerDeg(15, -10, kObservationDistanceMm, 25);
+  const StereoFrame frame = RenderIdealStereoFrame(DefaultRig(), cloth, truth, background);
+  const PreparedFrame prepared = PrepareFrame(DefaultRig(), frame.left_rgb, frame.right_rgb, HueOptions{});
+  const FitnessEvaluator fitness(spec, prepared, FitnessOptions{});
+  const FitnessEvaluator refine_a(a->model, prepared, FitnessOptions{}), refine_b(b->model, prepared, FitnessOptions{});
+  for (uint64_t seed : {1, 2}) {
+    const EstimateResult ra =
+        EstimateAccurate({fitness, refine_a, SearchSpace::PaperDefault(), {}, a->origin_mm}, paper_origin, seed);
+    const EstimateResult rb =
+        EstimateAccurate({fitness, refine_b, SearchSpace::PaperDefault(), {}, b->origin_mm}, silhouette, seed);
+    const double te_a = TranslationErrorMm(ra.summary.best_pose, truth), te_b = TranslationErrorMm(rb.summary.best_pose, truth);
+    std::printf("seed %llu: te %.2f mm with the paper's origin, %.2f mm with the silhouette's (origin moved %.2f mm)\n",
+                static_cast<unsigned long long>(seed), te_a, te_b, b->origin_mm.norm());
+    EXPECT_GT(te_a, 3.0) << seed;
+    EXPECT_LT(te_b, 1.5) << seed;
+    EXPECT_LT(RotationErrorDeg(rb.summary.best_pose, truth), 2.0) << seed;
+    // The record's F: the spec's model at the same physical pose.
+    EXPECT_EQ(rb.best.f, fitness.Evaluate(WithModelOrigin(rb.summary.best_pose, -b->origin_mm)).f);
+  }
+}
+
+TEST(AccurateEstimatorTest, WithModelOriginMovesTheFrameNotTheCloth) {
+  const Pose p = PoseFromEulerDeg(12, -7, 690, 33, 4, -2);
+  const Eigen::Vector2d d(3.5, -2.0);
+  const Pose q = WithModelOrigin(p, d);
+  // The new origin is the old frame's point d.
+  const Eigen::Vector3d old_point = PoseToTransform(p) * Eigen::Vector3d(d.x(), d.y(), 0);
+  EXPECT_LT((PoseToTransform(q).translation() - old_point).norm(), 1e-9);
+  EXPECT_LT(RotationErrorDeg(p, q), 1e-9);
+  EXPECT_LT(TranslationErrorMm(WithModelOrigin(q, -d), p), 1e-9);
 }
 
 TEST(AccurateEstimatorTest, SettingsRoundTripAndBadFieldsAreNamed) {
@@ -146,6 +212,7 @@ TEST(AccurateEstimatorTest, SettingsRoundTripAndBadFieldsAreNamed) {
                 .feature_seed->max_features,
             500);
   EXPECT_THROW(AccurateOptionsFromJson(JsonReader({{"feature_seed", {{"refine", {}}}}}, "test")), InputError);
+  EXPECT_THROW(AccurateOptionsFromJson(JsonReader({{"refine_origin", "centre"}}, "test")), InputError);
   EXPECT_FALSE(RefinementModelOptions(ModelOptions{}, AccurateOptionsFromJson(JsonReader(j2, "test"))).has_value());
 }
 

@@ -35,7 +35,7 @@ TEST(PoseTrackerTest, FollowsAMovingClothWithAFewGenerationsPerFrame) {
 // Refinement each frame on the gap-free twin of the model (kind "accurate"'s refinement model)
 // against refinement on the tracked model itself: same frames, same seed.
 TEST(PoseTrackerTest, RefiningOnTheGapFreeModelTracksCloserToTheTruth) {
-  const int n = 16;
+  const int n = 30, start_up = 10;  // bench/tracking_benchmark.cc's start-up; 30 of its 40 frames
   const std::vector<StereoFrame> frames = RenderMovingCloth(n);
   const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
   ModelOptions gap_free;
@@ -55,14 +55,15 @@ TEST(PoseTrackerTest, RefiningOnTheGapFreeModelTracksCloserToTheTruth) {
     std::printf("frame %2d: te %.2f / %.2f mm, re %.2f / %.2f deg (tracked model / gap-free)\n", i,
                 TranslationErrorMm(a, truth), TranslationErrorMm(b, truth), RotationErrorDeg(a, truth),
                 RotationErrorDeg(b, truth));
-    if (i < n / 2) continue;
-    te[0] += TranslationErrorMm(a, truth) / (n / 2);
-    te[1] += TranslationErrorMm(b, truth) / (n / 2);
-    re[0] += RotationErrorDeg(a, truth) / (n / 2);
-    re[1] += RotationErrorDeg(b, truth) / (n / 2);
+    if (i < start_up) continue;
+    te[0] += TranslationErrorMm(a, truth) / (n - start_up);
+    te[1] += TranslationErrorMm(b, truth) / (n - start_up);
+    re[0] += RotationErrorDeg(a, truth) / (n - start_up);
+    re[1] += RotationErrorDeg(b, truth) / (n - start_up);
   }
-  std::printf("mean over the second half: te %.2f / %.2f mm, re %.2f / %.2f deg\n", te[0], te[1], re[0], re[1]);
-  EXPECT_LT(te[1], te[0]);
+  std::printf("mean after the start-up: te %.2f / %.2f mm, re %.2f / %.2f deg\n", te[0], te[1], re[0], re[1]);
+  EXPECT_LT(te[1], te[0]);  // 1.99 against 3.28 mm when this was written
+  EXPECT_LT(re[1], re[0]);  // 1.15 against 1.39 deg
 }
 
 }  // namespace
