@@ -21,21 +21,20 @@ constexpr int kStartUpFrames = 10;  // errors are averaged after the start from 
 
 struct Sequence {
   PhotoModel model;
-  PhotoModel gap_free_model;  // the same model images without the S_in/S_out gap (refinement 2)
+  RefinementModel refine_model;  // kind "accurate"'s, from the same model images (refinement 2)
   StereoRig rig;
   std::vector<StereoFrame> frames;
 };
 
-// The model and its gap-free twin (kind "accurate"'s refinement model) from one pair of images.
-std::pair<PhotoModel, PhotoModel> Models(const ModelImagePair& images, const ModelCamera& camera) {
-  ModelOptions gap_free;
-  gap_free.outer_gap_px = 0;
+// The model and kind "accurate"'s refinement model (gap-free, silhouette origin) from one pair.
+std::pair<PhotoModel, RefinementModel> Models(const ModelImagePair& images, const ModelCamera& camera) {
   return {BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{}),
-          BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, gap_free)};
+          *BuildRefinementModel(images, camera, ModelOptions{}, AccurateOptions{})};
 }
 
 // range(0): GA generations per frame; range(1): 0 the GA alone, 1 refined each frame on the
-// continuous fitness of the tracked model, 2 of its gap-free twin; range(2), when given: the
+// continuous fitness of the tracked model, 2 of kind "accurate"'s refinement model (reported in
+// its frame); range(2), when given: the
 // refinement's evaluations per frame (default TrackingRefineDefaults()).
 void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evaluations = 0) {
   TrackingOptions options;
@@ -47,7 +46,7 @@ void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evalua
   for (auto _ : state) {
     state.PauseTiming();
     PoseTracker tracker(s.model, s.rig, FitnessOptions{}, SearchSpace::PaperDefault(), options, 1);
-    if (state.range(1) == 2) tracker.SetRefinementModel(s.gap_free_model);
+    if (state.range(1) == 2) tracker.SetRefinementModel(s.refine_model);
     state.ResumeTiming();
     for (size_t i = 0; i < s.frames.size(); ++i) {
       const TrackingStep step = tracker.Step(s.frames[i].left_rgb, s.frames[i].right_rgb);
@@ -73,8 +72,8 @@ void BM_TrackingIdeal(benchmark::State& state) {
   static const Sequence s = [] {
     const PlanarCloth shirt = DemoShirt();
     const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
-    auto [model, gap_free] = Models(images, DefaultModelCamera());
-    return Sequence{std::move(model), std::move(gap_free), DefaultRig(), RenderMovingCloth(kFrames)};
+    auto [model, refine] = Models(images, DefaultModelCamera());
+    return Sequence{std::move(model), std::move(refine), DefaultRig(), RenderMovingCloth(kFrames)};
   }();
   TrackSequence(state, s);
 }
@@ -83,8 +82,8 @@ BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmar
 void BM_TrackingIdealBudget(benchmark::State& state) {
   static const Sequence s = [] {
     const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
-    auto [model, gap_free] = Models(images, DefaultModelCamera());
-    return Sequence{std::move(model), std::move(gap_free), DefaultRig(), RenderMovingCloth(kFrames)};
+    auto [model, refine] = Models(images, DefaultModelCamera());
+    return Sequence{std::move(model), std::move(refine), DefaultRig(), RenderMovingCloth(kFrames)};
   }();
   TrackSequence(state, s, static_cast<int>(state.range(2)));
 }
@@ -100,8 +99,8 @@ const Sequence& SimulatedSequence(const std::string& cloth, const std::string& l
   settings.cloths = {cloth};
   StereoSimulator simulator(settings);
   const ModelImagePair images = simulator.RenderModelImages(cloth, Condition{"fluorescent", 700});
-  auto [model, gap_free] = Models(images, simulator.GetModelCamera());
-  Sequence s{std::move(model), std::move(gap_free), simulator.Rig(), {}};
+  auto [model, refine] = Models(images, simulator.GetModelCamera());
+  Sequence s{std::move(model), std::move(refine), simulator.Rig(), {}};
   const FrameKey key{cloth, Condition{light, lux}, 0};
   for (int i = 0; i < kFrames; ++i) {
     const Pose pose = MovingClothPose(i, kFrames);
@@ -126,6 +125,8 @@ BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_led_100lx, "No.3", "led", 100)
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No10_led_100lx, "No.10", "led", 100)
     ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulatedBudget, No3_fluorescent_700lx, "No.3", "fluorescent", 700)
+    ->ArgsProduct({{8}, {2}, {40, 160, 320}})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrackingSimulatedBudget, No10_led_100lx, "No.10", "led", 100)
     ->ArgsProduct({{8}, {2}, {40, 160, 320}})->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -26,8 +26,8 @@ PoseTracker::PoseTracker(PhotoModel model, StereoRig rig, FitnessOptions fitness
   options_.ga.stall_generations = 0;
 }
 
-void PoseTracker::SetRefinementModel(PhotoModel model) {
-  model.Validate("tracking refinement model");
+void PoseTracker::SetRefinementModel(RefinementModel model) {
+  model.model.Validate("tracking refinement model");
   refine_model_ = std::move(model);
 }
 
@@ -41,12 +41,15 @@ TrackingStep PoseTracker::Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb
       ga.Maximize([&](const Pose& p) { return fitness.F(p); }, space_, seed);
   population_ = ga.FinalPopulation();
   if (!options_.refine) return TrackingStep{summary.best_pose, summary.best_fitness, summary.evaluations};
+  const Eigen::Vector2d origin = refine_model_ ? refine_model_->origin_mm : Eigen::Vector2d::Zero();
   const RefineResult refined =
-      refine_model_ ? RefineBest(FitnessEvaluator(*refine_model_, frame, fitness_options_), {summary.best_pose},
-                                 options_.refine_options)
+      refine_model_ ? RefineBest(FitnessEvaluator(refine_model_->model, frame, fitness_options_),
+                                 {WithModelOrigin(summary.best_pose, origin)}, options_.refine_options)
                     : RefineBest(fitness, {summary.best_pose}, options_.refine_options);
-  if (!population_.empty()) population_.front() = refined.pose;  // the fittest slot (sorted)
-  return TrackingStep{refined.pose, fitness.Evaluate(refined.pose).f, summary.evaluations + refined.evaluations};
+  // The fittest slot (sorted), in the tracked model's frame.
+  if (!population_.empty()) population_.front() = WithModelOrigin(refined.pose, -origin);
+  return TrackingStep{refined.pose, fitness.Evaluate(WithModelOrigin(refined.pose, -origin)).f,
+                      summary.evaluations + refined.evaluations};
 }
 
 }  // namespace photomodel

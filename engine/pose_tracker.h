@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/accurate_estimator.h"
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
 #include "engine/optim/local_refinement.h"
@@ -55,14 +56,15 @@ class PoseTracker {
   PoseTracker(PhotoModel model, StereoRig rig, FitnessOptions fitness_options, SearchSpace space,
               TrackingOptions options, uint64_t seed);
   // Not the paper's: with TrackingOptions::refine, refine on this model instead of the tracked
-  // one (kind "accurate"'s gap-free model, AccurateOptions::refine_model; docs/ga.md).
-  void SetRefinementModel(PhotoModel model);
+  // one (kind "accurate"'s, BuildRefinementModel: gap-free, its origin at S_in's silhouette;
+  // docs/ga.md). Steps then report poses in its frame; the population stays in the tracked one's.
+  void SetRefinementModel(RefinementModel model);
   // Processes the next stereo frame (RGB, the rig's size).
   TrackingStep Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb);
 
  private:
   PhotoModel model_;
-  std::optional<PhotoModel> refine_model_;
+  std::optional<RefinementModel> refine_model_;
   StereoRig rig_;
   FitnessOptions fitness_options_;
   SearchSpace space_;

@@ -45,8 +45,9 @@ TEST(PoseTrackerTest, RefiningOnTheGapFreeModelTracksCloserToTheTruth) {
   PoseTracker tracked_model(testing::SharedScene().model, DefaultRig(), FitnessOptions{}, SearchSpace::PaperDefault(),
                             options, 5);
   PoseTracker twin(tracked_model);
-  twin.SetRefinementModel(BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), gap_free));
-  EXPECT_THROW(PoseTracker(tracked_model).SetRefinementModel(PhotoModel{}), InputError);
+  twin.SetRefinementModel(
+      {BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), gap_free), Eigen::Vector2d::Zero()});
+  EXPECT_THROW(PoseTracker(tracked_model).SetRefinementModel({PhotoModel{}, Eigen::Vector2d::Zero()}), InputError);
   double te[2] = {0, 0}, re[2] = {0, 0};
   for (int i = 0; i < n; ++i) {
     const Pose& truth = *frames[i].meta.ground_truth;
