@@ -26,12 +26,14 @@ inline GaOptions TrackingGaDefaults() {
 }
 
 // The accurate pipeline's refinement with a per-frame budget: the carried population is already
-// near the cloth, so a short climb from the GA's best suffices.
+// near the cloth, so a short climb from the GA's best suffices. 160 evaluations: against 40 and
+// 320, measured on the tracking benchmark's sequences (bench/README.md), the rotation error falls
+// 2-6x from 40 to 160 and little beyond, for about a tenth of the frame rate.
 inline RefineOptions TrackingRefineDefaults() {
   RefineOptions o;
   o.step_mm = 1.0;
   o.step_deg = 0.5;
-  o.max_evaluations = 80;
+  o.max_evaluations = 160;
   return o;
 }
 

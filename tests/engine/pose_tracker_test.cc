@@ -63,8 +63,8 @@ TEST(PoseTrackerTest, RefiningOnTheGapFreeModelTracksCloserToTheTruth) {
     re[1] += RotationErrorDeg(b, truth) / (n - start_up);
   }
   std::printf("mean after the start-up: te %.2f / %.2f mm, re %.2f / %.2f deg\n", te[0], te[1], re[0], re[1]);
-  EXPECT_LT(te[1], te[0]);  // 1.99 against 3.28 mm when this was written
-  EXPECT_LT(re[1], re[0]);  // 1.15 against 1.39 deg
+  EXPECT_LT(te[1], te[0]);  // 0.88 against 1.86 mm when this was written
+  EXPECT_LT(re[1], re[0]);  // 0.71 against 0.84 deg
 }
 
 }  // namespace
