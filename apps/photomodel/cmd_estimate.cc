@@ -176,9 +176,11 @@ Command AddEstimateCommand(CLI::App& parent) {
   AddFitnessOptionsFile(*cmd, a->fitness_options);
   AddOptimizerFile(*cmd, a->optimizer);
   cmd->add_option("--method", a->method,
-                  "ga (default: the paper's GA, or --optimizer) or accurate: coarse-to-fine GA, "
-                  "then local refinement on the continuous fitness (docs/ga.md; --optimizer may "
-                  "give its settings, {\"kind\": \"accurate\", ...})")
+                  "ga (default: the paper's GA, or --optimizer) or accurate: the feature peer's pose "
+                  "seeding a coarse-to-fine GA, then local refinement on the continuous fitness of a "
+                  "gap-free model (docs/ga.md; --optimizer may give its settings, {\"kind\": "
+                  "\"accurate\", ...}); with --model FILE there are no model images, so it refines "
+                  "on that model and has no feature seed")
       ->type_name("NAME")
       ->check(MethodName());
   AddSearchFile(*cmd, a->search);

@@ -1,0 +1,115 @@
+// run_truth_probe: what the photo-model fitness sees at each trial's pose and at the truth, for
+// the trials of a finished run (docs/ga.md "Second round": why No.2 and No.11 stay wrong). No search.
+//
+//   run_truth_probe RUN_DIR SETTING CLOTH...
+//
+// For every trial of RUN_DIR whose setting is SETTING (e.g. optimizer=accurate) on one of the
+// CLOTHs, the frame is rebuilt from the run's spec (its dataset must be a simulation or a dataset
+// path relative to the working directory) and one line is printed: the trial's errors, the paper's
+// F at its pose and at the truth, the continuous F of the gap-free model at both, the left
+// camera's vote counts at the truth, and the mean HSV value and saturation (0-255) of the left
+// image at the truth's S_in and S_out points.
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+
+#include "datasets/frame_source_factory.h"
+#include "engine/batch/experiment_spec.h"
+#include "engine/error.h"
+#include "engine/fitness.h"
+#include "engine/pose_json.h"
+
+namespace photomodel {
+namespace {
+
+struct ImageStats {
+  double value_in = NAN, value_out = NAN, saturation_in = NAN, saturation_out = NAN;
+};
+
+ImageStats StatsAtPose(const StereoRig& rig, const cv::Mat& rgb, const PhotoModel& model, const Pose& pose) {
+  const RigidTransform camera_from_model = rig.left.camera_from_hand * PoseToTransform(pose);
+  cv::Mat hsv;
+  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  double value[2] = {0, 0}, saturation[2] = {0, 0};
+  int n[2] = {0, 0};
+  for (const ModelPoint& p : model.points) {
+    Eigen::Vector2d px;
+    if (!rig.left.camera.Project(camera_from_model * Eigen::Vector3d(p.x_mm, p.y_mm, 0), &px)) continue;
+    const int c = static_cast<int>(std::lround(px.x())), r = static_cast<int>(std::lround(px.y()));
+    if (c < 0 || r < 0 || c >= rgb.cols || r >= rgb.rows) continue;
+    const cv::Vec3b v = hsv.at<cv::Vec3b>(r, c);
+    const int k = p.inner ? 0 : 1;
+    value[k] += v[2];
+    saturation[k] += v[1];
+    ++n[k];
+  }
+  ImageStats s;
+  if (n[0]) s.value_in = value[0] / n[0], s.saturation_in = saturation[0] / n[0];
+  if (n[1]) s.value_out = value[1] / n[1], s.saturation_out = saturation[1] / n[1];
+  return s;
+}
+
+int Main(int argc, char** argv) {
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: run_truth_probe RUN_DIR SETTING CLOTH...\n");
+    return 2;
+  }
+  const std::string run = argv[1], setting = argv[2];
+  const std::set<std::string> cloths(argv + 3, argv + argc);
+  const ExperimentSpec spec = LoadExperimentSpec(run + "/spec.resolved.json");
+  auto source = OpenFrameSource(JsonReader(spec.dataset, run + "/spec.resolved.json", "dataset"), ".");
+  std::ifstream in(run + "/trials.jsonl");
+  if (!in) throw InputError(run + "/trials.jsonl", "cannot open");
+  std::map<std::string, std::pair<PhotoModel, PhotoModel>> models;  // the spec's, gap-free
+  std::printf("trial te_mm re_deg dz_mm | F(pose) F(truth) | Fc_gapfree(pose) Fc_gapfree(truth) | "
+              "left at truth: in_match in_background in_other out_background out_other | "
+              "V_in V_out S_in S_out\n");
+  std::string line;
+  while (std::getline(in, line)) {
+    const Json j = Json::parse(line);
+    if (j.value("setting", "") != setting || !cloths.count(j.value("cloth", ""))) continue;
+    const FrameKey key{j["cloth"], {j["light_source"], j["lux"]}, j["repeat"]};
+    if (!models.count(key.cloth_id)) {
+      const ModelImagePair im = source->LoadModelImages(key.cloth_id, spec.model_reference);
+      ModelOptions gap_free = spec.model;
+      gap_free.outer_gap_px = 0;
+      models[key.cloth_id] = {
+          BuildPhotoModel(im.background_rgb, im.cloth_rgb, source->GetModelCamera(), spec.model),
+          BuildPhotoModel(im.background_rgb, im.cloth_rgb, source->GetModelCamera(), gap_free)};
+    }
+    const auto& [model, gap_free] = models[key.cloth_id];
+    const StereoFrame f = source->LoadFrame(key);
+    const PreparedFrame prepared = PrepareFrame(source->Rig(), f.left_rgb, f.right_rgb, spec.fitness.hue);
+    const FitnessEvaluator fitness(model, prepared, spec.fitness), continuous(gap_free, prepared, spec.fitness);
+    const std::string where = run + "/trials.jsonl";
+    const Pose pose = PoseFromJson(JsonReader(j["best_pose"], where, "best_pose"));
+    const Pose truth = PoseFromJson(JsonReader(j["ground_truth"], where, "ground_truth"));
+    const FitnessResult at_truth = fitness.Evaluate(truth);
+    const VoteCounts& c = at_truth.counts[0];
+    const ImageStats s = StatsAtPose(source->Rig(), f.left_rgb, model, truth);
+    std::printf("%s %.1f %.1f %+.1f | %.3f %.3f | %.3f %.3f | %d %d %d %d %d | %.0f %.0f %.0f %.0f\n",
+                j.value("pair_key", "").c_str(), j.value("translation_error_mm", NAN),
+                j.value("rotation_error_deg", NAN), j.value("depth_error_mm", NAN), fitness.Evaluate(pose).f,
+                at_truth.f, continuous.EvaluateContinuous(pose).f, continuous.EvaluateContinuous(truth).f,
+                c.in_match, c.in_background, c.in_other, c.out_background, c.out_other, s.value_in, s.value_out,
+                s.saturation_in, s.saturation_out);
+  }
+  return 0;
+}
+
+}  // namespace
+}  // namespace photomodel
+
+int main(int argc, char** argv) {
+  try {
+    return photomodel::Main(argc, argv);
+  } catch (const photomodel::InputError& e) {
+    std::fprintf(stderr, "run_truth_probe: %s\n", e.what());
+    return 2;
+  }
+}
