@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 
 #include "engine/error.h"
@@ -199,8 +200,16 @@ EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOption
     ++from_population;
     if (from_population == 1 && options.turned_candidate) starts.push_back(CanonicalPose(TurnedAboutModelZ(p, 180)));
   }
-  for (const Pose& p : input.seeds)  // the peer's pose, even where the GA moved away from it
-    if (distinct(CanonicalPose(p))) starts.push_back(CanonicalPose(p));
+  // The peer's pose, even where the GA moved away from it, and even near a GA pose: on No.4 the
+  // GA settles 6-7 mm off the truth on a local peak (its stripes) that a refinement from there
+  // does not leave, while the peer's pose, within the 15 mm above, sits at the truth.
+  for (const Pose& p : input.seeds) {
+    const Pose seed = CanonicalPose(p);
+    const bool repeated = std::any_of(starts.begin(), starts.end(), [&](const Pose& q) {
+      return TranslationErrorMm(seed, q) <= 0.5 && RotationErrorDeg(seed, q) <= 0.5;
+    });
+    if (!repeated) starts.push_back(seed);
+  }
   for (Pose& p : starts) p = WithModelOrigin(p, input.refine_origin_mm);  // into the refinement's frame
   RefineResult refined;
   if (options.screen_evaluations > 0 && options.screen_evaluations < options.refine.max_evaluations) {
