@@ -33,6 +33,9 @@ void AccurateOptions::Validate(const std::string& where) const {
     if (stages[i].max_generations < 0) throw InputError(at + ".max_generations", "expected value >= 0");
     if (stages[i].stall_generations < 0) throw InputError(at + ".stall_generations", "expected value >= 0");
   }
+  for (size_t i = 0; i < closer_starts.size(); ++i)
+    if (!(closer_starts[i] > 0.5 && closer_starts[i] <= 1.5))
+      throw InputError(where + ".closer_starts[" + std::to_string(i) + "]", "expected 0.5 < factor <= 1.5");
   if (candidates < 1) throw InputError(where + ".candidates", "expected value >= 1");
   if (!(distinct_mm >= 0)) throw InputError(where + ".distinct_mm", "expected value >= 0");
   if (!(distinct_deg >= 0)) throw InputError(where + ".distinct_deg", "expected value >= 0");
@@ -87,7 +90,8 @@ Json AccurateOptionsToJson(const AccurateOptions& o) {
         {{"divisor", s.divisor}, {"max_generations", s.max_generations}, {"stall_generations", s.stall_generations}});
   return Json{{"kind", kAccurateMethodKind},      {"ga", ga},
               {"stages", stages},                 {"candidates", o.candidates},
-              {"turned_candidate", o.turned_candidate}, {"distinct_mm", o.distinct_mm},
+              {"turned_candidate", o.turned_candidate}, {"closer_starts", o.closer_starts},
+              {"distinct_mm", o.distinct_mm},
               {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)},
               {"screen_evaluations", o.screen_evaluations}, {"refine_model", o.refine_model},
               {"refine_origin", o.refine_origin},
@@ -95,7 +99,7 @@ Json AccurateOptionsToJson(const AccurateOptions& o) {
 }
 
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
-  r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "distinct_mm", "distinct_deg",
+  r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "closer_starts", "distinct_mm", "distinct_deg",
                        "refine", "screen_evaluations", "refine_model", "refine_origin", "feature_seed"});
   AccurateOptions o;
   if (r.Has("ga")) {
@@ -116,6 +120,10 @@ AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   }
   o.candidates = r.IntegerIn("candidates", 1, 1000, o.candidates);
   o.turned_candidate = r.Bool("turned_candidate", o.turned_candidate);
+  if (r.Has("closer_starts")) {
+    const std::vector<double> factors = r.NumberArray("closer_starts");
+    o.closer_starts = factors;
+  }
   o.distinct_mm = r.NumberIn("distinct_mm", 0, NAN, o.distinct_mm);
   o.distinct_deg = r.NumberIn("distinct_deg", 0, 180, o.distinct_deg);
   if (r.Has("refine")) o.refine = RefineOptionsFromJson(r.Child("refine"));
@@ -199,6 +207,14 @@ EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOption
     starts.push_back(p);
     ++from_population;
     if (from_population == 1 && options.turned_candidate) starts.push_back(CanonicalPose(TurnedAboutModelZ(p, 180)));
+    if (from_population == 1)
+      for (double factor : options.closer_starts) {
+        Pose closer = p;
+        closer.x_mm *= factor;
+        closer.y_mm *= factor;
+        closer.z_mm *= factor;
+        starts.push_back(closer);
+      }
   }
   // The peer's pose, even where the GA moved away from it, and even near a GA pose: on No.4 the
   // GA settles 6-7 mm off the truth on a local peak (its stripes) that a refinement from there

@@ -33,6 +33,10 @@ struct AccurateOptions {
   std::vector<AccurateStage> stages{{16, 150, 30}, {4, 40, 10}, {1, 15, 5}};
   int candidates = 4;              // distinct top poses of the GA refined (the best included)
   bool turned_candidate = true;    // also refine the best turned half a turn about the model's z
+  // Also refine the best with its translation scaled by these factors (< 1: toward the cameras):
+  // the spec's model leaves a plateau on the deep side of the truth (docs/ga.md), so the GA's
+  // best may sit anywhere up to its far end. Measured against none, {0.985} and {0.97}: docs/ga.md.
+  std::vector<double> closer_starts{0.98, 0.96};
   double distinct_mm = 15.0;       // candidates differ by more than this...
   double distinct_deg = 8.0;       // ... or this rotation
   RefineOptions refine;

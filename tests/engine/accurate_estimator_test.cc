@@ -213,6 +213,13 @@ TEST(AccurateEstimatorTest, SettingsRoundTripAndBadFieldsAreNamed) {
             500);
   EXPECT_THROW(AccurateOptionsFromJson(JsonReader({{"feature_seed", {{"refine", {}}}}}, "test")), InputError);
   EXPECT_THROW(AccurateOptionsFromJson(JsonReader({{"refine_origin", "centre"}}, "test")), InputError);
+  try {
+    AccurateOptionsFromJson(JsonReader({{"closer_starts", {0.97, 0.2}}}, "spec.json"));
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("closer_starts[1]"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(AccurateOptionsFromJson(JsonReader({{"closer_starts", Json::array()}}, "test")).closer_starts.empty());
   EXPECT_FALSE(RefinementModelOptions(ModelOptions{}, AccurateOptionsFromJson(JsonReader(j2, "test"))).has_value());
 }
 
