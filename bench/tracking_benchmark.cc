@@ -21,20 +21,32 @@ constexpr int kStartUpFrames = 10;  // errors are averaged after the start from 
 
 struct Sequence {
   PhotoModel model;
+  RefinementModel refine_model;  // kind "accurate"'s, from the same model images (refinement 2)
   StereoRig rig;
   std::vector<StereoFrame> frames;
 };
 
-// range(0): GA generations per frame; range(1): 1 to refine each frame on the continuous fitness.
-void TrackSequence(benchmark::State& state, const Sequence& s) {
+// The model and kind "accurate"'s refinement model (gap-free, silhouette origin) from one pair.
+std::pair<PhotoModel, RefinementModel> Models(const ModelImagePair& images, const ModelCamera& camera) {
+  return {BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{}),
+          *BuildRefinementModel(images, camera, ModelOptions{}, AccurateOptions{})};
+}
+
+// range(0): GA generations per frame; range(1): 0 the GA alone, 1 refined each frame on the
+// continuous fitness of the tracked model, 2 of kind "accurate"'s refinement model (reported in
+// its frame); range(2), when given: the
+// refinement's evaluations per frame (default TrackingRefineDefaults()).
+void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evaluations = 0) {
   TrackingOptions options;
   options.generations_per_frame = static_cast<int>(state.range(0));
   options.refine = state.range(1) != 0;
+  if (refine_evaluations > 0) options.refine_options.max_evaluations = refine_evaluations;
   double error_sum = 0, angle_sum = 0, te_sum = 0, re_sum = 0;
   int64_t measured = 0, steps = 0;
   for (auto _ : state) {
     state.PauseTiming();
     PoseTracker tracker(s.model, s.rig, FitnessOptions{}, SearchSpace::PaperDefault(), options, 1);
+    if (state.range(1) == 2) tracker.SetRefinementModel(s.refine_model);
     state.ResumeTiming();
     for (size_t i = 0; i < s.frames.size(); ++i) {
       const TrackingStep step = tracker.Step(s.frames[i].left_rgb, s.frames[i].right_rgb);
@@ -60,12 +72,22 @@ void BM_TrackingIdeal(benchmark::State& state) {
   static const Sequence s = [] {
     const PlanarCloth shirt = DemoShirt();
     const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
-    return Sequence{BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), ModelOptions{}),
-                    DefaultRig(), RenderMovingCloth(kFrames)};
+    auto [model, refine] = Models(images, DefaultModelCamera());
+    return Sequence{std::move(model), std::move(refine), DefaultRig(), RenderMovingCloth(kFrames)};
   }();
   TrackSequence(state, s);
 }
-BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+
+void BM_TrackingIdealBudget(benchmark::State& state) {
+  static const Sequence s = [] {
+    const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
+    auto [model, refine] = Models(images, DefaultModelCamera());
+    return Sequence{std::move(model), std::move(refine), DefaultRig(), RenderMovingCloth(kFrames)};
+  }();
+  TrackSequence(state, s, static_cast<int>(state.range(2)));
+}
+BENCHMARK(BM_TrackingIdealBudget)->ArgsProduct({{8}, {2}, {40, 160, 320}})->Unit(benchmark::kMillisecond);
 
 // The simulator's cloth moving along MovingClothPose, one noise draw per frame.
 const Sequence& SimulatedSequence(const std::string& cloth, const std::string& light, double lux) {
@@ -77,8 +99,8 @@ const Sequence& SimulatedSequence(const std::string& cloth, const std::string& l
   settings.cloths = {cloth};
   StereoSimulator simulator(settings);
   const ModelImagePair images = simulator.RenderModelImages(cloth, Condition{"fluorescent", 700});
-  Sequence s{BuildPhotoModel(images.background_rgb, images.cloth_rgb, simulator.GetModelCamera(), ModelOptions{}),
-             simulator.Rig(), {}};
+  auto [model, refine] = Models(images, simulator.GetModelCamera());
+  Sequence s{std::move(model), std::move(refine), simulator.Rig(), {}};
   const FrameKey key{cloth, Condition{light, lux}, 0};
   for (int i = 0; i < kFrames; ++i) {
     const Pose pose = MovingClothPose(i, kFrames);
@@ -92,12 +114,20 @@ const Sequence& SimulatedSequence(const std::string& cloth, const std::string& l
 void BM_TrackingSimulated(benchmark::State& state, const char* cloth, const char* light, double lux) {
   TrackSequence(state, SimulatedSequence(cloth, light, lux));
 }
+
+void BM_TrackingSimulatedBudget(benchmark::State& state, const char* cloth, const char* light, double lux) {
+  TrackSequence(state, SimulatedSequence(cloth, light, lux), static_cast<int>(state.range(2)));
+}
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_fluorescent_700lx, "No.3", "fluorescent", 700)
-    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No3_led_100lx, "No.3", "led", 100)
-    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_TrackingSimulated, No10_led_100lx, "No.10", "led", 100)
-    ->ArgsProduct({{4, 8, 16}, {0, 1}})->Unit(benchmark::kMillisecond);
+    ->ArgsProduct({{4, 8, 16}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrackingSimulatedBudget, No3_fluorescent_700lx, "No.3", "fluorescent", 700)
+    ->ArgsProduct({{8}, {2}, {40, 160, 320}})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TrackingSimulatedBudget, No10_led_100lx, "No.10", "led", 100)
+    ->ArgsProduct({{8}, {2}, {40, 160, 320}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace photomodel

@@ -1,11 +1,28 @@
 #include "engine/accurate_estimator.h"
 
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
 #include <chrono>
 
 #include "engine/error.h"
 #include "engine/rng.h"
 
 namespace photomodel {
+namespace {
+
+// The centroid (pixels) of `mask` with its holes filled: everything not reachable from the
+// image's border through unmasked pixels.
+cv::Point2d FilledCentroid(const cv::Mat& mask) {
+  cv::Mat padded;
+  cv::copyMakeBorder(mask, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(128));
+  const cv::Mat filled = padded(cv::Rect(1, 1, mask.cols, mask.rows)) != 128;
+  const cv::Moments m = cv::moments(filled, true);
+  return {m.m10 / m.m00, m.m01 / m.m00};
+}
+
+}  // namespace
 
 void AccurateOptions::Validate(const std::string& where) const {
   ga.Validate(where + ".ga");
@@ -16,10 +33,51 @@ void AccurateOptions::Validate(const std::string& where) const {
     if (stages[i].max_generations < 0) throw InputError(at + ".max_generations", "expected value >= 0");
     if (stages[i].stall_generations < 0) throw InputError(at + ".stall_generations", "expected value >= 0");
   }
+  for (size_t i = 0; i < closer_starts.size(); ++i)
+    if (!(closer_starts[i] > 0.5 && closer_starts[i] <= 1.5))
+      throw InputError(where + ".closer_starts[" + std::to_string(i) + "]", "expected 0.5 < factor <= 1.5");
   if (candidates < 1) throw InputError(where + ".candidates", "expected value >= 1");
   if (!(distinct_mm >= 0)) throw InputError(where + ".distinct_mm", "expected value >= 0");
   if (!(distinct_deg >= 0)) throw InputError(where + ".distinct_deg", "expected value >= 0");
   refine.Validate(where + ".refine");
+  if (refine_origin != "silhouette" && refine_origin != "s_in")
+    throw InputError(where + ".refine_origin", "expected \"silhouette\" or \"s_in\", got \"" + refine_origin + "\"");
+  if (screen_evaluations < 0) throw InputError(where + ".screen_evaluations", "expected value >= 0");
+  if (!refine_model.is_null()) RefinementModelOptions(ModelOptions{}, *this);  // throws on a bad field
+}
+
+std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, const AccurateOptions& options) {
+  if (options.refine_model.is_null()) return std::nullopt;
+  JsonReader(options.refine_model, "accurate", "refine_model").RequireObject();
+  Json merged = ModelOptionsToJson(model);
+  merged.update(options.refine_model);
+  return ModelOptionsFromJson(JsonReader(merged, "accurate", "refine_model"));
+}
+
+std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images, const ModelCamera& camera,
+                                                    const ModelOptions& spec_model, const AccurateOptions& options) {
+  const std::optional<ModelOptions> own = RefinementModelOptions(spec_model, options);
+  if (!own && options.refine_origin == "s_in") return std::nullopt;
+  ModelImages spec_images, own_images;
+  BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, spec_model, &spec_images);
+  RefinementModel r;
+  r.model = BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, own.value_or(spec_model), &own_images);
+  const cv::Point2d origin =
+      options.refine_origin == "silhouette" ? FilledCentroid(own_images.mask_in) : own_images.origin_px;
+  const double sx = camera.MmPerPixelX(), sy = camera.MmPerPixelY();
+  const auto shift_x = static_cast<float>((own_images.origin_px.x - origin.x) * sx);
+  const auto shift_y = static_cast<float>((own_images.origin_px.y - origin.y) * sy);
+  for (ModelPoint& p : r.model.points) {
+    p.x_mm += shift_x;
+    p.y_mm += shift_y;
+  }
+  r.origin_mm = {(origin.x - spec_images.origin_px.x) * sx, (origin.y - spec_images.origin_px.y) * sy};
+  return r;
+}
+
+Pose WithModelOrigin(const Pose& hand_from_model, const Eigen::Vector2d& origin_mm) {
+  return CanonicalPose(
+      TransformToPose(PoseToTransform(hand_from_model) * Eigen::Translation3d(origin_mm.x(), origin_mm.y(), 0.0)));
 }
 
 Json AccurateOptionsToJson(const AccurateOptions& o) {
@@ -32,13 +90,17 @@ Json AccurateOptionsToJson(const AccurateOptions& o) {
         {{"divisor", s.divisor}, {"max_generations", s.max_generations}, {"stall_generations", s.stall_generations}});
   return Json{{"kind", kAccurateMethodKind},      {"ga", ga},
               {"stages", stages},                 {"candidates", o.candidates},
-              {"turned_candidate", o.turned_candidate}, {"distinct_mm", o.distinct_mm},
-              {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)}};
+              {"turned_candidate", o.turned_candidate}, {"closer_starts", o.closer_starts},
+              {"distinct_mm", o.distinct_mm},
+              {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)},
+              {"screen_evaluations", o.screen_evaluations}, {"refine_model", o.refine_model},
+              {"refine_origin", o.refine_origin},
+              {"feature_seed", o.feature_seed ? FeaturePoseSettingsToJson(*o.feature_seed) : Json(nullptr)}};
 }
 
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
-  r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "distinct_mm", "distinct_deg",
-                       "refine"});
+  r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "closer_starts", "distinct_mm", "distinct_deg",
+                       "refine", "screen_evaluations", "refine_model", "refine_origin", "feature_seed"});
   AccurateOptions o;
   if (r.Has("ga")) {
     const JsonReader ga = r.Child("ga");
@@ -58,9 +120,29 @@ AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   }
   o.candidates = r.IntegerIn("candidates", 1, 1000, o.candidates);
   o.turned_candidate = r.Bool("turned_candidate", o.turned_candidate);
+  if (r.Has("closer_starts")) {
+    const std::vector<double> factors = r.NumberArray("closer_starts");
+    o.closer_starts = factors;
+  }
   o.distinct_mm = r.NumberIn("distinct_mm", 0, NAN, o.distinct_mm);
   o.distinct_deg = r.NumberIn("distinct_deg", 0, 180, o.distinct_deg);
   if (r.Has("refine")) o.refine = RefineOptionsFromJson(r.Child("refine"));
+  o.refine_origin = r.String("refine_origin", o.refine_origin);
+  o.screen_evaluations = r.IntegerIn("screen_evaluations", 0, 100000000, o.screen_evaluations);
+  if (r.json().contains("refine_model")) {  // null is a value here: the spec's model
+    o.refine_model = r.json()["refine_model"];
+    if (!o.refine_model.is_null()) ModelOptionsFromJson(r.Child("refine_model"));  // names a bad field
+  }
+  if (r.json().contains("feature_seed")) {  // null or false: none; true: the peer's defaults
+    const Json& f = r.json()["feature_seed"];
+    if (f.is_null() || f == false) {
+      o.feature_seed.reset();
+    } else if (!f.is_boolean()) {
+      const JsonReader settings = r.Child("feature_seed");
+      settings.RejectUnknownKeys({"features", "max_features", "ratio", "ransac_threshold_px", "min_inliers"});
+      o.feature_seed = FeaturePoseSettingsFromJson(settings);
+    }
+  }
   o.Validate(r.Where());
   return o;
 }
@@ -80,13 +162,15 @@ RefineResult RefineBest(const FitnessEvaluator& fitness, const std::vector<Pose>
   return best;
 }
 
-EstimateResult EstimateAccurate(const FitnessEvaluator& fitness, const SearchSpace& space,
-                                const AccurateOptions& options, uint64_t seed) {
+EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOptions& options, uint64_t seed) {
   options.Validate("accurate");
+  const FitnessEvaluator& fitness = input.fitness;
+  const SearchSpace& space = input.space;
   const auto start = std::chrono::steady_clock::now();
   EstimateResult result;
   OptimizerSummary& summary = result.summary;
   std::vector<Pose> population;
+  for (const Pose& p : input.seeds) population.push_back(CanonicalPose(p));  // the first stage's seeds
   for (size_t i = 0; i < options.stages.size(); ++i) {
     const AccurateStage& stage = options.stages[i];
     GaOptions ga_options = options.ga;
@@ -123,12 +207,42 @@ EstimateResult EstimateAccurate(const FitnessEvaluator& fitness, const SearchSpa
     starts.push_back(p);
     ++from_population;
     if (from_population == 1 && options.turned_candidate) starts.push_back(CanonicalPose(TurnedAboutModelZ(p, 180)));
+    if (from_population == 1)
+      for (double factor : options.closer_starts) {
+        Pose closer = p;
+        closer.x_mm *= factor;
+        closer.y_mm *= factor;
+        closer.z_mm *= factor;
+        starts.push_back(closer);
+      }
   }
-  const RefineResult refined = RefineBest(fitness, starts, options.refine);
+  // The peer's pose, even where the GA moved away from it, and even near a GA pose: on No.4 the
+  // GA settles 6-7 mm off the truth on a local peak (its stripes) that a refinement from there
+  // does not leave, while the peer's pose, within the 15 mm above, sits at the truth.
+  for (const Pose& p : input.seeds) {
+    const Pose seed = CanonicalPose(p);
+    const bool repeated = std::any_of(starts.begin(), starts.end(), [&](const Pose& q) {
+      return TranslationErrorMm(seed, q) <= 0.5 && RotationErrorDeg(seed, q) <= 0.5;
+    });
+    if (!repeated) starts.push_back(seed);
+  }
+  for (Pose& p : starts) p = WithModelOrigin(p, input.refine_origin_mm);  // into the refinement's frame
+  RefineResult refined;
+  if (options.screen_evaluations > 0 && options.screen_evaluations < options.refine.max_evaluations) {
+    RefineOptions screen = options.refine;
+    screen.max_evaluations = options.screen_evaluations;
+    const RefineResult best = RefineBest(input.refine_fitness, starts, screen);
+    RefineOptions rest = options.refine;
+    rest.max_evaluations -= options.screen_evaluations;
+    refined = RefineBest(input.refine_fitness, {best.pose}, rest);
+    refined.evaluations += best.evaluations;
+  } else {
+    refined = RefineBest(input.refine_fitness, starts, options.refine);
+  }
   summary.evaluations += refined.evaluations;
   summary.best_pose = refined.pose;
   summary.best_fitness = refined.fitness;
-  result.best = fitness.Evaluate(summary.best_pose);
+  result.best = fitness.Evaluate(WithModelOrigin(summary.best_pose, -input.refine_origin_mm));
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -1,14 +1,19 @@
 // The project's most accurate recognition, optimizer kind "accurate" (docs/ga.md, "Beyond the
 // paper: accurate"): the paper's GA on a coarse-to-fine model (1/16 of the points, then 1/4, then
-// all, each stage stopping when it stops improving), then local refinement on the continuous
-// fitness from its best pose, that pose turned half a turn, and its other distinct top candidates;
-// the refined pose with the highest continuous fitness wins. The paper's GA stays the default.
+// all, each stage stopping when it stops improving), its first population seeded with the feature
+// peer's pose where the cloth has texture, then local refinement on the continuous fitness of a
+// photo-model without the S_in/S_out gap, from the GA's best pose, that pose turned half a turn,
+// its other distinct top candidates and the peer's pose; the refined pose with the highest
+// continuous fitness wins. The paper's GA and its model stay the default.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "engine/estimator.h"
+#include "engine/frame_source.h"
+#include "engine/feature_pose.h"
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
 #include "engine/optim/local_refinement.h"
@@ -28,18 +33,65 @@ struct AccurateOptions {
   std::vector<AccurateStage> stages{{16, 150, 30}, {4, 40, 10}, {1, 15, 5}};
   int candidates = 4;              // distinct top poses of the GA refined (the best included)
   bool turned_candidate = true;    // also refine the best turned half a turn about the model's z
+  // Also refine the best with its translation scaled by these factors (< 1: toward the cameras):
+  // the spec's model leaves a plateau on the deep side of the truth (docs/ga.md), so the GA's
+  // best may sit anywhere up to its far end. Measured against none, {0.985} and {0.97}: docs/ga.md.
+  std::vector<double> closer_starts{0.98, 0.96};
   double distinct_mm = 15.0;       // candidates differ by more than this...
   double distinct_deg = 8.0;       // ... or this rotation
   RefineOptions refine;
+  // Every start is refined with at most this many evaluations, and only the best of them on to
+  // refine.max_evaluations (0: every start gets the whole budget).
+  int screen_evaluations = 100;
+  // Not the paper's model: the refinement's photo-model is made from the same model images with
+  // these model options changed (docs/ga.md: the spec's 6 px gap between S_in and S_out biases
+  // depth). Null: the refinement uses the spec's model.
+  Json refine_model = Json{{"outer_gap_px", 0}};
+  // Not the paper's frame: "silhouette" puts the refinement model's origin at the centroid of S_in
+  // with its holes filled (parts of the cloth coloured like the background, such as No.3's blue
+  // star, leave holes in S_in that move the paper's origin off the cloth's centre; docs/ga.md),
+  // and the pose is reported in that frame; "s_in": the paper's origin.
+  std::string refine_origin = "silhouette";
+  // Run the feature peer (engine/feature_pose.h) with these settings first; where it finds a
+  // pose, that pose joins the GA's first population and the refinement's starts. Nullopt: no
+  // feature seed.
+  std::optional<FeaturePoseOptions> feature_seed = FeaturePoseOptions{};
   void Validate(const std::string& where) const;
 };
 Json AccurateOptionsToJson(const AccurateOptions& o);
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r);
 
-// `result.best` is the paper fitness at the chosen pose (like every method's record);
-// summary.best_fitness the continuous fitness it was chosen by.
-EstimateResult EstimateAccurate(const FitnessEvaluator& fitness, const SearchSpace& space,
-                                const AccurateOptions& options, uint64_t seed);
+// The refinement's model options: `model` (the spec's) with `options.refine_model` applied, or
+// nullopt when the refinement uses the spec's model options.
+std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, const AccurateOptions& options);
+
+// The refinement's photo-model, from the same model images as the spec's, and where its origin
+// lies in the spec model's frame (mm on the cloth plane).
+struct RefinementModel {
+  PhotoModel model;
+  Eigen::Vector2d origin_mm = Eigen::Vector2d::Zero();
+};
+// Nullopt: the refinement uses the spec's model as it is (refine_model null, origin "s_in").
+std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images, const ModelCamera& camera,
+                                                    const ModelOptions& spec_model, const AccurateOptions& options);
+
+// The same physical pose in a model frame whose origin lies at `origin_mm` of the pose's frame.
+Pose WithModelOrigin(const Pose& hand_from_model, const Eigen::Vector2d& origin_mm);
+
+struct AccurateInput {
+  const FitnessEvaluator& fitness;         // the spec's model: the global search, the record's F
+  const FitnessEvaluator& refine_fitness;  // the refinement's model (may be `fitness` itself)
+  const SearchSpace& space;
+  std::vector<Pose> seeds;  // e.g. the feature peer's pose: in the first population and refined
+  Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();  // RefinementModel::origin_mm
+};
+
+// `result.best` is the paper fitness of the spec's model at the chosen pose (like every method's
+// record); summary.best_fitness the continuous fitness of the refinement's model it was chosen by;
+// summary.best_pose is in the refinement model's frame.
+// `options.refine_model` and `feature_seed` are the caller's to honour (they need the model
+// images): `input` says which model refines and what seeds there are.
+EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOptions& options, uint64_t seed);
 
 // The candidates' refinement alone, for tracking: refines each start on the continuous fitness
 // and returns the best.

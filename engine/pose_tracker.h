@@ -5,8 +5,10 @@
 
 #include <opencv2/core.hpp>
 
+#include <optional>
 #include <vector>
 
+#include "engine/accurate_estimator.h"
 #include "engine/fitness.h"
 #include "engine/optim/genetic_algorithm.h"
 #include "engine/optim/local_refinement.h"
@@ -24,12 +26,14 @@ inline GaOptions TrackingGaDefaults() {
 }
 
 // The accurate pipeline's refinement with a per-frame budget: the carried population is already
-// near the cloth, so a short climb from the GA's best suffices.
+// near the cloth, so a short climb from the GA's best suffices. 160 evaluations: against 40 and
+// 320, measured on the tracking benchmark's sequences (bench/README.md), the rotation error falls
+// 2-6x from 40 to 160 and little beyond, for about a tenth of the frame rate.
 inline RefineOptions TrackingRefineDefaults() {
   RefineOptions o;
   o.step_mm = 1.0;
   o.step_deg = 0.5;
-  o.max_evaluations = 80;
+  o.max_evaluations = 160;
   return o;
 }
 
@@ -53,11 +57,16 @@ class PoseTracker {
  public:
   PoseTracker(PhotoModel model, StereoRig rig, FitnessOptions fitness_options, SearchSpace space,
               TrackingOptions options, uint64_t seed);
+  // Not the paper's: with TrackingOptions::refine, refine on this model instead of the tracked
+  // one (kind "accurate"'s, BuildRefinementModel: gap-free, its origin at S_in's silhouette;
+  // docs/ga.md). Steps then report poses in its frame; the population stays in the tracked one's.
+  void SetRefinementModel(RefinementModel model);
   // Processes the next stereo frame (RGB, the rig's size).
   TrackingStep Step(const cv::Mat& left_rgb, const cv::Mat& right_rgb);
 
  private:
   PhotoModel model_;
+  std::optional<RefinementModel> refine_model_;
   StereoRig rig_;
   FitnessOptions fitness_options_;
   SearchSpace space_;

@@ -8,6 +8,7 @@
 #include "apps/photomodel/live_input.h"
 #include "engine/error.h"
 #include "engine/accurate_estimator.h"
+#include "engine/batch/trial_method.h"
 #include "engine/estimator.h"
 #include "engine/optim/summary_json.h"
 #include "engine/pose_json.h"
@@ -84,12 +85,12 @@ int Estimate(const EstimateArgs& a) {
   if (truth) space.RequireContains(*truth, "--truth");
 
   StereoInputs in;
+  std::optional<ModelImagePair> model_images;  // with --demo: kind "accurate" builds its own views
   if (a.demo) {
     const PlanarCloth shirt = DemoShirt();
     const Pose demo_truth = PoseFromEulerDeg(20, -15, kObservationDistanceMm, 30);
-    const ModelImagePair model_images =
-        RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
-    in.model = BuildPhotoModel(model_images.background_rgb, model_images.cloth_rgb,
+    model_images = RenderIdealModelImages(DefaultModelCamera(), shirt, DefaultBackgroundRgb());
+    in.model = BuildPhotoModel(model_images->background_rgb, model_images->cloth_rgb,
                                DefaultModelCamera(), ModelOptions{});
     in.rig = DefaultRig();
     const StereoFrame frame = RenderIdealStereoFrame(in.rig, shirt, demo_truth, DefaultBackgroundRgb());
@@ -116,7 +117,27 @@ int Estimate(const EstimateArgs& a) {
   EstimateResult result;
   if (accurate) {
     const PreparedFrame frame = PrepareFrame(in.rig, in.left_rgb, in.right_rgb, fitness_options.hue);
-    result = EstimateAccurate(FitnessEvaluator(in.model, frame, fitness_options), space, accurate_options, seed);
+    const FitnessEvaluator fitness(in.model, frame, fitness_options);
+    // Its refinement model and the feature peer need the model images; a model file has none.
+    std::optional<FitnessEvaluator> refine;
+    Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();
+    std::vector<Pose> seeds;
+    if (model_images) {
+      if (const auto model = BuildRefinementModel(*model_images, DefaultModelCamera(), in.model.options, accurate_options)) {
+        refine.emplace(model->model, frame, fitness_options);
+        refine_origin_mm = model->origin_mm;
+      }
+      if (accurate_options.feature_seed)
+        seeds = PeerSeeds(FeaturePoseEstimator(*model_images, DefaultModelCamera(), in.model.options,
+                                               *accurate_options.feature_seed)
+                              .Estimate(in.rig, in.left_rgb, in.right_rgb));
+    } else if (!accurate_options.refine_model.is_null() || accurate_options.refine_origin != "s_in" ||
+               accurate_options.feature_seed) {
+      std::fprintf(stderr, "note: --method accurate with a model file (no model images): the refinement "
+                           "uses that model in its own frame and there is no feature seed (docs/ga.md)\n");
+    }
+    result = EstimateAccurate({fitness, refine ? *refine : fitness, space, seeds, refine_origin_mm}, accurate_options,
+                              seed);
   } else {
     result = EstimatePose(in.model, in.rig, in.left_rgb, in.right_rgb, fitness_options, *optimizer, space, seed,
                           progress);
@@ -155,9 +176,11 @@ Command AddEstimateCommand(CLI::App& parent) {
   AddFitnessOptionsFile(*cmd, a->fitness_options);
   AddOptimizerFile(*cmd, a->optimizer);
   cmd->add_option("--method", a->method,
-                  "ga (default: the paper's GA, or --optimizer) or accurate: coarse-to-fine GA, "
-                  "then local refinement on the continuous fitness (docs/ga.md; --optimizer may "
-                  "give its settings, {\"kind\": \"accurate\", ...})")
+                  "ga (default: the paper's GA, or --optimizer) or accurate: the feature peer's pose "
+                  "seeding a coarse-to-fine GA, then local refinement on the continuous fitness of a "
+                  "gap-free model (docs/ga.md; --optimizer may give its settings, {\"kind\": "
+                  "\"accurate\", ...}); with --model FILE there are no model images, so it refines "
+                  "on that model and has no feature seed")
       ->type_name("NAME")
       ->check(MethodName());
   AddSearchFile(*cmd, a->search);

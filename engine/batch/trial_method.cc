@@ -18,28 +18,13 @@ FeaturePoseOptions FeaturePoseOptionsFromJson(const JsonReader& r) {
   // "refine" is the trial method's (ResolveTrialMethod), not the peer's.
   r.RejectUnknownKeys({"kind", "features", "max_features", "ratio", "ransac_threshold_px", "min_inliers",
                        "refine"});
-  FeaturePoseOptions o;
-  if (r.Has("features")) {
-    const std::string name = r.String("features");
-    if (name == "orb") o.features = FeatureKind::kOrb;
-    else if (name == "akaze") o.features = FeatureKind::kAkaze;
-    else r.Fail("features", "unknown feature kind \"" + name + "\", expected orb or akaze");
-  }
-  o.max_features = r.IntegerIn("max_features", 10, 1000000, o.max_features);
-  o.ratio = r.NumberIn("ratio", 1e-9, 1, o.ratio);
-  o.ransac_threshold_px = r.NumberIn("ransac_threshold_px", 1e-9, NAN, o.ransac_threshold_px);
-  o.min_inliers = r.IntegerIn("min_inliers", 4, 1000000, o.min_inliers);
-  o.Validate(r.Where());
-  return o;
+  return FeaturePoseSettingsFromJson(r);
 }
 
 Json FeaturePoseOptionsToJson(const FeaturePoseOptions& o) {
-  return Json{{"kind", kFeatureMethodKind},
-              {"features", ToString(o.features)},
-              {"max_features", o.max_features},
-              {"ratio", o.ratio},
-              {"ransac_threshold_px", o.ransac_threshold_px},
-              {"min_inliers", o.min_inliers}};
+  Json j = FeaturePoseSettingsToJson(o);
+  j["kind"] = kFeatureMethodKind;
+  return j;
 }
 
 Json ResolveTrialMethod(const JsonReader& r) {
@@ -88,7 +73,7 @@ EstimateResult RunFeatureTrial(const FeatureTrialInput& in) {
     // the fitness finds better); without one, the GA searches alone. Either way there is a pose.
     GaOptions options = GaOptionsFromJson(JsonReader(in.settings["refine"], "resolved spec", "optimizer.refine"));
     GeneticAlgorithm ga(options);
-    if (found.found) ga.SetInitialPoses({CanonicalPose(found.pose)});
+    ga.SetInitialPoses(PeerSeeds(found));
     result.summary = ga.Maximize([&](const Pose& p) { return in.fitness.F(p); }, in.space, in.seed);
     result.best = in.fitness.Evaluate(result.summary.best_pose);
     return result;
@@ -105,6 +90,18 @@ EstimateResult RunFeatureTrial(const FeatureTrialInput& in) {
   result.best = in.fitness.Evaluate(s.best_pose);
   s.best_fitness = result.best.f;
   return result;
+}
+
+std::vector<Pose> PeerSeeds(const FeaturePoseResult& found) {
+  if (!found.found) return {};
+  return {CanonicalPose(found.pose)};
+}
+
+EstimateResult RunAccurateTrial(const AccurateTrialInput& in) {
+  const AccurateOptions options = AccurateOptionsFromJson(JsonReader(in.settings, "resolved spec", "optimizer"));
+  std::vector<Pose> seeds;
+  if (in.estimator) seeds = PeerSeeds(in.estimator->Estimate(in.rig, in.frame->left_rgb, in.frame->right_rgb));
+  return EstimateAccurate({in.fitness, in.refine_fitness, in.space, seeds, in.refine_origin_mm}, options, in.seed);
 }
 
 }  // namespace photomodel
