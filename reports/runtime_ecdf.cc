@@ -134,12 +134,14 @@ std::vector<EcdfProblem> EcdfProblems(const RunData& run) {
     }
     EcdfProblem& p = problems[it->second];
     ++p.trials;
+    // The runner records F at the truth with every trial (older runs: only their scans have it).
+    if (t.fitness_at_truth && std::isnan(p.f_at_truth)) p.f_at_truth = *t.fitness_at_truth;
     if (HasEstimate(t) && std::isfinite(t.fitness) && !(t.fitness <= p.best_found))
       p.best_found = t.fitness;
   }
   for (auto& p : problems) {
     for (const auto& d : run.distributions)
-      if (d.base_kind == "ground_truth" && d.fitness_at_base && d.repeat == p.repeat &&
+      if (std::isnan(p.f_at_truth) && d.base_kind == "ground_truth" && d.fitness_at_base && d.repeat == p.repeat &&
           d.cloth == p.cloth && SameLight(d.light_source, p.light_source) && SameLux(d.lux, p.lux)) {
         p.f_at_truth = *d.fitness_at_base;
         break;

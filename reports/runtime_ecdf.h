@@ -25,7 +25,7 @@ struct EcdfProblem {
   std::string cloth, light_source;
   double lux = 0;
   int repeat = 0;
-  double f_at_truth = NAN;  // F at the true pose, from a distribution scan of this frame
+  double f_at_truth = NAN;  // F at the true pose: from the trial records, else a scan of this frame
   double best_found = NAN;  // the best final F of any trial (any setting) on the frame
   // F at the truth where the run has it, else the best found (COCO's "best known" reference).
   double reference = NAN;

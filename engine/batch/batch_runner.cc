@@ -306,8 +306,11 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         timing.wall_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
         cache.Release(t->frame);
-        const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth, use.symmetries_deg,
-                                                   models.at(t->frame.cloth_id), timing);
+        // One evaluation at the truth, after the timing: the reference the search is scored against.
+        const std::optional<double> f_truth =
+            use.ground_truth ? std::optional<double>(use.fitness->F(*use.ground_truth)) : std::nullopt;
+        const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth, f_truth,
+                                                   use.symmetries_deg, models.at(t->frame.cloth_id), timing);
         run.Append(record.dump());
         progress.Step();
         std::lock_guard<std::mutex> lock(status_mutex);

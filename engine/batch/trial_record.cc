@@ -96,6 +96,7 @@ OrderedJson TrialRecordToJson(const TrialRecord& t) {
   r["f_right"] = t.f_right;
   r["recognized"] = t.recognized;
   r["ground_truth"] = t.ground_truth ? PoseRecord(*t.ground_truth) : OrderedJson(nullptr);
+  r["fitness_at_truth"] = OrNull(t.fitness_at_truth);
   r["symmetries_deg"] = t.symmetries_deg;
   r["symmetry_deg"] = OrNull(t.symmetry_deg);
   r["translation_error_mm"] = OrNull(t.translation_error_mm);
@@ -148,6 +149,7 @@ TrialRecord TrialRecordFromJson(const JsonReader& r) {
   t.recognized = r.Bool("recognized", false);
   if (r.Has("ground_truth")) t.ground_truth = PoseFromJson(r.Child("ground_truth"));
   if (r.Has("symmetries_deg")) t.symmetries_deg = r.NumberArray("symmetries_deg");
+  t.fitness_at_truth = OptionalNumber(r, "fitness_at_truth");
   t.symmetry_deg = OptionalNumber(r, "symmetry_deg");
   t.translation_error_mm = OptionalNumber(r, "translation_error_mm");
   t.rotation_error_deg = OptionalNumber(r, "rotation_error_deg");
@@ -181,6 +183,7 @@ double ThreadCpuSeconds() {
 OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
                             const SweepPoint& point, const EstimateResult& result,
                             const std::optional<Pose>& ground_truth,
+                            std::optional<double> fitness_at_truth,
                             const std::vector<double>& symmetries_deg, const PhotoModel& model,
                             const TrialTiming& timing) {
   const OptimizerSummary& s = result.summary;
@@ -204,6 +207,7 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
   r.recognized = result.found && result.best.f >= spec.recognition_threshold;
   if (ground_truth) {
     r.ground_truth = *ground_truth;
+    r.fitness_at_truth = fitness_at_truth;
     r.symmetries_deg = symmetries_deg;
     // Of the truth and its symmetric turns, the one nearest the estimate in rotation.
     double best_turn = 0;

@@ -56,6 +56,9 @@ struct TrialRecord {
   bool recognized = false;
   // The ground truth and the errors against it are all present or all absent (null).
   std::optional<Pose> ground_truth;
+  // F of Eq. (2)-(4) at the ground truth on this trial's frame: the reference a search is scored
+  // against (the report's runtime ECDF targets are fractions of it). Absent without a truth.
+  std::optional<double> fitness_at_truth;
   // The cloth's symmetries (FrameMeta::symmetries_deg) and the one whose turn of the truth is
   // nearest the estimate: the errors below are against that equally true pose.
   std::vector<double> symmetries_deg;
@@ -99,6 +102,7 @@ struct TrialTiming {
 OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
                             const SweepPoint& point, const EstimateResult& result,
                             const std::optional<Pose>& ground_truth,
+                            std::optional<double> fitness_at_truth,
                             const std::vector<double>& symmetries_deg, const PhotoModel& model,
                             const TrialTiming& timing);
 

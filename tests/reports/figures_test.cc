@@ -241,6 +241,16 @@ TEST(RuntimeEcdf, TargetsRelativeToEachProblem) {
   run.distributions[0].repeat = 1;
   EXPECT_FALSE(EcdfProblems(run)[0].reference_is_truth);
   run.distributions[0].repeat = 0;
+  // A record's own F at the truth comes first, scan or not.
+  {
+    RunData recorded = run;
+    recorded.trials[1].fitness_at_truth = 0.75;
+    recorded.trials[0].fitness_at_truth = 0.9;
+    const auto with_records = EcdfProblems(recorded);
+    EXPECT_TRUE(with_records[1].reference_is_truth);
+    EXPECT_DOUBLE_EQ(with_records[1].reference, 0.75);
+    EXPECT_DOUBLE_EQ(with_records[0].reference, 0.9);
+  }
 
   ASSERT_EQ(RelativeTargets().size(), 11u);  // 0.50, 0.55, ..., 0.95, 0.99
   std::vector<const TrialRecord*> trials = {&run.trials[0], &run.trials[1], &run.trials[2]};

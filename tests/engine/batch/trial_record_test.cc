@@ -22,7 +22,7 @@ TrialRecord RecordOf(const Pose& estimate, const Pose& truth, const std::vector<
   PhotoModel model;
   model.points.push_back({0.f, 0.f, 10.f, true});
   const OrderedJson json =
-      MakeTrialRecord(spec, trial, point, result, truth, symmetries, model, TrialTiming{});
+      MakeTrialRecord(spec, trial, point, result, truth, 1.25, symmetries, model, TrialTiming{});
   return TrialRecordFromJson(JsonReader(Json::parse(json.dump()), "record"));
 }
 
@@ -58,17 +58,19 @@ TEST(TrialRecord, ErrorsAreAgainstTheNearestSymmetricTurnOfTheTruth) {
 TEST(TrialRecord, CarriesThePairKey) {
   const Pose truth = PoseFromEulerDeg(5, 0, 685, 20);
   EXPECT_EQ(RecordOf(truth, truth, {}).pair_key, "No.11/led/100lx/r0/t0");
+  EXPECT_EQ(RecordOf(truth, truth, {}).fitness_at_truth, 1.25);  // F at the truth, kept with it
   Json old = Json::parse(R"({"trial_id": "No.2/fluorescent/700lx/r1/t4/population=30",
       "cloth": "No.2", "light_source": "fluorescent", "lux": 700, "repeat": 1, "trial": 4,
       "best_pose": {"x_mm": 0, "y_mm": 0, "z_mm": 600, "e1": 0, "e2": 0, "e3": 0},
       "fitness": 0.5})");
   EXPECT_EQ(TrialRecordFromJson(JsonReader(old, "old")).pair_key, "No.2/fluorescent/700lx/r1/t4");
+  EXPECT_FALSE(TrialRecordFromJson(JsonReader(old, "old")).fitness_at_truth);  // older records: absent
 }
 
 TEST(TrialRecord, SymmetriesOfTheWrongTypeNameTheField) {
   const OrderedJson json = MakeTrialRecord(
       ParseExperimentSpec(testing::SmallSpecJson(), "small.json"), TrialSpec{}, SweepPoint{},
-      EstimateResult{}, Pose{}, {180}, PhotoModel{}, TrialTiming{});
+      EstimateResult{}, Pose{}, std::nullopt, {180}, PhotoModel{}, TrialTiming{});
   Json bad = Json::parse(json.dump());
   bad["symmetries_deg"] = Json::array({"half"});
   try {
