@@ -9,7 +9,7 @@
 // F at its pose and at the truth, the continuous F of the gap-free model at both, the left
 // camera's vote counts at the truth, and the mean HSV value and saturation (0-255) of the left
 // image at the truth's S_in and S_out points. The poses are taken in the spec model's frame: for
-// kind accurate use a setting with "refine_origin": "s_in" (its default reports in another frame).
+// kind accurate use its default "refine_origin": "s_in" ("silhouette" reports in another frame).
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>

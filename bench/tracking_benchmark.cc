@@ -26,10 +26,13 @@ struct Sequence {
   std::vector<StereoFrame> frames;
 };
 
-// The model and kind "accurate"'s refinement model (gap-free, silhouette origin) from one pair.
+// The model and kind "accurate"'s refinement model (gap-free, the silhouette origin: the setting
+// bench/README.md's tracking table was measured with; the kind's default is the paper's origin).
 std::pair<PhotoModel, RefinementModel> Models(const ModelImagePair& images, const ModelCamera& camera) {
+  AccurateOptions options;
+  options.refine_origin = "silhouette";
   return {BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{}),
-          *BuildRefinementModel(images, camera, ModelOptions{}, AccurateOptions{})};
+          *BuildRefinementModel(images, camera, ModelOptions{}, options)};
 }
 
 // range(0): GA generations per frame; range(1): 0 the GA alone, 1 refined each frame on the

@@ -47,11 +47,12 @@ struct AccurateOptions {
   // these model options changed (docs/ga.md: the spec's 6 px gap between S_in and S_out biases
   // depth). Null: the refinement uses the spec's model.
   Json refine_model = Json{{"outer_gap_px", 0}};
-  // Not the paper's frame: "silhouette" puts the refinement model's origin at the centroid of S_in
-  // with its holes filled (parts of the cloth coloured like the background, such as No.3's blue
-  // star, leave holes in S_in that move the paper's origin off the cloth's centre; docs/ga.md),
-  // and the pose is reported in that frame; "s_in": the paper's origin.
-  std::string refine_origin = "silhouette";
+  // "s_in" (default): the paper's origin, so the pose is in the same frame as every other
+  // method's. "silhouette": the refinement model's origin at the centroid of S_in with its holes
+  // filled (parts of the cloth coloured like the background, such as No.3's blue star, leave
+  // holes in S_in that move the paper's origin off the cloth's centre; docs/ga.md), and the pose
+  // is reported in that frame.
+  std::string refine_origin = "s_in";
   // Run the feature peer (engine/feature_pose.h) with these settings first; where it finds a
   // pose, that pose joins the GA's first population and the refinement's starts. Nullopt: no
   // feature seed.

@@ -133,7 +133,8 @@ TEST(AccurateEstimatorTest, TheSilhouetteOriginIsTheClothsCentreDespiteAPatchLik
   const ModelImagePair images = RenderIdealModelImages(DefaultModelCamera(), cloth, background);
   const PhotoModel spec = BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), ModelOptions{});
   AccurateOptions silhouette, paper_origin;
-  paper_origin.refine_origin = "s_in";
+  silhouette.refine_origin = "silhouette";
+  EXPECT_EQ(paper_origin.refine_origin, "s_in");  // the default: the paper's frame
   const auto a = BuildRefinementModel(images, DefaultModelCamera(), ModelOptions{}, paper_origin);
   const auto b = BuildRefinementModel(images, DefaultModelCamera(), ModelOptions{}, silhouette);
   ASSERT_TRUE(a && b);
