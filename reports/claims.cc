@@ -72,53 +72,62 @@ double Spread(const std::vector<std::pair<double, double>>& xy) {
 }
 
 // C5: per (light, cloth), the median recognised position (x, y of the trials' best poses with
-// fitness >= threshold) at each lux; the spread over lux with a bootstrap interval (trials
-// resampled within each lux level). Supported when every interval lies within the tolerance,
-// contradicted when one lies beyond it.
+// fitness >= threshold) at each lux; the spread over lux with a two-level bootstrap interval
+// (within each lux level its frames are resampled, then the trials within each drawn frame, as
+// docs/statistics.md's unit of replication has it; one frame per level: GA-seed spread only).
+// Supported when every interval lies within the tolerance, contradicted when one lies beyond it.
 ClaimResult EvaluateC5(const ReportContext& c, const std::vector<const TrialRecord*>& trials) {
   ClaimResult r;
   r.id = "C5";
   std::vector<TrialRecord> copies;
   for (const auto* t : trials) copies.push_back(*t);
-  size_t tested = 0, within = 0, beyond = 0;
+  size_t tested = 0, within = 0, beyond = 0, single_frame = 0;
   double worst = -1;
   std::string worst_text;
+  using Positions = std::vector<std::pair<double, double>>;
   for (const auto& light : LightSources(copies))
     for (const auto& cloth : Cloths(copies)) {
-      std::vector<std::vector<std::pair<double, double>>> levels;  // recognised x, y per lux
+      std::vector<std::vector<Positions>> levels;  // per lux, per frame: recognised x, y
       for (double lux : LuxLevels(copies)) {
-        std::vector<std::pair<double, double>> xy;
+        std::map<int, Positions> frames;
         for (const auto* t : trials)
           if (t->light_source == light && t->cloth == cloth && SameLux(t->lux, lux) &&
               HasEstimate(*t) && t->fitness >= c.recognition_threshold)
-            xy.emplace_back(t->best_pose.x_mm, t->best_pose.y_mm);
-        if (!xy.empty()) levels.push_back(std::move(xy));
+            frames[t->repeat].emplace_back(t->best_pose.x_mm, t->best_pose.y_mm);
+        std::vector<Positions> level;
+        for (auto& [repeat, xy] : frames) level.push_back(std::move(xy));
+        if (!level.empty()) levels.push_back(std::move(level));
       }
       if (levels.size() < 2) continue;
       ++tested;
-      const auto medians = [&](const std::vector<std::vector<std::pair<double, double>>>& l) {
+      bool one_frame = true;
+      for (const auto& l : levels) one_frame = one_frame && l.size() == 1;
+      single_frame += one_frame;
+      const auto medians = [&](const std::vector<std::vector<Positions>>& l) {
         std::vector<std::pair<double, double>> m;
-        for (const auto& xy : l) {
+        for (const auto& level : l) {
           std::vector<double> xs, ys;
-          for (const auto& p : xy) {
-            xs.push_back(p.first);
-            ys.push_back(p.second);
-          }
+          for (const auto& frame : level)
+            for (const auto& p : frame) {
+              xs.push_back(p.first);
+              ys.push_back(p.second);
+            }
           m.emplace_back(Median(xs), Median(ys));
         }
         return m;
       };
-      // Resample within each lux level: draw i picks trial (index[i] mod size) of every level,
-      // so one draw of n indices resamples all levels at once.
-      size_t largest = 0;
-      for (const auto& l : levels) largest = std::max(largest, l.size());
       Rng rng(DeriveSeed(kClaimsSeed, "C5/" + light + "/" + cloth));
       std::vector<double> draws;
       for (int b = 0; b < kBootstrapResamples; ++b) {
-        std::vector<std::vector<std::pair<double, double>>> drawn;
-        for (const auto& l : levels) {
-          std::vector<std::pair<double, double>> d;
-          for (size_t i = 0; i < l.size(); ++i) d.push_back(l[rng.Below(l.size())]);
+        std::vector<std::vector<Positions>> drawn;
+        for (const auto& level : levels) {
+          std::vector<Positions> d;
+          for (size_t f = 0; f < level.size(); ++f) {
+            const Positions& frame = level[rng.Below(level.size())];
+            Positions resampled;
+            for (size_t i = 0; i < frame.size(); ++i) resampled.push_back(frame[rng.Below(frame.size())]);
+            d.push_back(std::move(resampled));
+          }
           drawn.push_back(std::move(d));
         }
         draws.push_back(Spread(medians(drawn)));
@@ -142,7 +151,9 @@ ClaimResult EvaluateC5(const ReportContext& c, const std::vector<const TrialReco
               : within == tested ? Verdict::kSupported
                                  : Verdict::kInconclusive;
   r.numbers = "Spread over lux of the median recognised position (x, y of the trials' best "
-              "poses with F >= " + Fmt(c.recognition_threshold) + "), 95% bootstrap interval: " +
+              "poses with F >= " + Fmt(c.recognition_threshold) + "), 95% two-level bootstrap "
+              "interval (frames, then trials within them" +
+              (single_frame == tested ? "; one frame per cell: GA-seed spread only" : "") + "): " +
               std::to_string(within) + " of " + std::to_string(tested) +
               " cloth x light combinations within " + Fmt(c.position_tolerance_mm, 1) + " mm, " +
               std::to_string(beyond) + " beyond it; largest " + worst_text + ".";

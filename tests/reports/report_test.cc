@@ -288,6 +288,13 @@ TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
   EXPECT_EQ(verdict["C3"], "inconclusive");
   EXPECT_EQ(verdict["C4"], "inconclusive");
   EXPECT_EQ(verdict["C5"], "supported");  // recognised positions do not move with lux
+  std::map<std::string, std::string> numbers;
+  for (size_t r = 1; r < rows.size(); ++r) numbers[rows[r][0]] = rows[r][3];
+  // One frame per cell in the synthetic run: C5's interval says it is GA-seed spread only.
+  EXPECT_NE(numbers["C5"].find("two-level bootstrap interval (frames, then trials within them; one "
+                               "frame per cell: GA-seed spread only)"),
+            std::string::npos)
+      << numbers["C5"];
   EXPECT_EQ(verdict["C6"], "supported");
   // fluorescent - LED = 0.2 - 2 lux / 3000 in both cloths: +0.133 at 100 lx, -0.267 at 700,
   // -0.667 at 1300: on 6 cells the paired test is not significant.
