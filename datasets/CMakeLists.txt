@@ -16,6 +16,7 @@ add_library(photomodel_datasets
   frame_source_factory.cc
   illuminant.cc
   image_io.cc
+  jpeg_structure.cc
   lab_deformation.cc
   natural_light.cc
   png_structure.cc

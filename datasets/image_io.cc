@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "datasets/jpeg_structure.h"
 #include "datasets/png_structure.h"
 #include "engine/error.h"
 #include "engine/input_file.h"
@@ -18,6 +19,10 @@ cv::Mat ReadImageRaw(const std::string& path) {
   if (HasPngSignature(path)) {
     const std::string problem = PngStructureProblem(path, /*headers_only=*/false);
     if (!problem.empty()) throw InputError(path, "cannot decode image (damaged PNG: " + problem + ")");
+  }
+  if (HasJpegSignature(path)) {
+    const std::string problem = JpegStructureProblem(path);
+    if (!problem.empty()) throw InputError(path, "cannot decode image (JPEG: " + problem + ")");
   }
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
@@ -102,6 +107,13 @@ bool ProbeImage(const std::string& path, int* width, int* height, int* channels,
     const std::string problem = PngStructureProblem(path, /*headers_only=*/true);
     if (!problem.empty()) {
       *error = "cannot decode image (damaged PNG: " + problem + ")";
+      return false;
+    }
+  }
+  if (HasJpegSignature(path)) {
+    const std::string problem = JpegStructureProblem(path);
+    if (!problem.empty()) {
+      *error = "cannot decode image (JPEG: " + problem + ")";
       return false;
     }
   }

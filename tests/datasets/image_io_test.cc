@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "datasets/jpeg_structure.h"
 #include "datasets/png_structure.h"
 #include "engine/error.h"
 
@@ -140,6 +141,34 @@ TEST_F(DamagedPngTest, FirstChunkMustBeIhdrAndTheFileMustEndWithIend) {
             std::string::npos);
   const std::string no_iend = Damaged("no_iend.png", bytes_.substr(0, bytes_.size() - 12));
   EXPECT_NE(PngStructureProblem(no_iend, false).find("without IEND"), std::string::npos);
+}
+
+// JPEG: a sound file reads; one with an IPTC (APP13) segment, whose parser in OpenImageIO 2.4
+// over-reads a malformed one (the image fuzzer found it), or with a segment running past the end
+// of the file is refused in our words before OpenImageIO sees it.
+TEST(JpegStructureTest, SoundJpegReadsAndIptcOrRunawaySegmentsAreRefused) {
+  cv::Mat rgb(40, 56, CV_8UC3, cv::Scalar(30, 120, 200));
+  const auto sound = TempPath("sound.jpg");
+  WriteImage(sound.string(), rgb);
+  ASSERT_TRUE(HasJpegSignature(sound.string()));
+  EXPECT_EQ(JpegStructureProblem(sound.string()), "");
+  EXPECT_EQ(ReadImageRgb8(sound.string()).size(), rgb.size());
+  std::ifstream in(sound, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+
+  const auto iptc = TempPath("iptc.jpg");
+  std::ofstream(iptc, std::ios::binary) << bytes.substr(0, 2) << std::string("\xFF\xED\x00\x0APhotosho", 12)
+                                        << bytes.substr(2);
+  EXPECT_NE(JpegStructureProblem(iptc.string()).find("APP13 (IPTC/Photoshop) metadata segment at byte 2"),
+            std::string::npos)
+      << JpegStructureProblem(iptc.string());
+  EXPECT_NE(ErrorOf(iptc.string()).find(iptc.string() + ": cannot decode image (JPEG: an APP13"), std::string::npos)
+      << ErrorOf(iptc.string());
+
+  const auto runaway = TempPath("runaway.jpg");
+  std::ofstream(runaway, std::ios::binary) << bytes.substr(0, 2) << std::string("\xFF\xE1\x7F\xFF", 4) << "Exif";
+  EXPECT_NE(JpegStructureProblem(runaway.string()).find("runs past the end of the file"), std::string::npos)
+      << JpegStructureProblem(runaway.string());
 }
 
 }  // namespace
