@@ -10,20 +10,30 @@
 #include "engine/input_file.h"
 
 namespace photomodel {
+namespace {
+
+// The structural checks made before OpenImageIO sees the file (datasets/png_structure.h,
+// jpeg_structure.h): "" when sound or of another format, else the message after the path.
+std::string PreDecodeProblem(const std::string& path, bool headers_only) {
+  if (HasPngSignature(path)) {
+    const std::string problem = PngStructureProblem(path, headers_only);
+    if (!problem.empty()) return "cannot decode image (damaged PNG: " + problem + ")";
+  } else if (HasJpegSignature(path)) {
+    const std::string problem = JpegStructureProblem(path);
+    if (!problem.empty()) return "cannot decode image (JPEG: " + problem + ")";
+  }
+  return "";
+}
+
+}  // namespace
 
 cv::Mat ReadImageRaw(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "image file not found");
   // A FIFO would block the decoder, /dev/zero never end (engine/input_file.h).
   if (RequireRegularInput(path, InputKind::kImage) == 0) throw InputError(path, "image file is empty");
-  if (HasPngSignature(path)) {
-    const std::string problem = PngStructureProblem(path, /*headers_only=*/false);
-    if (!problem.empty()) throw InputError(path, "cannot decode image (damaged PNG: " + problem + ")");
-  }
-  if (HasJpegSignature(path)) {
-    const std::string problem = JpegStructureProblem(path);
-    if (!problem.empty()) throw InputError(path, "cannot decode image (JPEG: " + problem + ")");
-  }
+  if (const std::string problem = PreDecodeProblem(path, /*headers_only=*/false); !problem.empty())
+    throw InputError(path, problem);
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     throw InputError(path, "cannot decode image (" + OIIO::geterror() + ")");
@@ -103,19 +113,9 @@ bool ProbeImage(const std::string& path, int* width, int* height, int* channels,
     if (error->rfind(path + ": ", 0) == 0) error->erase(0, path.size() + 2);
     return false;
   }
-  if (HasPngSignature(path)) {
-    const std::string problem = PngStructureProblem(path, /*headers_only=*/true);
-    if (!problem.empty()) {
-      *error = "cannot decode image (damaged PNG: " + problem + ")";
-      return false;
-    }
-  }
-  if (HasJpegSignature(path)) {
-    const std::string problem = JpegStructureProblem(path);
-    if (!problem.empty()) {
-      *error = "cannot decode image (JPEG: " + problem + ")";
-      return false;
-    }
+  if (std::string problem = PreDecodeProblem(path, /*headers_only=*/true); !problem.empty()) {
+    *error = std::move(problem);
+    return false;
   }
   auto in = OIIO::ImageInput::open(path);
   if (!in) {

@@ -65,6 +65,17 @@ TEST(DatasetTest, WriteReadCheckRoundTrip) {
   EXPECT_EQ(disk.Rig().left.camera.fx, simulated.Rig().left.camera.fx);
 }
 
+// The description (which a run's dataset hash covers) changes with any resolved setting, so a
+// spec naming an edited preset is another dataset for --resume and report --compare.
+TEST(DatasetTest, DescriptionCoversEveryResolvedSetting) {
+  const SimulationSettings base = TinySettings();
+  SimulationSettings deformed = base;
+  deformed.deformation.rms_mm = 20;
+  EXPECT_EQ(SimulatedFrameSource(base).Describe(), SimulatedFrameSource(TinySettings()).Describe());
+  EXPECT_NE(SimulatedFrameSource(base).Describe(), SimulatedFrameSource(deformed).Describe());
+  EXPECT_NE(SimulatedFrameSource(base).Describe().find(", settings "), std::string::npos);
+}
+
 TEST(DatasetTest, SameSeedGivesTheSameBytes) {
   const std::string a = WriteTiny("bytes_a"), b = WriteTiny("bytes_b");
   for (const auto& entry : fs::recursive_directory_iterator(a)) {
