@@ -31,7 +31,7 @@ std::string Inline(const std::string& text) {
   return s;
 }
 
-struct BlockWriter {
+struct HtmlBlockWriter {
   std::ostringstream& out;
   void operator()(const Paragraph& p) const { out << "<p>" << Inline(p.text) << "</p>\n"; }
   void operator()(const BulletList& l) const {
@@ -122,7 +122,7 @@ std::string RenderHtml(const ReportDocument& d) {
   out << "</nav>\n";
   for (const auto& s : d.sections) {
     out << "<section id=\"" << HtmlEscape(s.id) << "\">\n<h2>" << HtmlEscape(s.title) << "</h2>\n";
-    for (const auto& b : s.blocks) std::visit(BlockWriter{out}, b);
+    for (const auto& b : s.blocks) std::visit(HtmlBlockWriter{out}, b);
     out << "</section>\n";
   }
   out << "</body>\n</html>\n";

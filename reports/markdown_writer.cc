@@ -18,7 +18,7 @@ std::string EscapeCell(const std::string& text) {
   return out;
 }
 
-struct BlockWriter {
+struct MarkdownBlockWriter {
   std::ostringstream& out;
   void operator()(const Paragraph& p) const { out << p.text << "\n\n"; }
   void operator()(const BulletList& l) const {
@@ -86,7 +86,7 @@ std::string RenderMarkdown(const ReportDocument& d) {
   out << "\n\n";
   for (const auto& s : d.sections) {
     out << "<a id=\"" << s.id << "\"></a>\n\n## " << s.title << "\n\n";
-    for (const auto& b : s.blocks) std::visit(BlockWriter{out}, b);
+    for (const auto& b : s.blocks) std::visit(MarkdownBlockWriter{out}, b);
   }
   return out.str();
 }

@@ -5,7 +5,7 @@
 namespace photomodel {
 namespace {
 
-constexpr std::array<const char*, 8> kOkabeIto = {"#E69F00", "#56B4E9", "#009E73", "#0072B2",
+constexpr std::array<const char*, kSeriesColours> kOkabeIto = {"#E69F00", "#56B4E9", "#009E73", "#0072B2",
                                                   "#D55E00", "#CC79A7", "#000000", "#F0E442"};
 constexpr std::array<const char*, 9> kViridis = {"#440154", "#472D7B", "#3B528B",
                                                  "#2C728E", "#21908C", "#27AD81",

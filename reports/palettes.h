@@ -12,6 +12,9 @@
 
 namespace photomodel {
 
+// How many series colours there are before they repeat: figures draw at most this many series.
+constexpr size_t kSeriesColours = 8;
+
 // The k-th series colour ("#E69F00", ...), cycling through the eight Okabe-Ito colours: orange,
 // sky blue, bluish green, blue, vermillion, reddish purple, black, then yellow (last: it is faint
 // on white).

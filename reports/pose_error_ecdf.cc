@@ -11,14 +11,12 @@
 namespace photomodel {
 namespace {
 
-struct Metric {
+struct ErrorMetric {
   const char* name;   // CSV and data comments
   const char* label;  // axis
   TrialValue error;
   double tolerance;
 };
-
-constexpr size_t kMaxDrawn = 8;  // the Okabe-Ito palette's colours
 
 bool HasTruth(const TrialRecord& t) { return t.ground_truth || t.translation_error_mm; }
 
@@ -56,7 +54,7 @@ double ErrorEcdfAt(const ErrorEcdf& ecdf, double x) {
 }
 
 void AddPoseErrorEcdf(const ReportContext& c, Section& s) {
-  const std::vector<Metric> metrics = {
+  const std::vector<ErrorMetric> metrics = {
       {"te_mm", "translation error te (mm, log scale)", TranslationError, c.position_tolerance_mm},
       {"re_deg", "rotation error re (deg, log scale)", RotationError, c.rotation_tolerance_deg}};
   std::vector<CurveGroup> groups;
@@ -77,10 +75,10 @@ void AddPoseErrorEcdf(const ReportContext& c, Section& s) {
                        Cell::Number(static_cast<double>(i + 1) / static_cast<double>(e.trials_with_truth), 4),
                        Cell::Integer(static_cast<long long>(e.trials_with_truth))});
     }
-  // More methods than the palette has colours: the kMaxDrawn with the most trials within both
-  // tolerances (te and re ECDFs at the tolerance, averaged), best first; the CSV keeps them all.
+  // More methods than the palette has colours: the kSeriesColours methods with the most trials
+  // within both tolerances (te and re ECDFs at the tolerance, averaged), best first; the CSV keeps them all.
   const size_t all_groups = groups.size();
-  if (groups.size() > kMaxDrawn) {
+  if (groups.size() > kSeriesColours) {
     const auto score = [&](const CurveGroup& g) {
       double sum = 0;
       for (const auto& m : metrics) {
@@ -94,7 +92,7 @@ void AddPoseErrorEcdf(const ReportContext& c, Section& s) {
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<CurveGroup> kept;
-    for (size_t i = 0; i < kMaxDrawn; ++i) kept.push_back(groups[ranked[i].second]);
+    for (size_t i = 0; i < kSeriesColours; ++i) kept.push_back(groups[ranked[i].second]);
     groups = std::move(kept);
   }
 

@@ -24,7 +24,7 @@ constexpr size_t kMaxCellRows = 40;
 
 enum class Kind { kSuccess, kFitness, kEvaluations, kCpuPerEvaluation, kWallSeconds };
 
-struct Metric {
+struct GatedMetric {
   Kind kind;
   std::string name;
   std::function<double(const TrialRecord&)> value;  // NaN: not measurable for this trial
@@ -39,7 +39,7 @@ bool AllHaveCorrect(const std::vector<TrialRecord>& trials) {
   return std::all_of(trials.begin(), trials.end(), [](const TrialRecord& t) { return t.correct; });
 }
 
-std::vector<Metric> Metrics(bool use_correct, const ComparisonOptions& o) {
+std::vector<GatedMetric> Metrics(bool use_correct, const ComparisonOptions& o) {
   const ComparisonTolerances& tol = o.tolerances;
   return {
       {Kind::kSuccess, "success rate",
@@ -70,7 +70,7 @@ uint64_t SeedOf(const std::string& scope, const std::string& metric) {
 }
 
 MetricComparison Paired(const std::string& scope, const std::vector<TrialPair>& pairs,
-                        const Metric& metric) {
+                        const GatedMetric& metric) {
   MetricComparison m;
   m.scope = scope;
   m.metric = metric.name;
@@ -124,7 +124,7 @@ MetricComparison Paired(const std::string& scope, const std::vector<TrialPair>& 
 }
 
 MetricComparison Unpaired(const std::string& scope, const std::vector<const TrialRecord*>& a,
-                          const std::vector<const TrialRecord*>& b, const Metric& metric) {
+                          const std::vector<const TrialRecord*>& b, const GatedMetric& metric) {
   MetricComparison m;
   m.scope = scope;
   m.metric = metric.name;
@@ -157,7 +157,7 @@ MetricComparison Unpaired(const std::string& scope, const std::vector<const Tria
 
 // Verdicts after Holm within the family. `family_size` counts the family's tests: a comparison
 // whose most extreme outcome could not survive Holm's first step cannot decide anything.
-void Judge(MetricComparison& m, const Metric& metric, size_t family_size, double alpha) {
+void Judge(MetricComparison& m, const GatedMetric& metric, size_t family_size, double alpha) {
   if (!m.gated) {
     m.verdict = "listed, not gated";
     return;
@@ -181,7 +181,7 @@ void Judge(MetricComparison& m, const Metric& metric, size_t family_size, double
 }
 
 // Holm over the gated comparisons of one family, then verdicts.
-void DecideFamily(std::vector<MetricComparison>& family, const std::vector<const Metric*>& metrics,
+void DecideFamily(std::vector<MetricComparison>& family, const std::vector<const GatedMetric*>& metrics,
                   double alpha) {
   std::vector<double> p;
   for (const auto& m : family) p.push_back(m.gated && m.result.valid ? m.result.p_value : NAN);
@@ -286,10 +286,10 @@ RunComparison CompareRuns(const RunData& a, const RunData& b, const ComparisonOp
   const auto trials_a = Select(a.trials, all), trials_b = Select(b.trials, all);
   const std::vector<TrialPair> pairs = PairTrials(trials_a, trials_b);
   c.comparability = CheckComparability(a, b, pairs.size());
-  const std::vector<Metric> metrics = Metrics(use_correct, options);
+  const std::vector<GatedMetric> metrics = Metrics(use_correct, options);
   const double alpha = options.tolerances.alpha;
 
-  std::vector<const Metric*> overall_metrics;
+  std::vector<const GatedMetric*> overall_metrics;
   for (const auto& metric : metrics) {
     c.overall.push_back(pairs.empty() ? Unpaired("all", trials_a, trials_b, metric)
                                       : Paired("all", pairs, metric));
@@ -306,7 +306,7 @@ RunComparison CompareRuns(const RunData& a, const RunData& b, const ComparisonOp
     if (!by_cell.count(name)) order.push_back(name);
     by_cell[name].push_back(p);
   }
-  std::vector<const Metric*> cell_metrics;
+  std::vector<const GatedMetric*> cell_metrics;
   if (by_cell.size() > 1)
     for (const auto& name : order)
       for (const auto& metric : metrics) {

@@ -64,14 +64,12 @@ std::vector<double> Budgets(const std::vector<TrialRecord>& all) {
 }
 
 // More methods than the palette has colours do not make a readable figure: then the
-// kMaxDrawn with the largest area under the ECDF (its mean over the log-spaced budgets, COCO's
-// way of summarising a runtime distribution), best first.
-constexpr size_t kMaxDrawn = 8;
-
+// kSeriesColours curves with the largest area under the ECDF (its mean over the log-spaced
+// budgets, COCO's way of summarising a runtime distribution), best first.
 std::vector<size_t> DrawnCurves(const Curves& curves, const std::vector<double>& budgets) {
   std::vector<size_t> drawn(curves.curves.size());
   for (size_t k = 0; k < drawn.size(); ++k) drawn[k] = k;
-  if (drawn.size() <= kMaxDrawn) return drawn;
+  if (drawn.size() <= kSeriesColours) return drawn;
   std::vector<double> area(drawn.size(), 0);
   for (size_t k = 0; k < drawn.size(); ++k)
     for (double b : budgets) {
@@ -79,7 +77,7 @@ std::vector<size_t> DrawnCurves(const Curves& curves, const std::vector<double>&
       area[k] += (std::isnan(v) ? 0 : v) / static_cast<double>(budgets.size());
     }
   std::stable_sort(drawn.begin(), drawn.end(), [&](size_t a, size_t b) { return area[a] > area[b]; });
-  drawn.resize(kMaxDrawn);
+  drawn.resize(kSeriesColours);
   return drawn;
 }
 

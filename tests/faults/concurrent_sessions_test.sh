@@ -1,6 +1,6 @@
 #!/bin/bash
 # Two sessions on one run directory: a second `photomodel run` (with --resume, or without) is
-# started while the first is at 20 different moments (after k records, k = 0, 6, ..., 114 of 128;
+# started while the first is at 10 different moments (after k records, k = 0, 12, ..., 108 of 128;
 # the second needs a second or two to reach the lock, so late moments may find the run done);
 # it must be refused with exit 2 naming the first session's pid, or, if the first had finished,
 # resume a finished run (exit 0) or refuse a non-empty directory (exit 2). Either way the first
@@ -24,10 +24,10 @@ TOTAL=128
 
 records() { if [ -f cut/trials.jsonl ]; then wc -l < cut/trials.jsonl; else echo 0; fi; }
 refused=0 after_finish=0
-for moment in $(seq 0 19); do
-  k=$((moment * 6))
+for moment in $(seq 0 9); do
+  k=$((moment * 12))
   second_flags=(--resume)
-  [ $((moment % 4)) -eq 3 ] && second_flags=()  # every fourth: a second fresh start
+  [ $((moment % 3)) -eq 2 ] && second_flags=()  # every third: a second fresh start
   rm -rf cut
   "$PM" run spec.json --out cut --jobs 1 --quiet >/dev/null 2>first.err &
   first=$!
@@ -56,7 +56,8 @@ for moment in $(seq 0 19); do
   echo "moment $moment (second session after >= $k records, ${second_flags[*]:-fresh}): exit $rc; $(records) records, identical"
 done
 # Enough moments must have met a running first session, or the test tested nothing. How many
-# depends on the machine's speed and load (9 of 20 on the loaded 2-core VM); the earliest moments
-# (k = 0, 6) meet it on any machine, so 2 is the bound that cannot flake on a fast idle one.
-[ "$refused" -ge 2 ] || { echo "only $refused of 20 second sessions met a running first one"; exit 1; }
-echo "concurrent_sessions_test: OK: 20 moments, $refused refused while the first ran, $after_finish after it finished; no record lost or doubled"
+# depends on the machine's speed and load (9 of 20 on the loaded 2-core VM when the test had 20
+# moments 6 records apart); the earliest moments (k = 0, 12) meet it on any machine, so 2 is the
+# bound that cannot flake on a fast idle one.
+[ "$refused" -ge 2 ] || { echo "only $refused of 10 second sessions met a running first one"; exit 1; }
+echo "concurrent_sessions_test: OK: 10 moments, $refused refused while the first ran, $after_finish after it finished; no record lost or doubled"

@@ -14,7 +14,7 @@ Json Resolved(const Json& simulate) {
 
 FitParameterSet Parse(const Json& j) { return FitParameterSetFromJson(JsonReader(j, "set.json")); }
 
-std::string ErrorOf(const Json& j) {
+std::string ParameterSetError(const Json& j) {
   try {
     Parse(j);
   } catch (const InputError& e) {
@@ -45,30 +45,30 @@ TEST(FitParameters, ReadsNumbersAndChoices) {
 }
 
 TEST(FitParameters, BadSetsNameTheFileAndField) {
-  const std::string reversed = ErrorOf(Json{{"parameters", {Number("/light_tilt_deg", 50, 10)}}});
+  const std::string reversed = ParameterSetError(Json{{"parameters", {Number("/light_tilt_deg", 50, 10)}}});
   EXPECT_NE(reversed.find("set.json: parameters[0].upper"), std::string::npos) << reversed;
   EXPECT_NE(reversed.find("reversed"), std::string::npos) << reversed;
 
   Json seven = Json::array();
   for (int i = 0; i < 7; ++i) seven.push_back(Number("/p" + std::to_string(i), 0, 1));
-  const std::string too_many = ErrorOf(Json{{"parameters", seven}});
+  const std::string too_many = ParameterSetError(Json{{"parameters", seven}});
   EXPECT_NE(too_many.find("set.json: parameters"), std::string::npos) << too_many;
   EXPECT_NE(too_many.find("at most 6"), std::string::npos) << too_many;
 
-  const std::string not_pointer = ErrorOf(Json{{"parameters", {Number("light_tilt_deg", 0, 1)}}});
+  const std::string not_pointer = ParameterSetError(Json{{"parameters", {Number("light_tilt_deg", 0, 1)}}});
   EXPECT_NE(not_pointer.find("parameters[0].pointer"), std::string::npos) << not_pointer;
 
   const std::string twice =
-      ErrorOf(Json{{"parameters", {Number("/light_tilt_deg", 0, 1), Number("/light_tilt_deg", 0, 2)}}});
+      ParameterSetError(Json{{"parameters", {Number("/light_tilt_deg", 0, 1), Number("/light_tilt_deg", 0, 2)}}});
   EXPECT_NE(twice.find("parameters[1].pointer"), std::string::npos) << twice;
 
   Json no_source = Number("/light_tilt_deg", 0, 1);
   no_source.erase("source");
-  EXPECT_NE(ErrorOf(Json{{"parameters", {no_source}}}).find("parameters[0].source"), std::string::npos);
-  EXPECT_NE(ErrorOf(Json{{"parameters", {{{"pointer", "/a"}, {"kind", "choice"}, {"choices", {1}}, {"source", "s"}}}}})
+  EXPECT_NE(ParameterSetError(Json{{"parameters", {no_source}}}).find("parameters[0].source"), std::string::npos);
+  EXPECT_NE(ParameterSetError(Json{{"parameters", {{{"pointer", "/a"}, {"kind", "choice"}, {"choices", {1}}, {"source", "s"}}}}})
                 .find("at least two"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(Json{{"parameters", Json::array()}}).find("at least one"), std::string::npos);
+  EXPECT_NE(ParameterSetError(Json{{"parameters", Json::array()}}).find("at least one"), std::string::npos);
 }
 
 TEST(FitParameters, UnknownPointerIsNamedWithTheParameter) {

@@ -8,7 +8,7 @@
 namespace photomodel {
 namespace {
 
-std::string ErrorOf(const std::string& csv) {
+std::string TableError(const std::string& csv) {
   try {
     ParseFitnessTableCsv(csv, "t.csv");
   } catch (const InputError& e) {
@@ -32,18 +32,18 @@ TEST(MeasuredTable, ReadsCsvInAnyColumnOrder) {
 
 TEST(MeasuredTable, BadCsvNamesFileLineAndColumn) {
   const std::string header = "cloth,light_source,lux,fitness\n";
-  EXPECT_NE(ErrorOf(header + "No.1,led,abc,0.5\n").find("t.csv:2:3"), std::string::npos);
-  EXPECT_NE(ErrorOf(header + "No.1,led,abc,0.5\n").find("lux"), std::string::npos);
-  EXPECT_NE(ErrorOf(header + "No.1,led,100,x\n").find("t.csv:2:4"), std::string::npos);
-  EXPECT_NE(ErrorOf(header + "No.1,led,-5,0.5\n").find("t.csv:2:3"), std::string::npos);
-  EXPECT_NE(ErrorOf(header + "No.1,led,100,nan\n").find("t.csv:2:4"), std::string::npos);
-  EXPECT_NE(ErrorOf(header + "No.1,led,100\n").find("t.csv:2: expected 4 fields"), std::string::npos);
-  EXPECT_NE(ErrorOf(header + "No.1,led,100,0.5\nNo.1,led,100,0.6\n").find("t.csv:3"), std::string::npos);
-  EXPECT_NE(ErrorOf(header + ",led,100,0.5\n").find("t.csv:2:1"), std::string::npos);
-  EXPECT_NE(ErrorOf("cloth,light,lux,fitness\n").find("t.csv:1:2: unknown column \"light\""), std::string::npos);
-  EXPECT_NE(ErrorOf("cloth,lux,fitness\n").find("no column \"light_source\""), std::string::npos);
-  EXPECT_NE(ErrorOf("").find("empty table"), std::string::npos);
-  EXPECT_NE(ErrorOf(header).find("no cells"), std::string::npos);
+  EXPECT_NE(TableError(header + "No.1,led,abc,0.5\n").find("t.csv:2:3"), std::string::npos);
+  EXPECT_NE(TableError(header + "No.1,led,abc,0.5\n").find("lux"), std::string::npos);
+  EXPECT_NE(TableError(header + "No.1,led,100,x\n").find("t.csv:2:4"), std::string::npos);
+  EXPECT_NE(TableError(header + "No.1,led,-5,0.5\n").find("t.csv:2:3"), std::string::npos);
+  EXPECT_NE(TableError(header + "No.1,led,100,nan\n").find("t.csv:2:4"), std::string::npos);
+  EXPECT_NE(TableError(header + "No.1,led,100\n").find("t.csv:2: expected 4 fields"), std::string::npos);
+  EXPECT_NE(TableError(header + "No.1,led,100,0.5\nNo.1,led,100,0.6\n").find("t.csv:3"), std::string::npos);
+  EXPECT_NE(TableError(header + ",led,100,0.5\n").find("t.csv:2:1"), std::string::npos);
+  EXPECT_NE(TableError("cloth,light,lux,fitness\n").find("t.csv:1:2: unknown column \"light\""), std::string::npos);
+  EXPECT_NE(TableError("cloth,lux,fitness\n").find("no column \"light_source\""), std::string::npos);
+  EXPECT_NE(TableError("").find("empty table"), std::string::npos);
+  EXPECT_NE(TableError(header).find("no cells"), std::string::npos);
   EXPECT_THROW(ReadFitnessTableCsv("/nonexistent/table.csv"), InputError);
 }
 

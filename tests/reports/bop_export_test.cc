@@ -17,6 +17,7 @@
 #include "reports/bop_results.h"
 #include "tests/reports/bop_toolkit_rules.h"
 #include "tests/reports/synthetic_run.h"
+#include "tests/util/file_text.h"
 
 namespace photomodel {
 namespace {
@@ -24,12 +25,7 @@ namespace fs = std::filesystem;
 using testing::CheckBopResults;
 using testing::ParseResultFilename;
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::ReadFileText;
 
 // --- The rules themselves: each can fail, on the cases the issue reports. ---
 
@@ -149,7 +145,7 @@ TEST_F(BopExportOfSyntheticRun, EveryResultsFilePassesTheToolkitRules) {
     EXPECT_EQ(parsed.dataset, "synthetic") << name;
     EXPECT_EQ(parsed.split, "test") << name;
     EXPECT_FALSE(parsed.split_type) << name;
-    const auto check = CheckBopResults(Slurp(entry.path()));
+    const auto check = CheckBopResults(ReadFileText(entry.path()));
     EXPECT_TRUE(check.passed) << name << ": " << check.message;
     EXPECT_EQ(check.rows.size(), 12u) << name;
     EXPECT_EQ(testing::MaxEstimatesPerTarget(check.rows), 1) << name;
@@ -168,7 +164,7 @@ TEST_F(BopExportOfSyntheticRun, EveryResultsFilePassesTheToolkitRules) {
 TEST_F(BopExportOfSyntheticRun, BestTrialFileTakesTheHighestFitnessAndTheFramesTotalTime) {
   const RunData run = ReadRun(run_dir_);
   ExportBop(run, out_, "synthetic");
-  const auto best = CheckBopResults(Slurp(out_ + "/results/photomodel-default_synthetic-test.csv"));
+  const auto best = CheckBopResults(ReadFileText(out_ + "/results/photomodel-default_synthetic-test.csv"));
   ASSERT_TRUE(best.passed) << best.message;
   // Scene 1 = (fluorescent, 100 lx); im 0 = No.2, im 1 = No.11 (natural order). The synthetic
   // fitness grows with the trial index, so trial 2 is the best; its x is 2 + 3 * 2 mm.
@@ -181,10 +177,10 @@ TEST_F(BopExportOfSyntheticRun, BestTrialFileTakesTheHighestFitnessAndTheFramesT
   EXPECT_DOUBLE_EQ(row.t.z(), 685.0);
   EXPECT_NEAR(row.time, 0.5 + 0.51 + 0.52, 1e-12);  // all three trials ran to pick the best
   const auto trial1 =
-      CheckBopResults(Slurp(out_ + "/results/photomodel-default-trial1_synthetic-test.csv"));
+      CheckBopResults(ReadFileText(out_ + "/results/photomodel-default-trial1_synthetic-test.csv"));
   EXPECT_DOUBLE_EQ(trial1.rows[0].t.x(), 5.0);
   EXPECT_DOUBLE_EQ(trial1.rows[0].time, 0.51);
-  EXPECT_EQ(Slurp(out_ + "/result_files.csv"),
+  EXPECT_EQ(ReadFileText(out_ + "/result_files.csv"),
             "file,setting,trial,estimates\n"
             "photomodel-default_synthetic-test.csv,default,best,12\n"
             "photomodel-default-trial0_synthetic-test.csv,default,0,12\n"
@@ -227,7 +223,7 @@ TEST_F(BopExportOfSyntheticRun, DatasetHoldsWhatThePoseEvaluationReads) {
   EXPECT_EQ(params["obj_ids"], Json({1, 2}));
   EXPECT_EQ(params["scene_ids"], Json({1, 2, 3, 4, 5, 6}));
   EXPECT_EQ(params["im_size"], Json({640, 480}));
-  const std::string frames = Slurp(root + "/frames.csv");
+  const std::string frames = ReadFileText(root + "/frames.csv");
   EXPECT_EQ(frames.substr(0, frames.find('\n', frames.find('\n') + 1) + 1),
             "scene_id,im_id,obj_id,cloth,light_source,lux,repeat,ground_truth\n"
             "1,0,1,No.2,fluorescent,100,0,yes\n");

@@ -14,17 +14,13 @@
 #include "reports/report.h"
 #include "tests/reports/bop_toolkit_rules.h"
 #include "tests/reports/synthetic_run.h"
+#include "tests/util/file_text.h"
 
 namespace photomodel {
 namespace {
 namespace fs = std::filesystem;
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::ReadFileText;
 
 // The tiny case. Both cloths: S_in = the corners (+-50, +-30, 0) mm (diameter sqrt(13600));
 // truth at (0, 0, 685) mm, unturned. The left camera: f = 1000 px, centre (320, 240), 640 x 480,
@@ -112,10 +108,10 @@ TEST(BopMetrics, ToolkitFormulasOnTheExportEqualHandValuesAndTheReport) {
   const Json gt = ReadJsonFile(root + "/test/000001/scene_gt.json");
   const Json camera = ReadJsonFile(root + "/test/000001/scene_camera.json");
   const auto results =
-      testing::CheckBopResults(Slurp(out + "/bop/results/photomodel-default_tiny-test.csv"));
+      testing::CheckBopResults(ReadFileText(out + "/bop/results/photomodel-default_tiny-test.csv"));
   ASSERT_TRUE(results.passed) << results.message;
   ASSERT_EQ(results.rows.size(), 2u);
-  const std::string report_csv = Slurp(out + "/tables/pose_errors_model_by_cloth.csv");
+  const std::string report_csv = ReadFileText(out + "/tables/pose_errors_model_by_cloth.csv");
 
   struct Expected {
     const char* cloth;

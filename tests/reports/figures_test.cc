@@ -19,6 +19,7 @@
 #include "reports/runtime_ecdf.h"
 #include "reports/trial_groups.h"
 #include "tests/reports/synthetic_run.h"
+#include "tests/util/file_text.h"
 
 namespace photomodel {
 namespace {
@@ -273,8 +274,8 @@ TEST(RuntimeEcdf, ManySettingsDrawTheEightBest) {
     for (int repeat = 0; repeat < 2; ++repeat) {
       // Setting sK reaches F = 1 after 60 (K + 1) evaluations; all reach it, the later the worse.
       TrialRecord t = HistoryTrial("No.1", repeat, {{60, 0.1}, {60 * (k + 1), 1.0}, {1000, 1.0}});
-      t.setting = "s";
-      t.setting += std::to_string(k);
+      // std::string on both sides: gcc 12 warns falsely on a literal here in a unity build.
+      t.setting = std::string("s") + std::to_string(k);
       t.ground_truth = Pose{};
       t.translation_error_mm = 1.0 + k;  // worse settings, larger errors
       t.rotation_error_deg = 1.0;
@@ -384,17 +385,15 @@ TEST_F(FiguresTest, ReportWritesTheNewFiguresAndCsvOnlyTables) {
   for (const char* table : {"runtime_ecdf", "runtime_ecdf_problems", "runtime_ecdf_summary",
                             "pose_error_ecdf"})
     EXPECT_TRUE(fs::exists(out / "tables" / (std::string(table) + ".csv"))) << table;
-  std::ifstream in(out / "index.html");
-  std::stringstream html;
-  html << in.rdbuf();
+  const std::string html = testing::ReadFileText(out / "index.html");
   // CSV-only tables are a line with the link, not a table on the page.
-  EXPECT_EQ(html.str().find("<table id=\"runtime_ecdf\">"), std::string::npos);
-  EXPECT_NE(html.str().find("<a href=\"tables/runtime_ecdf.csv\">"), std::string::npos);
-  EXPECT_NE(html.str().find("<table id=\"runtime_ecdf_summary\">"), std::string::npos);
+  EXPECT_EQ(html.find("<table id=\"runtime_ecdf\">"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"tables/runtime_ecdf.csv\">"), std::string::npos);
+  EXPECT_NE(html.find("<table id=\"runtime_ecdf_summary\">"), std::string::npos);
   // The scatter follows the findings box.
-  const size_t findings = html.str().find("<section id=\"findings\">");
-  const size_t scatter = html.str().find("fig-paper_scatter");
-  const size_t fitness = html.str().find("<section id=\"fitness\">");
+  const size_t findings = html.find("<section id=\"findings\">");
+  const size_t scatter = html.find("fig-paper_scatter");
+  const size_t fitness = html.find("<section id=\"fitness\">");
   EXPECT_LT(findings, scatter);
   EXPECT_LT(scatter, fitness);
 }

@@ -15,21 +15,17 @@
 #include "reports/claims.h"
 #include "reports/statistics.h"
 #include "tests/reports/synthetic_run.h"
+#include "tests/util/file_text.h"
 
 namespace photomodel {
 namespace {
 namespace fs = std::filesystem;
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFileText;
 
 std::vector<std::vector<std::string>> ReadCsv(const fs::path& path) {
   std::vector<std::vector<std::string>> rows;
-  std::stringstream in(ReadText(path));
+  std::stringstream in(ReadFileText(path));
   std::string line;
   while (std::getline(in, line)) {
     // RFC 4180 fields: quoted when they hold commas or quotes ("" is a quote).
@@ -77,8 +73,8 @@ class ReportTest : public ::testing::Test {
 TEST_F(ReportTest, HasEverySectionAndFile) {
   WriteReport(dir_, "");
   const fs::path out = fs::path(dir_) / "report";
-  const std::string md = ReadText(out / "report.md");
-  const std::string html = ReadText(out / "index.html");
+  const std::string md = ReadFileText(out / "report.md");
+  const std::string html = ReadFileText(out / "index.html");
   for (const char* id : {"overview", "fitness", "claims", "distributions", "pose_accuracy",
                          "recognition", "convergence", "timing", "settings", "files"}) {
     EXPECT_NE(md.find(std::string("<a id=\"") + id + "\">"), std::string::npos) << id;
@@ -111,7 +107,7 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
 
 TEST_F(ReportTest, TitleNamesTheExperimentAndTheRunDirectory) {
   WriteReport(dir_, dir_ + "/out");
-  const std::string md = ReadText(fs::path(dir_) / "out" / "report.md");
+  const std::string md = ReadFileText(fs::path(dir_) / "out" / "report.md");
   const std::string folder = fs::path(dir_).filename().string();
   EXPECT_EQ(md.substr(0, md.find('\n')), "# photomodel report: synthetic (" + folder + ")");
 }
@@ -243,7 +239,7 @@ TEST_F(ReportTest, WithoutModelsAddMssdMspdAreSaidToBeNotComputable) {
   fs::remove_all(fs::path(dir_) / "models");
   fs::remove(fs::path(dir_) / "rig.json");
   WriteReport(dir_, dir_ + "/out");
-  const std::string md = ReadText(fs::path(dir_) / "out" / "report.md");
+  const std::string md = ReadFileText(fs::path(dir_) / "out" / "report.md");
   EXPECT_NE(md.find("ADD, MSSD and MSPD are **not computable**"), std::string::npos);
   EXPECT_FALSE(fs::exists(fs::path(dir_) / "out" / "tables" / "pose_errors_model.csv"));
 }
@@ -304,14 +300,14 @@ TEST_F(ReportTest, ClaimsOnTheSyntheticRun) {
 // The report opens with the findings box; --sections keeps only the named sections.
 TEST_F(ReportTest, FindingsComeFirstAndSectionsChoose) {
   WriteReport(dir_, dir_ + "/out");
-  const std::string html = ReadText(fs::path(dir_) / "out" / "index.html");
+  const std::string html = ReadFileText(fs::path(dir_) / "out" / "index.html");
   ASSERT_NE(html.find("<section id=\"findings\">"), std::string::npos);
   EXPECT_LT(html.find("<section id=\"findings\">"), html.find("<section id=\"overview\">"));
-  const std::string md = ReadText(fs::path(dir_) / "out" / "report.md");
+  const std::string md = ReadFileText(fs::path(dir_) / "out" / "report.md");
   EXPECT_NE(md.find("Correct pose: 1.000 [1.000, 1.000]"), std::string::npos);  // all correct
   EXPECT_NE(md.find("C2 inconclusive"), std::string::npos);
   WriteReport(dir_, dir_ + "/only", {"findings", "claims"});
-  const std::string only = ReadText(fs::path(dir_) / "only" / "index.html");
+  const std::string only = ReadFileText(fs::path(dir_) / "only" / "index.html");
   EXPECT_NE(only.find("<section id=\"claims\">"), std::string::npos);
   EXPECT_EQ(only.find("<section id=\"overview\">"), std::string::npos);
   EXPECT_THROW(WriteReport(dir_, dir_ + "/bad", {"nope"}), InputError);
@@ -347,7 +343,9 @@ TEST(Claims, C6CountsASymmetricTurnAsTheTruth) {
            {"fluorescent", 1300}, {"led", 100}, {"led", 400}, {"led", 1000}, {"led", 1300}}) {
     Distribution d;
     d.kind = Distribution::Kind::kAngle;
-    d.cloth = "No.11";
+    // Assigned from std::string: gcc 12 at -O3 warns falsely (-Wstringop-overflow) on assigning
+    // this literal once the test is inlined into a unity-build batch.
+    d.cloth = std::string("No.11");
     d.axis = "z";
     d.light_source = light;
     d.lux = lux;
@@ -483,19 +481,19 @@ TEST_F(ReportTest, WithoutGnuplotTheReportIsStillWritten) {
   setenv("PHOTOMODEL_GNUPLOT", "/nonexistent/gnuplot", 1);
   WriteReport(dir_, dir_ + "/nognuplot");
   const fs::path out = fs::path(dir_) / "nognuplot";
-  const std::string md = ReadText(out / "report.md");
+  const std::string md = ReadFileText(out / "report.md");
   EXPECT_NE(md.find("skipped because gnuplot is not installed"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "tables" / "fitness.csv"));
   EXPECT_TRUE(fs::exists(out / "figures" / "fitness_per_cloth_led.gp"));
   EXPECT_FALSE(fs::exists(out / "figures" / "fitness_per_cloth_led.png"));
-  EXPECT_NE(ReadText(out / "index.html").find("Figure not drawn"), std::string::npos);
+  EXPECT_NE(ReadFileText(out / "index.html").find("Figure not drawn"), std::string::npos);
 }
 
 TEST_F(ReportTest, WithGnuplotEveryFigureIsDrawnAndReferenced) {
   if (std::system("gnuplot --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   WriteReport(dir_, dir_ + "/out");
   const fs::path out = fs::path(dir_) / "out";
-  const std::string html = ReadText(out / "index.html");
+  const std::string html = ReadFileText(out / "index.html");
   size_t images = 0;
   for (size_t p = html.find("<img src=\""); p != std::string::npos;
        p = html.find("<img src=\"", p + 1)) {
@@ -513,7 +511,7 @@ TEST_F(ReportTest, EmptyRunStillReports) {
   std::ofstream(dir_ + "/trials.jsonl", std::ios::trunc).close();
   fs::remove_all(fs::path(dir_) / "distributions");
   WriteReport(dir_, dir_ + "/empty");
-  EXPECT_NE(ReadText(fs::path(dir_) / "empty" / "report.md").find("No finished trials"),
+  EXPECT_NE(ReadFileText(fs::path(dir_) / "empty" / "report.md").find("No finished trials"),
             std::string::npos);
 }
 

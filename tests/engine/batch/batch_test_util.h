@@ -11,6 +11,7 @@
 #include "engine/batch/results_store.h"
 #include "engine/batch/synthetic_frame_source.h"
 #include "engine/batch/trial_record.h"
+#include "tests/util/file_text.h"
 
 namespace photomodel::testing {
 
@@ -49,12 +50,7 @@ inline std::string TempDir(const std::string& name) {
   return dir.string();
 }
 
-inline std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+inline std::string ReadText(const std::string& path) { return testing::ReadFileText(path); }
 
 // The records of a run without the machine-dependent timings.
 inline std::vector<Json> Records(const std::string& run_dir) {
