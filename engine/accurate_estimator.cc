@@ -43,27 +43,35 @@ void AccurateOptions::Validate(const std::string& where) const {
   if (refine_origin != "silhouette" && refine_origin != "s_in")
     throw InputError(where + ".refine_origin", "expected \"silhouette\" or \"s_in\", got \"" + refine_origin + "\"");
   if (screen_evaluations < 0) throw InputError(where + ".screen_evaluations", "expected value >= 0");
-  if (!refine_model.is_null()) RefinementModelOptions(ModelOptions{}, *this);  // throws on a bad field
+  // Throw on a bad field, naming it.
+  ChangedModelOptions(ModelOptions{}, refine_model, where + ".refine_model");
+  ChangedModelOptions(ModelOptions{}, search_model, where + ".search_model");
+}
+
+std::optional<ModelOptions> ChangedModelOptions(const ModelOptions& model, const Json& changes, const std::string& field) {
+  if (changes.is_null()) return std::nullopt;
+  JsonReader(changes, field).RequireObject();
+  Json merged = ModelOptionsToJson(model);
+  merged.update(changes);
+  return ModelOptionsFromJson(JsonReader(merged, field));
 }
 
 std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, const AccurateOptions& options) {
-  if (options.refine_model.is_null()) return std::nullopt;
-  JsonReader(options.refine_model, "accurate", "refine_model").RequireObject();
-  Json merged = ModelOptionsToJson(model);
-  merged.update(options.refine_model);
-  return ModelOptionsFromJson(JsonReader(merged, "accurate", "refine_model"));
+  return ChangedModelOptions(model, options.refine_model, "accurate.refine_model");
 }
 
-std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images, const ModelCamera& camera,
-                                                    const ModelOptions& spec_model, const AccurateOptions& options) {
-  const std::optional<ModelOptions> own = RefinementModelOptions(spec_model, options);
-  if (!own && options.refine_origin == "s_in") return std::nullopt;
+namespace {
+
+// A model from the same images with `own` options (nullopt: the spec's), its points moved to the
+// frame with the paper's origin ("s_in", the spec model's S_in centroid) or the silhouette's.
+RefinementModel BuildModelInFrame(const ModelImagePair& images, const ModelCamera& camera, const ModelOptions& spec_model,
+                                  const std::optional<ModelOptions>& own, const std::string& origin_kind) {
   ModelImages spec_images, own_images;
   BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, spec_model, &spec_images);
   RefinementModel r;
   r.model = BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, own.value_or(spec_model), &own_images);
   const cv::Point2d origin =
-      options.refine_origin == "silhouette" ? FilledCentroid(own_images.mask_in) : own_images.origin_px;
+      origin_kind == "silhouette" ? FilledCentroid(own_images.mask_in) : spec_images.origin_px;
   const double sx = camera.MmPerPixelX(), sy = camera.MmPerPixelY();
   const auto shift_x = static_cast<float>((own_images.origin_px.x - origin.x) * sx);
   const auto shift_y = static_cast<float>((own_images.origin_px.y - origin.y) * sy);
@@ -73,6 +81,22 @@ std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images
   }
   r.origin_mm = {(origin.x - spec_images.origin_px.x) * sx, (origin.y - spec_images.origin_px.y) * sy};
   return r;
+}
+
+}  // namespace
+
+std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images, const ModelCamera& camera,
+                                                    const ModelOptions& spec_model, const AccurateOptions& options) {
+  const std::optional<ModelOptions> own = RefinementModelOptions(spec_model, options);
+  if (!own && options.refine_origin == "s_in") return std::nullopt;
+  return BuildModelInFrame(images, camera, spec_model, own, options.refine_origin);
+}
+
+std::optional<RefinementModel> BuildSearchModel(const ModelImagePair& images, const ModelCamera& camera,
+                                                const ModelOptions& spec_model, const AccurateOptions& options) {
+  const std::optional<ModelOptions> own = ChangedModelOptions(spec_model, options.search_model, "accurate.search_model");
+  if (!own) return std::nullopt;
+  return BuildModelInFrame(images, camera, spec_model, own, "s_in");
 }
 
 Pose WithModelOrigin(const Pose& hand_from_model, const Eigen::Vector2d& origin_mm) {
@@ -94,13 +118,14 @@ Json AccurateOptionsToJson(const AccurateOptions& o) {
               {"distinct_mm", o.distinct_mm},
               {"distinct_deg", o.distinct_deg},   {"refine", RefineOptionsToJson(o.refine)},
               {"screen_evaluations", o.screen_evaluations}, {"refine_model", o.refine_model},
+              {"search_model", o.search_model},
               {"refine_origin", o.refine_origin},
               {"feature_seed", o.feature_seed ? FeaturePoseSettingsToJson(*o.feature_seed) : Json(nullptr)}};
 }
 
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"kind", "ga", "stages", "candidates", "turned_candidate", "closer_starts", "distinct_mm", "distinct_deg",
-                       "refine", "screen_evaluations", "refine_model", "refine_origin", "feature_seed"});
+                       "refine", "screen_evaluations", "refine_model", "search_model", "refine_origin", "feature_seed"});
   AccurateOptions o;
   if (r.Has("ga")) {
     const JsonReader ga = r.Child("ga");
@@ -132,6 +157,10 @@ AccurateOptions AccurateOptionsFromJson(const JsonReader& r) {
   if (r.json().contains("refine_model")) {  // null is a value here: the spec's model
     o.refine_model = r.json()["refine_model"];
     if (!o.refine_model.is_null()) ModelOptionsFromJson(r.Child("refine_model"));  // names a bad field
+  }
+  if (r.json().contains("search_model")) {  // null: the spec's model
+    o.search_model = r.json()["search_model"];
+    if (!o.search_model.is_null()) ModelOptionsFromJson(r.Child("search_model"));
   }
   if (r.json().contains("feature_seed")) {  // null or false: none; true: the peer's defaults
     const Json& f = r.json()["feature_seed"];
@@ -165,6 +194,7 @@ RefineResult RefineBest(const FitnessEvaluator& fitness, const std::vector<Pose>
 EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOptions& options, uint64_t seed) {
   options.Validate("accurate");
   const FitnessEvaluator& fitness = input.fitness;
+  const FitnessEvaluator& search = input.search_fitness ? *input.search_fitness : fitness;
   const SearchSpace& space = input.space;
   const auto start = std::chrono::steady_clock::now();
   EstimateResult result;
@@ -178,8 +208,8 @@ EstimateResult EstimateAccurate(const AccurateInput& input, const AccurateOption
     ga_options.stall_generations = stage.stall_generations;
     GeneticAlgorithm ga(ga_options);
     ga.SetInitialPoses(population);  // the previous stage's population, rescored on the finer model
-    const ModelSubset subset = fitness.Subset(stage.divisor);
-    const OptimizerSummary s = ga.Maximize([&](const Pose& p) { return fitness.Evaluate(p, subset).f; }, space,
+    const ModelSubset subset = search.Subset(stage.divisor);
+    const OptimizerSummary s = ga.Maximize([&](const Pose& p) { return search.Evaluate(p, subset).f; }, space,
                                            DeriveSeed(seed, "stage" + std::to_string(i)));
     population = ga.FinalPopulation();  // fittest first
     for (GenerationRecord g : s.history) {

@@ -46,7 +46,12 @@ struct AccurateOptions {
   // Not the paper's model: the refinement's photo-model is made from the same model images with
   // these model options changed (docs/ga.md: the spec's 6 px gap between S_in and S_out biases
   // depth). Null: the refinement uses the spec's model.
-  Json refine_model = Json{{"outer_gap_px", 0}};
+  Json refine_model = Json{{"outer_gap_px", 0}, {"achromatic_points", "value"}};
+  // Not the paper's model either: the global stages' photo-model is made with these model options
+  // changed (docs/ga.md, "Third round": achromatic points, which vote by their HSV value, so that
+  // black, grey and white cloths have a peak at the truth). Null: the global stages use the spec's
+  // model. Its points are in the paper's frame (the spec model's S_in centroid), whatever its S_in.
+  Json search_model = Json{{"achromatic_points", "value"}};
   // "s_in" (default): the paper's origin, so the pose is in the same frame as every other
   // method's. "silhouette": the refinement model's origin at the centroid of S_in with its holes
   // filled (parts of the cloth coloured like the background, such as No.3's blue star, leave
@@ -62,8 +67,10 @@ struct AccurateOptions {
 Json AccurateOptionsToJson(const AccurateOptions& o);
 AccurateOptions AccurateOptionsFromJson(const JsonReader& r);
 
-// The refinement's model options: `model` (the spec's) with `options.refine_model` applied, or
-// nullopt when the refinement uses the spec's model options.
+// `model` (the spec's options) with `changes` (model option fields) applied, or nullopt for null
+// changes. `field` names them in errors (e.g. "refine_model").
+std::optional<ModelOptions> ChangedModelOptions(const ModelOptions& model, const Json& changes, const std::string& field);
+// The refinement's model options: ChangedModelOptions with `options.refine_model`.
 std::optional<ModelOptions> RefinementModelOptions(const ModelOptions& model, const AccurateOptions& options);
 
 // The refinement's photo-model, from the same model images as the spec's, and where its origin
@@ -73,8 +80,13 @@ struct RefinementModel {
   Eigen::Vector2d origin_mm = Eigen::Vector2d::Zero();
 };
 // Nullopt: the refinement uses the spec's model as it is (refine_model null, origin "s_in").
+// Origin "s_in" is the paper's: the spec model's S_in centroid, whatever the refinement model's S_in.
 std::optional<RefinementModel> BuildRefinementModel(const ModelImagePair& images, const ModelCamera& camera,
                                                     const ModelOptions& spec_model, const AccurateOptions& options);
+// The global stages' photo-model (`options.search_model`), in the spec model's frame (origin_mm
+// zero). Nullopt: they use the spec's model (search_model null).
+std::optional<RefinementModel> BuildSearchModel(const ModelImagePair& images, const ModelCamera& camera,
+                                                const ModelOptions& spec_model, const AccurateOptions& options);
 
 // The same physical pose in a model frame whose origin lies at `origin_mm` of the pose's frame.
 Pose WithModelOrigin(const Pose& hand_from_model, const Eigen::Vector2d& origin_mm);
@@ -85,6 +97,8 @@ struct AccurateInput {
   const SearchSpace& space;
   std::vector<Pose> seeds;  // e.g. the feature peer's pose: in the first population and refined
   Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();  // RefinementModel::origin_mm
+  // The global stages' model (BuildSearchModel, in the spec model's frame); null: `fitness`.
+  const FitnessEvaluator* search_fitness = nullptr;
 };
 
 // `result.best` is the paper fitness of the spec's model at the chosen pose (like every method's

@@ -11,7 +11,10 @@ namespace photomodel {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-void SumSoftVotesImpl(const ContinuousKernelInput& in, ContinuousKernelSums* sums) {
+// kTone: the tone votes of achromatic pixels (InnerPixelVote's first branch); without them every
+// pixel without a valid hue votes V_o, as before achromatic points existed.
+template <bool kTone>
+HWY_INLINE void SumSoftVotesT(const ContinuousKernelInput& in, ContinuousKernelSums* sums) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
   const hn::RebindToUnsigned<decltype(di)> du;
@@ -80,13 +83,25 @@ void SumSoftVotesImpl(const ContinuousKernelInput& in, ContinuousKernelSums* sum
 
   const VF in_other = hn::Set(df, p.in_other), in_bg_minus_other = hn::Set(df, p.in_background_minus_other);
   const VF in_match = hn::Set(df, p.in_match);
-  auto inner_vote = [&](VI code, VI model_hue) {
+  const VF in_match_minus_other = hn::Set(df, p.in_match_minus_other);
+  const VI achromatic_bit = hn::Set(di, static_cast<int32_t>(kCodeAchromaticBit));
+  auto inner_vote = [&](VI code, VI model_hue, VI model_tone) {
     const VI hue = hn::And(code, hue_mask);
     const VF k_background = soft_step(hue_distance(hue, background_hue), p.in_background);
     const VF k_match = soft_step(hue_distance(hue, model_hue), p.match);
     const VF v = hn::Add(in_other, hn::Mul(k_background, in_bg_minus_other));
     const VF vote = hn::Add(v, hn::Mul(k_match, hn::Sub(in_match, v)));
-    return hn::IfThenElse(hn::RebindMask(df, hn::TestBit(code, valid_bit)), vote, in_other);
+    VF no_hue = in_other;
+    if constexpr (kTone) {
+      const VF k_tone = soft_step(hn::ConvertTo(df, hn::Abs(hn::Sub(hue, model_tone))), p.tone);
+      no_hue = hn::IfThenElse(hn::RebindMask(df, hn::TestBit(code, achromatic_bit)),
+                              hn::Add(in_other, hn::Mul(k_tone, in_match_minus_other)), in_other);
+    } else {
+      (void)model_tone;
+      (void)achromatic_bit;
+      (void)in_match_minus_other;
+    }
+    return hn::IfThenElse(hn::RebindMask(df, hn::TestBit(code, valid_bit)), vote, no_hue);
   };
   VF votes_in = zero;
   int64_t inside_in = 0;
@@ -95,10 +110,12 @@ void SumSoftVotesImpl(const ContinuousKernelInput& in, ContinuousKernelSums* sum
     VF fx, fy;
     const MF inside = sample(in.in_x, in.in_y, i, &offset, &fx, &fy);
     const VI model_hue = hn::LoadU(di, in.in_hue + i);
-    const VF v00 = inner_vote(gather(offset), model_hue);
-    const VF v01 = inner_vote(gather(hn::Add(offset, right)), model_hue);
-    const VF v10 = inner_vote(gather(hn::Add(offset, down)), model_hue);
-    const VF v11 = inner_vote(gather(hn::Add(hn::Add(offset, down), right)), model_hue);
+    VI model_tone = hn::Zero(di);
+    if constexpr (kTone) model_tone = hn::LoadU(di, in.in_tone + i);
+    const VF v00 = inner_vote(gather(offset), model_hue, model_tone);
+    const VF v01 = inner_vote(gather(hn::Add(offset, right)), model_hue, model_tone);
+    const VF v10 = inner_vote(gather(hn::Add(offset, down)), model_hue, model_tone);
+    const VF v11 = inner_vote(gather(hn::Add(hn::Add(offset, down), right)), model_hue, model_tone);
     votes_in = hn::Add(votes_in, hn::IfThenElseZero(inside, blend(v00, v01, v10, v11, fx, fy)));
     inside_in += static_cast<int64_t>(hn::CountTrue(df, inside));
   }
@@ -129,6 +146,11 @@ void SumSoftVotesImpl(const ContinuousKernelInput& in, ContinuousKernelSums* sum
   sums->votes_out = static_cast<double>(hn::GetLane(hn::SumOfLanes(df, votes_out)));
 }
 
+void SumSoftVotesImpl(const ContinuousKernelInput& in, ContinuousKernelSums* sums) { SumSoftVotesT<false>(in, sums); }
+void SumSoftVotesToneImpl(const ContinuousKernelInput& in, ContinuousKernelSums* sums) {
+  SumSoftVotesT<true>(in, sums);
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace photomodel
 HWY_AFTER_NAMESPACE();
@@ -136,9 +158,14 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace photomodel {
 HWY_EXPORT(SumSoftVotesImpl);
+HWY_EXPORT(SumSoftVotesToneImpl);
 
 void SumSoftVotes(const ContinuousKernelInput& input, ContinuousKernelSums* sums) {
-  HWY_DYNAMIC_DISPATCH(SumSoftVotesImpl)(input, sums);
+  if (input.in_tone) {
+    HWY_DYNAMIC_DISPATCH(SumSoftVotesToneImpl)(input, sums);
+  } else {
+    HWY_DYNAMIC_DISPATCH(SumSoftVotesImpl)(input, sums);
+  }
 }
 }  // namespace photomodel
 #endif

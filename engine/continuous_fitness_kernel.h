@@ -24,9 +24,10 @@ struct SoftThreshold {
 
 struct SoftVoteParams {
   SoftThreshold match, in_background, out_background;
+  SoftThreshold tone;  // an achromatic point's tone match (tone codes), for models that have them
   int32_t background_hue = 0;  // H_B, tenths
   // The votes of Eq. (3)-(4), and the differences the blends use, rounded to float once.
-  float in_other = 0, in_background_minus_other = 0, in_match = 0;
+  float in_other = 0, in_background_minus_other = 0, in_match = 0, in_match_minus_other = 0;
   float out_other = 0, out_background_minus_other = 0;
 };
 
@@ -43,9 +44,20 @@ inline float KernelHueDistance(int32_t image_hue, int32_t model_hue) {
       std::min(static_cast<uint32_t>(d), static_cast<uint32_t>(3600 - d))));
 }
 
-// Soft vote of one pixel code for an S_in point with hue `model_hue` (tenths or kNoModelHue).
-inline float InnerPixelVote(PixelCode code, int32_t model_hue, const SoftVoteParams& p) {
-  if (!(code & kCodeValidBit)) return p.in_other;
+// Tone distance as the kernel computes it: linear, |a - b| (kNoModelTone stays far from every code).
+inline float KernelToneDistance(int32_t image_tone, int32_t model_tone) {
+  return static_cast<float>(std::abs(image_tone - model_tone));
+}
+
+// Soft vote of one pixel code for an S_in point with hue `model_hue` (tenths or kNoModelHue) and
+// tone `model_tone` (a tone code, or kNoModelTone for a point that votes by its hue). An
+// achromatic pixel (no valid hue) votes V_o blended toward V_m by the soft tone match.
+inline float InnerPixelVote(PixelCode code, int32_t model_hue, int32_t model_tone, const SoftVoteParams& p) {
+  if (!(code & kCodeValidBit)) {
+    if (!(code & kCodeAchromaticBit)) return p.in_other;
+    const float k_tone = SoftStep(KernelToneDistance(static_cast<int32_t>(code & kCodeHueMask), model_tone), p.tone);
+    return p.in_other + k_tone * p.in_match_minus_other;
+  }
   const int32_t hue = static_cast<int32_t>(code & kCodeHueMask);
   const float k_background = SoftStep(KernelHueDistance(hue, p.background_hue), p.in_background);
   const float k_match = SoftStep(KernelHueDistance(hue, model_hue), p.match);
@@ -102,6 +114,9 @@ struct ContinuousKernelInput {
   const float* in_x = nullptr;
   const float* in_y = nullptr;
   const int32_t* in_hue = nullptr;
+  // Tone codes of the S_in points (kNoModelTone for those voting by hue); null when the model has
+  // no achromatic points and the codes no achromatic pixels: the kernel skips the tone votes.
+  const int32_t* in_tone = nullptr;
   size_t in_count = 0;  // a multiple of kKernelPadding (points past the model's are NaN)
   const float* out_x = nullptr;
   const float* out_y = nullptr;

@@ -2,16 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "engine/error.h"
+#include "engine/sheet_value.h"
 
 namespace photomodel {
+
+namespace {
+
+}  // namespace
+
+int32_t FitnessEvaluator::ToneCode(double value, double sheet_value) {
+  return FitnessOptions::ToneUnits(value / sheet_value);
+}
 
 FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame& frame,
                                    const FitnessOptions& options)
     : model_(model), frame_(frame), options_(options) {
   options_.Validate("fitness options");
   model_.Validate("photo-model");
+  by_value_ = model_.options.achromatic_points == AchromaticPoints::kValue;
   background_tenths_ = static_cast<int>(std::lround(model_.background_hue_deg * 10.0)) % kHueTenthsPerTurn;
   t_match_ = options_.ThresholdTenths(options_.threshold_in_match);
   t_in_background_ = options_.ThresholdTenths(options_.threshold_in_background);
@@ -32,9 +43,10 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
     const ModelPoint& p = model_.points[i];
     in_x_.push_back(p.x_mm);
     in_y_.push_back(p.y_mm);
-    in_hue_.push_back(std::isfinite(p.hue_deg)
+    in_hue_.push_back(std::isfinite(p.hue_deg) && !p.achromatic
                           ? static_cast<int32_t>(std::lround(p.hue_deg * 10.0)) % kHueTenthsPerTurn
                           : kNoModelHue);
+    in_tone_.push_back(p.achromatic ? ToneCode(p.value, model_.background_value) : kNoModelTone);
   }
   for (size_t i : out_order_) {
     out_x_.push_back(model_.points[i].x_mm);
@@ -54,6 +66,10 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
   soft_.in_match = static_cast<float>(options_.vote_in_match);
   soft_.out_other = static_cast<float>(options_.vote_out_other);
   soft_.out_background_minus_other = static_cast<float>(options_.vote_out_background - options_.vote_out_other);
+  soft_.in_match_minus_other = static_cast<float>(options_.vote_in_match - options_.vote_in_other);
+  t_tone_ = FitnessOptions::ToneUnits(options_.value_threshold);
+  const float tone_width = static_cast<float>(options_.value_soft_width * 1000.0);
+  soft_.tone = SoftThreshold{static_cast<float>(t_tone_) + tone_width, 0.5f / tone_width};
   in_count_ = in_x_.size();
   out_count_ = out_x_.size();
   // Pad to whole SIMD vectors with points that are never inside (NaN fails every comparison).
@@ -61,6 +77,7 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
   in_x_.resize(padded(in_count_), NAN);
   in_y_.resize(padded(in_count_), NAN);
   in_hue_.resize(padded(in_count_), kNoModelHue);
+  in_tone_.resize(padded(in_count_), kNoModelTone);
   out_x_.resize(padded(out_count_), NAN);
   out_y_.resize(padded(out_count_), NAN);
   for (int side = 0; side < 2; ++side) {
@@ -71,11 +88,26 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
     if (hue.total() >= (size_t{1} << 24))
       throw InputError("hue image", "at most 16777215 pixels per image for the fitness kernel");
     codes.assign(hue.total() + kCodePadding, 0);
+    // Achromatic pixels carry their tone instead of a hue: values relative to the sheet's in this
+    // image (its median, or the model's when too little of the sheet is seen), by a table.
+    std::array<int32_t, 256> tone_code{};
+    const cv::Mat& tone = frame_.tone[side];
+    if (by_value_) {
+      if (tone.size() != hue.size() || tone.type() != CV_8UC2)
+        throw InputError("prepared frame", "no tone image of the hue image's size: the model's achromatic "
+                                           "points need one (PrepareFrame makes it)");
+      sheet_value_[side] = photomodel::SheetValue(hue, tone, background_tenths_, t_in_background_, model_.options.min_chroma)
+                               .value_or(model_.background_value);
+      for (int v = 0; v < 256; ++v) tone_code[v] = ToneCode(v / 255.0, sheet_value_[side]);
+    }
     for (int r = 0; r < hue.rows; ++r) {
       const int16_t* h = hue.ptr<int16_t>(r);
+      const uint8_t* t = by_value_ ? tone.ptr<uint8_t>(r) : nullptr;
       for (int c = 0; c < hue.cols; ++c) {
         PixelCode code = 0;
-        if (h[c] != kNoHue) {
+        if (t && IsAchromaticTone(t[2 * c + 1], model_.options.min_chroma)) {
+          code = static_cast<PixelCode>(kCodeAchromaticBit | static_cast<uint32_t>(tone_code[t[2 * c]]));
+        } else if (h[c] != kNoHue) {
           const int d = CircularDifferenceTenths(h[c], background_tenths_);
           uint32_t bits = static_cast<uint32_t>(h[c]) | kCodeValidBit;
           if (d <= t_in_background_) bits |= kCodeInBackgroundBit;
@@ -166,6 +198,10 @@ VoteCounts FitnessEvaluator::CountFast(int side, const PlaneHomography& h, const
   in.height = frame_.hue[side].rows;
   in.codes = pixel_code_[side].data();
   in.threshold_match = t_match_;
+  if (by_value_) {
+    in.in_tone = in_tone_.data();
+    in.threshold_tone = t_tone_;
+  }
   KernelCounts k;
   CountVotes(in, &k);
   VoteCounts n;
@@ -208,16 +244,23 @@ FitnessResult FitnessEvaluator::EvaluateReference(const Pose& hand_from_model, c
         continue;
       }
       const int16_t image_hue = hue.at<int16_t>(row, column);
-      const bool has_hue = image_hue != kNoHue;
+      // With achromatic points, a pixel below min_chroma has a tone instead of a hue.
+      const cv::Vec2b tone = by_value_ ? frame_.tone[side].at<cv::Vec2b>(row, column) : cv::Vec2b(0, kNoToneChroma);
+      const bool achromatic_pixel = by_value_ && IsAchromaticTone(tone[1], model_.options.min_chroma);
+      const bool has_hue = image_hue != kNoHue && !achromatic_pixel;
       const bool like_background_in =
           has_hue && CircularDifferenceTenths(image_hue, background_tenths_) <= t_in_background_;
       const bool like_background_out =
           has_hue && CircularDifferenceTenths(image_hue, background_tenths_) <= t_out_background_;
       if (p.inner) {
-        const bool model_has_hue = std::isfinite(p.hue_deg);
+        const bool model_has_hue = std::isfinite(p.hue_deg) && !p.achromatic;
         const int model_hue =
             model_has_hue ? static_cast<int>(std::lround(p.hue_deg * 10.0)) % kHueTenthsPerTurn : 0;
         if (has_hue && model_has_hue && CircularDifferenceTenths(image_hue, model_hue) <= t_match_) {
+          n.in_match++;
+        } else if (achromatic_pixel && p.achromatic &&
+                   std::abs(ToneCode(tone[0] / 255.0, sheet_value_[side]) -
+                            ToneCode(p.value, model_.background_value)) <= t_tone_) {
           n.in_match++;
         } else if (like_background_in) {
           n.in_background++;
@@ -244,6 +287,7 @@ double FitnessEvaluator::SoftVotesFast(int side, const PlaneHomography& h, const
   in.in_x = in_x_.data();
   in.in_y = in_y_.data();
   in.in_hue = in_hue_.data();
+  in.in_tone = by_value_ ? in_tone_.data() : nullptr;
   in.in_count = PaddedCount(subset.in);
   in.out_x = out_x_.data();
   in.out_y = out_y_.data();
@@ -295,6 +339,12 @@ ContinuousFitnessResult FitnessEvaluator::EvaluateContinuousReference(const Pose
     const PlaneHomography h = Homography(side, hand_from_model);
     // The pixel's hue as the kernel's code sees it: valid or not, 12-bit tenths.
     auto code_at = [&](int row, int column) {
+      if (by_value_) {
+        const cv::Vec2b tone = frame_.tone[side].at<cv::Vec2b>(row, column);
+        if (IsAchromaticTone(tone[1], model_.options.min_chroma))
+          return static_cast<PixelCode>(kCodeAchromaticBit |
+                                        static_cast<uint32_t>(ToneCode(tone[0] / 255.0, sheet_value_[side])));
+      }
       const int16_t v = hue.at<int16_t>(row, column);
       return v == kNoHue ? PixelCode{0} : static_cast<PixelCode>(static_cast<uint32_t>(v) | kCodeValidBit);
     };
@@ -312,7 +362,7 @@ ContinuousFitnessResult FitnessEvaluator::EvaluateContinuousReference(const Pose
                                   code_at(b.row + 1, b.column), code_at(b.row + 1, b.column + 1)};
       float votes[4];
       for (int q = 0; q < 4; ++q)
-        votes[q] = inner ? InnerPixelVote(codes[q], in_hue_[k], soft_) : OuterPixelVote(codes[q], soft_);
+        votes[q] = inner ? InnerPixelVote(codes[q], in_hue_[k], in_tone_[k], soft_) : OuterPixelVote(codes[q], soft_);
       sum[inner ? 0 : 1] += BilinearBlend(votes[0], votes[1], votes[2], votes[3], b.fx, b.fy);
     }
     *f[side] = Normalize(sum[0], sum[1], subset);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -80,6 +81,11 @@ class FitnessEvaluator {
   // Point-evaluations per call (model points x 2 cameras): the unit of the speed benchmarks.
   int64_t PointEvaluationsPerCall() const { return 2 * static_cast<int64_t>(model_.points.size()); }
   const FitnessOptions& options() const { return options_; }
+  // Models with achromatic points: the sheet's HSV value (0-1) in each camera's image, which
+  // pixels' values are taken relative to (docs/fitness.md, "Achromatic points").
+  double SheetValue(int side) const { return sheet_value_[side]; }
+  // A value (0-1) relative to a sheet value, in tone codes.
+  static int32_t ToneCode(double value, double sheet_value);
 
  private:
   // Normalises the S_in and S_out vote sums over `subset` (a coarse one scaled up to the model).
@@ -97,7 +103,13 @@ class FitnessEvaluator {
   // Fast path data: structure-of-arrays model points (padded, see fitness_kernel.h) and packed
   // per-pixel codes.
   std::vector<float> in_x_, in_y_, out_x_, out_y_;
-  std::vector<int32_t> in_hue_;  // tenths, or kNoModelHue: achromatic model point, never matches
+  std::vector<int32_t> in_hue_;  // tenths, or kNoModelHue: a point without hue (or achromatic), never matches
+  // The model votes achromatic points by tone (ModelOptions::achromatic_points "value"): the
+  // points' tone codes (kNoModelTone for the others), the pixels' sheet values, the threshold.
+  bool by_value_ = false;
+  std::vector<int32_t> in_tone_;
+  std::array<double, 2> sheet_value_{NAN, NAN};
+  int t_tone_ = 0;
   size_t in_count_ = 0, out_count_ = 0;
   std::vector<size_t> in_order_, out_order_;  // model_.points index of each array slot
   SoftVoteParams soft_;

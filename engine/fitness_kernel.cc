@@ -35,7 +35,10 @@ HWY_INLINE hn::Vec<DI> TruncateInRange(DI di, VF v) {
 #endif
 }
 
-void CountVotesImpl(const KernelInput& in, KernelCounts* counts) {
+// kTone: S_in points may also match an achromatic pixel by their tone (KernelInput::in_tone); the
+// paper's kernel is the instantiation without it.
+template <bool kTone>
+HWY_INLINE void CountVotesT(const KernelInput& in, KernelCounts* counts) {
   const hn::ScalableTag<float> df;
   const hn::RebindToSigned<decltype(df)> di;
   using VI = hn::Vec<decltype(di)>;
@@ -102,8 +105,13 @@ void CountVotesImpl(const KernelInput& in, KernelCounts* counts) {
     // 3600 - d loses and the distance stays far above any threshold.
     const auto d = hn::Abs(hn::Sub(hn::And(code, hue_mask), model_hue));
     const auto circular = hn::BitCast(di, hn::Min(hn::BitCast(du, d), hn::BitCast(du, hn::Sub(turn, d))));
-    const auto is_match =
-        hn::And(hn::And(inside, hn::TestBit(code, valid_bit)), hn::Lt(circular, threshold_plus_one));
+    auto is_match = hn::And(hn::And(inside, hn::TestBit(code, valid_bit)), hn::Lt(circular, threshold_plus_one));
+    if constexpr (kTone) {
+      // |pixel tone - point tone|, linear; kNoModelTone keeps it far above any threshold.
+      const auto tone_distance = hn::Abs(hn::Sub(hn::And(code, hue_mask), hn::LoadU(di, in.in_tone + i)));
+      is_match = hn::Or(is_match, hn::And(hn::And(inside, hn::TestBit(code, bit(kCodeAchromaticBit))),
+                                          hn::Lt(tone_distance, hn::Set(di, in.threshold_tone + 1))));
+    }
     const auto is_background = hn::AndNot(is_match, hn::And(inside, hn::TestBit(code, in_background_bit)));
     inside_in += static_cast<int64_t>(hn::CountTrue(di, inside));
     match += static_cast<int64_t>(hn::CountTrue(di, is_match));
@@ -123,6 +131,9 @@ void CountVotesImpl(const KernelInput& in, KernelCounts* counts) {
   counts->background_out = background_out;
 }
 
+void CountVotesImpl(const KernelInput& in, KernelCounts* counts) { CountVotesT<false>(in, counts); }
+void CountVotesToneImpl(const KernelInput& in, KernelCounts* counts) { CountVotesT<true>(in, counts); }
+
 const char* TargetNameImpl() { return hwy::TargetName(HWY_TARGET); }
 
 }  // namespace HWY_NAMESPACE
@@ -132,10 +143,15 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace photomodel {
 HWY_EXPORT(CountVotesImpl);
+HWY_EXPORT(CountVotesToneImpl);
 HWY_EXPORT(TargetNameImpl);
 
 void CountVotes(const KernelInput& input, KernelCounts* counts) {
-  HWY_DYNAMIC_DISPATCH(CountVotesImpl)(input, counts);
+  if (input.in_tone) {
+    HWY_DYNAMIC_DISPATCH(CountVotesToneImpl)(input, counts);
+  } else {
+    HWY_DYNAMIC_DISPATCH(CountVotesImpl)(input, counts);
+  }
 }
 
 const char* FitnessKernelTarget() { return HWY_DYNAMIC_DISPATCH(TargetNameImpl)(); }

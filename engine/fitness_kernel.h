@@ -12,16 +12,22 @@ namespace photomodel {
 
 // Packed per-pixel code, 16 bits so both cameras' tables stay in a core's L2 cache: bits 0-11 hue
 // in tenths (0..3599), bit 12 valid hue, bit 13 "like the background" for S_in (Eq. 3), bit 14
-// "like the background" for S_out (Eq. 4).
+// "like the background" for S_out (Eq. 4). Bit 15 marks an achromatic pixel (only for models with
+// achromatic points, docs/fitness.md): its hue is not valid, and bits 0-11 hold its tone code
+// (ToneCode) instead.
 using PixelCode = uint16_t;
 inline constexpr uint32_t kCodeHueMask = 0xFFF;
 inline constexpr uint32_t kCodeValidBit = 1u << 12;
 inline constexpr uint32_t kCodeInBackgroundBit = 1u << 13;
 inline constexpr uint32_t kCodeOutBackgroundBit = 1u << 14;
+inline constexpr uint32_t kCodeAchromaticBit = 1u << 15;
 
 // A model point without hue: farther than any threshold (at most half a turn, 1800) from every
 // 12-bit image hue, also through the kernel's wrap-around (taken as an unsigned minimum).
 inline constexpr int32_t kNoModelHue = 1 << 20;
+
+// A model point that is not achromatic: farther than any tone threshold from every 12-bit tone code.
+inline constexpr int32_t kNoModelTone = 1 << 20;
 
 inline constexpr size_t kCodePadding = 1;
 // Point arrays are padded to a multiple of this with NaN coordinates (never inside).
@@ -46,6 +52,10 @@ struct KernelInput {
   // width * height codes plus kCodePadding: the kernel reads 32 bits at each code's offset.
   const PixelCode* codes = nullptr;
   int32_t threshold_match = 0;      // tenths
+  // Models with achromatic points: each S_in point's tone code (kNoModelTone when it votes by its
+  // hue) and the largest tone difference that matches. Null: the paper's kernel, hue alone.
+  const int32_t* in_tone = nullptr;
+  int32_t threshold_tone = 0;
 };
 
 struct KernelCounts {

@@ -1,5 +1,6 @@
 #include "engine/fitness_options.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/error.h"
@@ -45,6 +46,10 @@ int FitnessOptions::ThresholdTenths(double threshold) const {
   return static_cast<int>(std::lround(threshold * DegreesPerUnit(hue_scale) * 10.0));
 }
 
+int FitnessOptions::ToneUnits(double relative_value) {
+  return static_cast<int>(std::lround(std::min(std::max(relative_value, 0.0), 4.0) * 1000.0));
+}
+
 void FitnessOptions::Validate(const std::string& where) const {
   const double votes[] = {vote_in_match, vote_in_background, vote_in_other, vote_out_background,
                           vote_out_other};
@@ -62,6 +67,10 @@ void FitnessOptions::Validate(const std::string& where) const {
   if (!(soft_width > 0) || soft_width * DegreesPerUnit(hue_scale) > 90.0)
     throw InputError(where + ".soft_width", "expected 0 < soft_width <= a quarter turn on hue scale " +
                                                 ToString(hue_scale));
+  if (!(value_threshold >= 0 && value_threshold <= 2))
+    throw InputError(where + ".value_threshold", "expected 0 <= value <= 2 (a difference of values relative to the sheet's)");
+  if (!(value_soft_width > 0 && value_soft_width <= 1))
+    throw InputError(where + ".value_soft_width", "expected 0 < value <= 1");
   hue.Validate(where + ".hue");
 }
 
@@ -84,6 +93,8 @@ Json FitnessOptionsToJson(const FitnessOptions& o) {
   const FitnessOptions defaults;
   if (o.form != defaults.form) j["form"] = ToString(o.form);
   if (o.soft_width != defaults.soft_width) j["soft_width"] = o.soft_width;
+  if (o.value_threshold != defaults.value_threshold) j["value_threshold"] = o.value_threshold;
+  if (o.value_soft_width != defaults.value_soft_width) j["value_soft_width"] = o.value_soft_width;
   return j;
 }
 
@@ -92,7 +103,7 @@ FitnessOptions FitnessOptionsFromJson(const JsonReader& r) {
                        "threshold_in_match", "threshold_in_background", "vote_out_background",
                        "vote_out_other", "threshold_out_background", "hue_scale", "achromatic",
                        "min_saturation", "min_value", "normalization", "out_of_image", "form",
-                       "soft_width"});
+                       "soft_width", "value_threshold", "value_soft_width"});
   FitnessOptions o;
   o.vote_in_match = r.Number("vote_in_match", o.vote_in_match);
   o.vote_in_background = r.Number("vote_in_background", o.vote_in_background);
@@ -113,6 +124,8 @@ FitnessOptions FitnessOptionsFromJson(const JsonReader& r) {
     o.out_of_image = OutOfImageRuleFromString(r.String("out_of_image"), r.Where("out_of_image"));
   if (r.Has("form")) o.form = FitnessFormFromString(r.String("form"), r.Where("form"));
   o.soft_width = r.NumberIn("soft_width", 1e-6, 256, o.soft_width);
+  o.value_threshold = r.NumberIn("value_threshold", 0, 2, o.value_threshold);
+  o.value_soft_width = r.NumberIn("value_soft_width", 1e-6, 1, o.value_soft_width);
   o.Validate(r.Where());
   return o;
 }

@@ -52,9 +52,17 @@ struct FitnessOptions {
   FitnessForm form = FitnessForm::kPaper;
   // The continuous fitness's half-width of each soft threshold, on `hue_scale` (docs/fitness.md).
   double soft_width = 10.0;
+  // Models with achromatic points (ModelOptions::achromatic_points "value"; docs/fitness.md,
+  // "Achromatic points"): such a point matches (Eq. 3's +2) an achromatic pixel whose tone, its
+  // HSV value relative to the sheet's in the same image, differs from the point's by at most
+  // `value_threshold`; the continuous fitness's soft step has half-width `value_soft_width`.
+  double value_threshold = 0.25;
+  double value_soft_width = 0.1;
 
   // Thresholds in the hue images' storage unit (tenths of a degree).
   int ThresholdTenths(double threshold) const;
+  // A relative value, or a threshold on it, in tone codes (ToneCode).
+  static int ToneUnits(double relative_value);
   void Validate(const std::string& where) const;
 };
 

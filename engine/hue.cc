@@ -97,6 +97,22 @@ cv::Mat ComputeHueImage(const cv::Mat& rgb, const HueOptions& options) {
   return hue;
 }
 
+cv::Mat ComputeToneImage(const cv::Mat& rgb) {
+  CV_Assert(rgb.type() == CV_8UC3);
+  cv::Mat tone(rgb.size(), CV_8UC2);
+  for (int y = 0; y < rgb.rows; ++y) {
+    const uint8_t* in = rgb.ptr<uint8_t>(y);
+    uint8_t* out = tone.ptr<uint8_t>(y);
+    for (int x = 0; x < rgb.cols; ++x) {
+      const uint8_t r = in[3 * x], g = in[3 * x + 1], b = in[3 * x + 2];
+      const uint8_t max = std::max({r, g, b}), min = std::min({r, g, b});
+      out[2 * x] = max;
+      out[2 * x + 1] = static_cast<uint8_t>(max - min);
+    }
+  }
+  return tone;
+}
+
 double CircularDifferenceDeg(double a, double b) {
   double d = std::fmod(std::abs(a - b), 360.0);
   return d > 180.0 ? 360.0 - d : d;

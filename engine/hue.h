@@ -49,6 +49,19 @@ double HueDegrees(double r, double g, double b);
 // RGB (CV_8UC3 in R, G, B channel order) -> CV_16S hue in tenths of a degree (or kNoHue).
 cv::Mat ComputeHueImage(const cv::Mat& rgb, const HueOptions& options = {});
 
+// The tone of each pixel, beside its hue: HSV value V = max(R, G, B) and chroma C = max - min
+// (HSV saturation is C / V), 0-255 each, in a CV_8UC2 image ([0] value, [1] chroma). Hue is a
+// ratio of channel differences to C, so its noise grows as 1 / C: C says whether a pixel's hue
+// means anything, V what an achromatic (black, grey, white) pixel looks like (docs/fitness.md,
+// "Achromatic points"). A pixel without data (the undistorted border) has chroma kNoToneChroma
+// and value 0, which no real pixel has (C <= V).
+inline constexpr uint8_t kNoToneChroma = 255;
+cv::Mat ComputeToneImage(const cv::Mat& rgb);
+// Whether a tone's chroma (0-255; kNoToneChroma never) lies below `min_chroma` (0-1 of full scale).
+inline bool IsAchromaticTone(int chroma, double min_chroma) {
+  return chroma != kNoToneChroma && chroma < min_chroma * 255.0;
+}
+
 // d(a, b) = min(|a - b|, 360 - |a - b|) in degrees, for a, b in [0, 360).
 double CircularDifferenceDeg(double a, double b);
 // The same on tenths of a degree.

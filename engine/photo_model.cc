@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "engine/error.h"
+#include "engine/sheet_value.h"
 #include "engine/undistortion.h"
 
 namespace photomodel {
@@ -33,6 +34,14 @@ cv::Mat Dilate(const cv::Mat& mask, int radius) {
 }
 
 }  // namespace
+
+std::string ToString(AchromaticPoints a) { return a == AchromaticPoints::kHue ? "hue" : "value"; }
+
+AchromaticPoints AchromaticPointsFromString(const std::string& name, const std::string& where) {
+  if (name == "hue") return AchromaticPoints::kHue;
+  if (name == "value") return AchromaticPoints::kValue;
+  throw InputError(where, "unknown achromatic_points \"" + name + "\", expected hue or value");
+}
 
 void ModelCamera::Validate(const std::string& where) const {
   camera.Validate(where + ": camera");
@@ -80,11 +89,12 @@ void ModelOptions::Validate(const std::string& where) const {
     throw InputError(where + ".outer_gap_px", "expected 0 <= value <= 500");
   if (outer_width_px < 1 || outer_width_px > 500)
     throw InputError(where + ".outer_width_px", "expected 1 <= value <= 500");
+  if (!(min_chroma > 0 && min_chroma < 1)) throw InputError(where + ".min_chroma", "expected 0 < value < 1");
   hue.Validate(where + ".hue");
 }
 
 Json ModelOptionsToJson(const ModelOptions& o) {
-  return Json{{"background_threshold", o.background_threshold},
+  Json j{{"background_threshold", o.background_threshold},
               {"hue_scale", ToString(o.hue_scale)},
               {"achromatic", ToString(o.hue.achromatic)},
               {"min_saturation", o.hue.min_saturation},
@@ -94,12 +104,17 @@ Json ModelOptionsToJson(const ModelOptions& o) {
               {"keep_largest_region", o.keep_largest_region},
               {"outer_gap_px", o.outer_gap_px},
               {"outer_width_px", o.outer_width_px}};
+  // Written only when set, so the resolved specs of runs made before they existed stay the same.
+  const ModelOptions defaults;
+  if (o.achromatic_points != defaults.achromatic_points) j["achromatic_points"] = ToString(o.achromatic_points);
+  if (o.min_chroma != defaults.min_chroma) j["min_chroma"] = o.min_chroma;
+  return j;
 }
 
 ModelOptions ModelOptionsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"background_threshold", "hue_scale", "achromatic", "min_saturation",
                        "min_value", "sampling_step_px", "open_radius_px", "keep_largest_region",
-                       "outer_gap_px", "outer_width_px"});
+                       "outer_gap_px", "outer_width_px", "achromatic_points", "min_chroma"});
   ModelOptions o;
   o.background_threshold = r.NumberIn("background_threshold", 1e-9, 255, o.background_threshold);
   if (r.Has("hue_scale")) o.hue_scale = HueScaleFromString(r.String("hue_scale"), r.Where("hue_scale"));
@@ -112,6 +127,9 @@ ModelOptions ModelOptionsFromJson(const JsonReader& r) {
   o.keep_largest_region = r.Bool("keep_largest_region", o.keep_largest_region);
   o.outer_gap_px = r.IntegerIn("outer_gap_px", 0, 500, o.outer_gap_px);
   o.outer_width_px = r.IntegerIn("outer_width_px", 1, 500, o.outer_width_px);
+  if (r.Has("achromatic_points"))
+    o.achromatic_points = AchromaticPointsFromString(r.String("achromatic_points"), r.Where("achromatic_points"));
+  o.min_chroma = r.NumberIn("min_chroma", 0, 1, o.min_chroma);
   o.Validate(r.Where());
   return o;
 }
@@ -130,9 +148,14 @@ void PhotoModel::Validate(const std::string& where) const {
                             "same as the background's?)");
   if (!std::isfinite(background_hue_deg) || !(mm_per_px > 0))
     throw InputError(where, "background_hue_deg and mm_per_px must be finite (and mm_per_px > 0)");
-  for (const auto& p : points)
+  bool any_achromatic = false;
+  for (const auto& p : points) {
     if (!std::isfinite(p.x_mm) || !std::isfinite(p.y_mm))
       throw InputError(where, "a model point has non-finite coordinates");
+    any_achromatic = any_achromatic || p.achromatic;
+  }
+  if (any_achromatic && !(background_value > 0))
+    throw InputError(where, "the model has achromatic points but no background_value (> 0) to relate their values to");
 }
 
 PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_rgb,
@@ -157,12 +180,29 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
   CV_Assert(background_rgb.type() == CV_8UC3 && cloth_rgb.type() == CV_8UC3);
 
   // The undistorted border has no hue: it is neither cloth nor part of the background's mean.
-  const cv::Mat background_hue = UndistortedHue(background_rgb, model_camera.camera, options.hue);
-  const cv::Mat cloth_hue = UndistortedHue(cloth_rgb, model_camera.camera, options.hue);
+  cv::Mat background_tone, cloth_tone;
+  const cv::Mat background_hue = UndistortedHue(background_rgb, model_camera.camera, options.hue, &background_tone);
+  const cv::Mat cloth_hue = UndistortedHue(cloth_rgb, model_camera.camera, options.hue, &cloth_tone);
+  const bool by_value = options.achromatic_points == AchromaticPoints::kValue;
+  auto achromatic_at = [&](const cv::Mat& tone, int y, int x) {
+    return by_value && IsAchromaticTone(tone.at<cv::Vec2b>(y, x)[1], options.min_chroma);
+  };
 
   PhotoModel model;
   model.options = options;
   model.background_hue_deg = CircularMeanHueDeg(background_hue);
+  if (by_value) {
+    // Achromatic pixels join S_in: that needs a sheet that has none of them.
+    int achromatic = 0, total = 0;
+    for (int y = 0; y < background_tone.rows; ++y)
+      for (int x = 0; x < background_tone.cols; ++x) {
+        total += background_tone.at<cv::Vec2b>(y, x)[1] != kNoToneChroma;
+        achromatic += achromatic_at(background_tone, y, x);
+      }
+    if (4 * achromatic > total)
+      throw InputError("model background image", "more than a quarter of the sheet's pixels have a chroma below "
+                                                 "min_chroma: achromatic_points \"value\" needs a coloured sheet");
+  }
   if (!std::isfinite(model.background_hue_deg))
     throw InputError("model background image", "has no meaningful mean hue (achromatic or "
                                                "hues cancel out); use a coloured background sheet");
@@ -170,14 +210,23 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
       static_cast<int>(std::lround(options.background_threshold * DegreesPerUnit(options.hue_scale) * 10));
   const int background_tenths = static_cast<int>(std::lround(model.background_hue_deg * 10)) %
                                 kHueTenthsPerTurn;
+  // The sheet around the cloth in the cloth image, whose exposure the points' values share (the
+  // empty sheet's, in the background image, is another exposure).
+  model.background_value = SheetValue(cloth_hue, cloth_tone, background_tenths, threshold_tenths, options.min_chroma)
+                               .value_or(NAN);
+  if (by_value && !std::isfinite(model.background_value))
+    throw InputError("model cloth image", "less than 1 % of it shows the sheet: achromatic_points \"value\" needs "
+                                          "the sheet's brightness around the cloth");
 
   cv::Mat mask_in(cloth_rgb.size(), CV_8U, cv::Scalar(0));
   for (int y = 0; y < cloth_rgb.rows; ++y) {
     const int16_t* h = cloth_hue.ptr<int16_t>(y);
     uint8_t* m = mask_in.ptr<uint8_t>(y);
-    for (int x = 0; x < cloth_rgb.cols; ++x)
-      m[x] = (h[x] != kNoHue && CircularDifferenceTenths(h[x], background_tenths) > threshold_tenths)
+    for (int x = 0; x < cloth_rgb.cols; ++x) {
+      const bool achromatic = achromatic_at(cloth_tone, y, x);
+      m[x] = (achromatic || (h[x] != kNoHue && CircularDifferenceTenths(h[x], background_tenths) > threshold_tenths))
                  ? 255 : 0;
+    }
   }
   if (options.open_radius_px > 0) {
     const int k = 2 * options.open_radius_px + 1;
@@ -210,6 +259,12 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
       const int16_t h = cloth_hue.at<int16_t>(y, x);
       p.hue_deg = h == kNoHue ? NAN : static_cast<float>(h / 10.0);
       p.inner = in;
+      const cv::Vec2b tone = cloth_tone.at<cv::Vec2b>(y, x);
+      if (tone[1] != kNoToneChroma) {
+        p.value = static_cast<float>(tone[0] / 255.0);
+        p.chroma = static_cast<float>(tone[1] / 255.0);
+      }
+      p.achromatic = in && achromatic_at(cloth_tone, y, x);
       model.points.push_back(p);
     }
   }
@@ -246,12 +301,16 @@ Json ModelToJson(const PhotoModel& model) {
     points.push_back({{"x_mm", std::round(p.x_mm * 1000.0) / 1000.0},
                       {"y_mm", std::round(p.y_mm * 1000.0) / 1000.0},
                       {"hue_deg", hue},
-                      {"in", p.inner}});
+                      {"in", p.inner},
+                      {"value", std::isfinite(p.value) ? Json(std::round(p.value * 1000.0) / 1000.0) : Json(nullptr)},
+                      {"chroma", std::isfinite(p.chroma) ? Json(std::round(p.chroma * 1000.0) / 1000.0) : Json(nullptr)}});
+    if (p.achromatic) points.back()["achromatic"] = true;
   }
   return Json{{"format", "photomodel.model"},
               {"version", 1},
               {"background_hue_deg", model.background_hue_deg},
               {"mm_per_px", model.mm_per_px},
+              {"background_value", std::isfinite(model.background_value) ? Json(model.background_value) : Json(nullptr)},
               {"inner_count", model.inner_count()},
               {"outer_count", model.outer_count()},
               {"options", ModelOptionsToJson(model.options)},
@@ -260,7 +319,7 @@ Json ModelToJson(const PhotoModel& model) {
 
 PhotoModel ModelFromJson(const Json& json, const std::string& source) {
   const JsonReader r(json, source);
-  r.RejectUnknownKeys({"format", "version", "background_hue_deg", "mm_per_px", "inner_count",
+  r.RejectUnknownKeys({"format", "version", "background_hue_deg", "mm_per_px", "background_value", "inner_count",
                        "outer_count", "options", "points", "comment"});
   if (r.String("format", "photomodel.model") != "photomodel.model")
     r.Fail("format", "expected \"photomodel.model\"");
@@ -268,6 +327,7 @@ PhotoModel ModelFromJson(const Json& json, const std::string& source) {
   PhotoModel model;
   model.background_hue_deg = r.NumberIn("background_hue_deg", 0, 360);
   model.mm_per_px = r.NumberIn("mm_per_px", 1e-9, NAN);
+  if (r.Has("background_value")) model.background_value = r.NumberIn("background_value", 0, 1);
   if (r.Has("options")) model.options = ModelOptionsFromJson(r.Child("options"));
   if (!r.Has("points")) r.Fail("points", "missing required field");
   const JsonReader points(json["points"], source, "points");
@@ -275,12 +335,20 @@ PhotoModel ModelFromJson(const Json& json, const std::string& source) {
   model.points.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const JsonReader e = points.Element(i);
-    e.RejectUnknownKeys({"x_mm", "y_mm", "hue_deg", "in"});
+    e.RejectUnknownKeys({"x_mm", "y_mm", "hue_deg", "in", "value", "chroma", "achromatic"});
     ModelPoint p;
     p.x_mm = static_cast<float>(e.Number("x_mm"));
     p.y_mm = static_cast<float>(e.Number("y_mm"));
     p.hue_deg = e.Has("hue_deg") ? static_cast<float>(e.NumberIn("hue_deg", 0, 360)) : NAN;
     p.inner = e.Bool("in");
+    auto fraction = [&](const char* key) {
+      return e.Has(key) ? static_cast<float>(e.NumberIn(key, 0, 1)) : NAN;
+    };
+    p.value = fraction("value");
+    p.chroma = fraction("chroma");
+    p.achromatic = e.Bool("achromatic", false);
+    if (p.achromatic && (!p.inner || !std::isfinite(p.value)))
+      e.Fail("achromatic", "an achromatic point must be in S_in and have a value");
     model.points.push_back(p);
   }
   model.Validate(source);

@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -28,6 +30,16 @@ ModelCamera ModelCameraFromJson(const Json& json, const std::string& source);
 ModelCamera LoadModelCamera(const std::string& path);
 void SaveModelCamera(const ModelCamera& model_camera, const std::string& path);
 
+// How the model treats cloth pixels whose hue means little (black, grey, white: docs/fitness.md,
+// "Achromatic points").
+enum class AchromaticPoints {
+  kHue,    // the paper's: a pixel joins S_in by its hue alone, and every point votes by its hue
+  kValue,  // a pixel below `min_chroma` is achromatic: it joins S_in (a coloured sheet has no such
+           // pixels), and its point votes by its HSV value instead of its hue
+};
+std::string ToString(AchromaticPoints a);
+AchromaticPoints AchromaticPointsFromString(const std::string& name, const std::string& where);
+
 struct ModelOptions {
   // A cloth pixel joins S_in when its hue differs from the background mean by more than this,
   // on `hue_scale` (the paper's Eq. (3) calls hues within 30 "similar to the background").
@@ -39,6 +51,10 @@ struct ModelOptions {
   bool keep_largest_region = true; // drop S_in pixels outside the largest connected region
   int outer_gap_px = 6;            // S_out starts this far outside S_in's edge...
   int outer_width_px = 12;         // ...and is this wide
+  AchromaticPoints achromatic_points = AchromaticPoints::kHue;
+  // With kValue: the chroma (max - min of R, G, B, as a fraction of full scale) below which a
+  // pixel's hue is taken as unreliable, in the model image and in the frames (docs/fitness.md).
+  double min_chroma = 0.1;
   void Validate(const std::string& where) const;
 };
 Json ModelOptionsToJson(const ModelOptions& options);
@@ -49,12 +65,20 @@ struct ModelPoint {
   float y_mm = 0;
   float hue_deg = 0;  // hue of the model image at this point (NaN for achromatic, when marked)
   bool inner = true;  // true: S_in; false: S_out
+  // The model image's HSV value and chroma here (0-1; NaN in models made before they were kept).
+  float value = NAN, chroma = NAN;
+  // An achromatic S_in point (AchromaticPoints::kValue, chroma below min_chroma): it votes by its
+  // value, not its hue.
+  bool achromatic = false;
 };
 
 struct PhotoModel {
   std::vector<ModelPoint> points;
   double background_hue_deg = 0;  // circular mean hue of the background image
   double mm_per_px = 1;           // model-camera scale on the table (mean of x and y)
+  // Median HSV value (0-1) of the sheet in the cloth image (engine/sheet_value.h), which achromatic
+  // points' values are relative to (NaN in older models, or with too little sheet in view).
+  double background_value = NAN;
   ModelOptions options;           // how it was made
   int inner_count() const;
   int outer_count() const;

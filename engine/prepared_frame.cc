@@ -29,7 +29,7 @@ PreparedFrame PrepareFrame(const StereoRig& rig, const cv::Mat& left_rgb, const 
                                   " but the rig's " + names[side] + " camera is " +
                                   std::to_string(camera.width) + "x" +
                                   std::to_string(camera.height));
-    frame.hue[side] = UndistortedHue(image, camera, hue_options);
+    frame.hue[side] = UndistortedHue(image, camera, hue_options, &frame.tone[side]);
     frame.camera[side] = camera.WithoutDistortion();
     frame.camera_from_hand[side] = rig[side].camera_from_hand;
   }

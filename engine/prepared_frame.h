@@ -1,4 +1,4 @@
-// A stereo frame made ready for many fitness calls: undistorted once, converted to hue once.
+// A stereo frame made ready for many fitness calls: undistorted once, converted to hue (and tone) once.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -13,6 +13,7 @@ namespace photomodel {
 
 struct PreparedFrame {
   std::array<cv::Mat, 2> hue;               // CV_16S tenths of a degree, undistorted; [0] left
+  std::array<cv::Mat, 2> tone;              // CV_8UC2 value and chroma (ComputeToneImage), undistorted
   std::array<PinholeCamera, 2> camera;      // the rig's cameras without distortion
   std::array<RigidTransform, 2> camera_from_hand;
 };

@@ -21,10 +21,14 @@ UndistortedImage UndistortImage(const cv::Mat& raw, const PinholeCamera& camera)
 }
 
 cv::Mat UndistortedHue(const cv::Mat& raw_rgb, const PinholeCamera& camera,
-                       const HueOptions& options) {
+                       const HueOptions& options, cv::Mat* tone) {
   const UndistortedImage undistorted = UndistortImage(raw_rgb, camera);
   cv::Mat hue = ComputeHueImage(undistorted.image, options);
   if (!undistorted.valid.empty()) hue.setTo(cv::Scalar(kNoHue), undistorted.valid == 0);
+  if (tone) {
+    *tone = ComputeToneImage(undistorted.image);
+    if (!undistorted.valid.empty()) tone->setTo(cv::Scalar(0, kNoToneChroma), undistorted.valid == 0);
+  }
   return hue;
 }
 

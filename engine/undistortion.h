@@ -22,8 +22,9 @@ struct UndistortedImage {
 
 UndistortedImage UndistortImage(const cv::Mat& raw, const PinholeCamera& camera);
 
-// The undistorted hue image (engine/hue.h) with the invalid border marked kNoHue.
+// The undistorted hue image (engine/hue.h) with the invalid border marked kNoHue; with `tone`, also
+// the undistorted tone image (ComputeToneImage) from the same pixels, its border kNoToneChroma.
 cv::Mat UndistortedHue(const cv::Mat& raw_rgb, const PinholeCamera& camera,
-                       const HueOptions& options);
+                       const HueOptions& options, cv::Mat* tone = nullptr);
 
 }  // namespace photomodel

@@ -4,6 +4,7 @@ include(GoogleTest)
 # One test binary per library, so a change rebuilds and reruns only what it touches.
 add_executable(engine_tests
   engine/accurate_estimator_test.cc
+  engine/achromatic_fitness_test.cc
   engine/camera_test.cc
   engine/continuous_fitness_test.cc
   engine/feature_pose_test.cc

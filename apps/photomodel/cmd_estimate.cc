@@ -119,7 +119,7 @@ int Estimate(const EstimateArgs& a) {
     const PreparedFrame frame = PrepareFrame(in.rig, in.left_rgb, in.right_rgb, fitness_options.hue);
     const FitnessEvaluator fitness(in.model, frame, fitness_options);
     // Its refinement model and the feature peer need the model images; a model file has none.
-    std::optional<FitnessEvaluator> refine;
+    std::optional<FitnessEvaluator> refine, search;
     Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();
     std::vector<Pose> seeds;
     if (model_images) {
@@ -127,17 +127,20 @@ int Estimate(const EstimateArgs& a) {
         refine.emplace(model->model, frame, fitness_options);
         refine_origin_mm = model->origin_mm;
       }
+      if (const auto model = BuildSearchModel(*model_images, DefaultModelCamera(), in.model.options, accurate_options))
+        search.emplace(model->model, frame, fitness_options);
       if (accurate_options.feature_seed)
         seeds = PeerSeeds(FeaturePoseEstimator(*model_images, DefaultModelCamera(), in.model.options,
                                                *accurate_options.feature_seed)
                               .Estimate(in.rig, in.left_rgb, in.right_rgb));
-    } else if (!accurate_options.refine_model.is_null() || accurate_options.refine_origin != "s_in" ||
-               accurate_options.feature_seed) {
+    } else if (!accurate_options.refine_model.is_null() || !accurate_options.search_model.is_null() ||
+               accurate_options.refine_origin != "s_in" || accurate_options.feature_seed) {
       std::fprintf(stderr, "note: --method accurate with a model file (no model images): the refinement "
                            "uses that model in its own frame and there is no feature seed (docs/ga.md)\n");
     }
-    result = EstimateAccurate({fitness, refine ? *refine : fitness, space, seeds, refine_origin_mm}, accurate_options,
-                              seed);
+    result = EstimateAccurate({fitness, refine ? *refine : fitness, space, seeds, refine_origin_mm,
+                               search ? &*search : nullptr},
+                              accurate_options, seed);
   } else {
     result = EstimatePose(in.model, in.rig, in.left_rgb, in.right_rgb, fitness_options, *optimizer, space, seed,
                           progress);

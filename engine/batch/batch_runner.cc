@@ -45,6 +45,8 @@ std::string DefaultDatasetHash(const ExperimentSpec& spec, const FrameSource& so
 using RefineModels = std::map<std::string, std::map<std::string, RefinementModel>>;
 
 std::string RefineModelKey(const AccurateOptions& o) { return o.refine_model.dump() + " " + o.refine_origin; }
+// The global stages' model: always in the paper's frame.
+std::string SearchModelKey(const AccurateOptions& o) { return "search " + o.search_model.dump(); }
 
 // Frames prepared once, shared read-only by every trial on them, released after their last use.
 class FrameCache {
@@ -66,7 +68,7 @@ class FrameCache {
     std::optional<Pose> ground_truth;
     std::vector<double> symmetries_deg;
     std::shared_ptr<const StereoFrame> images;  // only with keep_images
-    // The same frame on each refinement model of the cloth, by RefineModelKey.
+    // The same frame on each refinement and search model of the cloth, by RefineModelKey and SearchModelKey.
     std::map<std::string, std::shared_ptr<const FitnessEvaluator>> refine;
   };
 
@@ -225,11 +227,17 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
               images, source.GetModelCamera(), spec.model, *accurate[p]->feature_seed);
         if (!accurate[p]) continue;
         const std::string key = RefineModelKey(*accurate[p]);
-        if (refine_models[cloth].count(key)) continue;
-        if (auto refine = BuildRefinementModel(images, source.GetModelCamera(), spec.model, *accurate[p])) {
-          refine->model.Validate("refinement photo-model of " + cloth + " (" + key + ")");
-          refine_models[cloth][key] = std::move(*refine);
-        }
+        if (!refine_models[cloth].count(key))
+          if (auto refine = BuildRefinementModel(images, source.GetModelCamera(), spec.model, *accurate[p])) {
+            refine->model.Validate("refinement photo-model of " + cloth + " (" + key + ")");
+            refine_models[cloth][key] = std::move(*refine);
+          }
+        const std::string search_key = SearchModelKey(*accurate[p]);
+        if (!refine_models[cloth].count(search_key))
+          if (auto search = BuildSearchModel(images, source.GetModelCamera(), spec.model, *accurate[p])) {
+            search->model.Validate("search photo-model of " + cloth + " (" + search_key + ")");
+            refine_models[cloth][search_key] = std::move(*search);
+          }
       }
     }
   }
@@ -290,11 +298,14 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
           const auto& cloth_models = refine_models[t->frame.cloth_id];  // filled before the run
           const auto own = cloth_models.find(key);
           const bool own_model = own != cloth_models.end();
+          const std::string search_key = SearchModelKey(*accurate_options);
+          const bool search_model = cloth_models.count(search_key) > 0;
           result = RunAccurateTrial({estimator == feature_estimators.end() ? nullptr : estimator->second.get(),
                                      source.Rig(), use.images.get(), *use.fitness,
                                      own_model ? *use.refine.at(key) : *use.fitness,
                                      own_model ? own->second.origin_mm : Eigen::Vector2d::Zero(), spec.search,
-                                     point.optimizer, t->seed});
+                                     point.optimizer, t->seed,
+                                     search_model ? use.refine.at(search_key).get() : nullptr});
         } else {
           auto optimizer = MakeOptimizer(JsonReader(point.optimizer, "resolved spec", "optimizer"));
           result.summary = optimizer->Maximize([&](const Pose& p) { return use.fitness->F(p); },

@@ -101,7 +101,8 @@ EstimateResult RunAccurateTrial(const AccurateTrialInput& in) {
   const AccurateOptions options = AccurateOptionsFromJson(JsonReader(in.settings, "resolved spec", "optimizer"));
   std::vector<Pose> seeds;
   if (in.estimator) seeds = PeerSeeds(in.estimator->Estimate(in.rig, in.frame->left_rgb, in.frame->right_rgb));
-  return EstimateAccurate({in.fitness, in.refine_fitness, in.space, seeds, in.refine_origin_mm}, options, in.seed);
+  return EstimateAccurate({in.fitness, in.refine_fitness, in.space, seeds, in.refine_origin_mm, in.search_fitness},
+                          options, in.seed);
 }
 
 }  // namespace photomodel

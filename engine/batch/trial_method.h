@@ -71,6 +71,7 @@ struct AccurateTrialInput {
   const SearchSpace& space;
   const Json& settings;  // the resolved method
   uint64_t seed = 0;
+  const FitnessEvaluator* search_fitness = nullptr;  // the model of its "search_model"; null: `fitness`
 };
 EstimateResult RunAccurateTrial(const AccurateTrialInput& input);
 

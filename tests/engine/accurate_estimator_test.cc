@@ -75,6 +75,7 @@ TEST(AccurateEstimatorTest, TheGapFreeRefinementModelLowersTheDepthError) {
   options.stages = {{16, 0, 0}};
   options.candidates = 1;
   options.turned_candidate = false;
+  options.refine_model = Json{{"outer_gap_px", 0}};  // the gap alone (the default adds achromatic points)
   const std::optional<ModelOptions> refine_options = RefinementModelOptions(s.model.options, options);
   ASSERT_TRUE(refine_options.has_value());
   EXPECT_EQ(refine_options->outer_gap_px, 0);

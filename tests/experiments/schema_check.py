@@ -44,6 +44,10 @@ must_fail = {
                               "optimizers": {"g": {"kind": "ga", "mutation_rate": 2}}},
     "name ..": {"name": "..", "dataset": {"simulate": {}}},
     "description a number": {"name": "x", "description": 42, "dataset": {"simulate": {}}},
+    "unknown achromatic_points": {"name": "x", "dataset": {"simulate": {}}, "model": {"achromatic_points": "tone"}},
+    "min_chroma 1": {"name": "x", "dataset": {"simulate": {}}, "model": {"min_chroma": 1}},
+    "search_model a number": {"name": "x", "dataset": {"simulate": {}},
+                              "optimizers": {"a": {"kind": "accurate", "search_model": 3}}},
 }
 for what, spec in must_fail.items():
     if validator.is_valid(spec):
