@@ -7,8 +7,9 @@
 // CLOTHs, the frame is rebuilt from the run's spec (its dataset must be a simulation or a dataset
 // path relative to the working directory) and one line is printed: the trial's errors, the paper's
 // F at its pose and at the truth, the continuous F of the gap-free model at both, the left
-// camera's vote counts at the truth, and the mean HSV value and saturation (0-255) of the left
-// image at the truth's S_in and S_out points. The poses are taken in the spec model's frame: for
+// camera's vote counts at the truth, the mean HSV value and saturation (0-255) of the left image
+// at the truth's S_in and S_out points, and kind accurate's default search model (paper form) and
+// refinement model (continuous form), both with achromatic points by value, at both poses. The poses are taken in the spec model's frame: for
 // kind accurate use its default "refine_origin": "s_in" ("silhouette" reports in another frame).
 #include <opencv2/imgproc.hpp>
 
@@ -22,6 +23,7 @@
 #include "datasets/frame_source_factory.h"
 #include "engine/batch/experiment_spec.h"
 #include "engine/error.h"
+#include "engine/accurate_estimator.h"
 #include "engine/fitness.h"
 #include "engine/pose_json.h"
 
@@ -66,10 +68,16 @@ int Main(int argc, char** argv) {
   auto source = OpenFrameSource(JsonReader(spec.dataset, run + "/spec.resolved.json", "dataset"), ".");
   std::ifstream in(run + "/trials.jsonl");
   if (!in) throw InputError(run + "/trials.jsonl", "cannot open");
-  std::map<std::string, std::pair<PhotoModel, PhotoModel>> models;  // the spec's, gap-free
+  // The spec's, gap-free, and kind accurate's default search and refinement models (achromatic
+  // points by value; both in the spec model's frame).
+  struct Models {
+    PhotoModel spec, gap_free, search, refine;
+  };
+  std::map<std::string, Models> models;
   std::printf("trial te_mm re_deg dz_mm | F(pose) F(truth) | Fc_gapfree(pose) Fc_gapfree(truth) | "
               "left at truth: in_match in_background in_other out_background out_other | "
-              "V_in V_out S_in S_out\n");
+              "V_in V_out S_in S_out | Fs_search(pose) Fs_search(truth) | Fc_refine(pose) Fc_refine(truth) | "
+              "search model, left at truth: in_match in_background in_other out_background out_other\n");
   std::string line;
   while (std::getline(in, line)) {
     const Json j = Json::parse(line);
@@ -79,26 +87,37 @@ int Main(int argc, char** argv) {
       const ModelImagePair im = source->LoadModelImages(key.cloth_id, spec.model_reference);
       ModelOptions gap_free = spec.model;
       gap_free.outer_gap_px = 0;
+      const AccurateOptions accurate;
       models[key.cloth_id] = {
           BuildPhotoModel(im.background_rgb, im.cloth_rgb, source->GetModelCamera(), spec.model),
-          BuildPhotoModel(im.background_rgb, im.cloth_rgb, source->GetModelCamera(), gap_free)};
+          BuildPhotoModel(im.background_rgb, im.cloth_rgb, source->GetModelCamera(), gap_free),
+          BuildSearchModel(im, source->GetModelCamera(), spec.model, accurate)->model,
+          BuildRefinementModel(im, source->GetModelCamera(), spec.model, accurate)->model};
     }
-    const auto& [model, gap_free] = models[key.cloth_id];
+    const PhotoModel& model = models[key.cloth_id].spec;
+    const PhotoModel& gap_free = models[key.cloth_id].gap_free;
     const StereoFrame f = source->LoadFrame(key);
     const PreparedFrame prepared = PrepareFrame(source->Rig(), f.left_rgb, f.right_rgb, spec.fitness.hue);
     const FitnessEvaluator fitness(model, prepared, spec.fitness), continuous(gap_free, prepared, spec.fitness);
+    const FitnessEvaluator search(models[key.cloth_id].search, prepared, spec.fitness);
+    const FitnessEvaluator refine(models[key.cloth_id].refine, prepared, spec.fitness);
     const std::string where = run + "/trials.jsonl";
     const Pose pose = PoseFromJson(JsonReader(j["best_pose"], where, "best_pose"));
     const Pose truth = PoseFromJson(JsonReader(j["ground_truth"], where, "ground_truth"));
     const FitnessResult at_truth = fitness.Evaluate(truth);
     const VoteCounts& c = at_truth.counts[0];
     const ImageStats s = StatsAtPose(source->Rig(), f.left_rgb, model, truth);
-    std::printf("%s %.1f %.1f %+.1f | %.3f %.3f | %.3f %.3f | %d %d %d %d %d | %.0f %.0f %.0f %.0f\n",
+    const FitnessResult search_truth = search.Evaluate(truth);
+    const VoteCounts& sc = search_truth.counts[0];
+    std::printf("%s %.1f %.1f %+.1f | %.3f %.3f | %.3f %.3f | %d %d %d %d %d | %.0f %.0f %.0f %.0f | %.3f %.3f | "
+                "%.3f %.3f | %d %d %d %d %d\n",
                 j.value("pair_key", "").c_str(), j.value("translation_error_mm", NAN),
                 j.value("rotation_error_deg", NAN), j.value("depth_error_mm", NAN), fitness.Evaluate(pose).f,
                 at_truth.f, continuous.EvaluateContinuous(pose).f, continuous.EvaluateContinuous(truth).f,
                 c.in_match, c.in_background, c.in_other, c.out_background, c.out_other, s.value_in, s.value_out,
-                s.saturation_in, s.saturation_out);
+                s.saturation_in, s.saturation_out, search.Evaluate(pose).f, search_truth.f,
+                refine.EvaluateContinuous(pose).f, refine.EvaluateContinuous(truth).f, sc.in_match, sc.in_background,
+                sc.in_other, sc.out_background, sc.out_other);
   }
   return 0;
 }
