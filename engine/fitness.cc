@@ -47,6 +47,7 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
                           ? static_cast<int32_t>(std::lround(p.hue_deg * 10.0)) % kHueTenthsPerTurn
                           : kNoModelHue);
     in_tone_.push_back(p.achromatic ? ToneCode(p.value, model_.background_value) : kNoModelTone);
+    tone_votes_ = tone_votes_ || (by_value_ && p.achromatic);
   }
   for (size_t i : out_order_) {
     out_x_.push_back(model_.points[i].x_mm);
@@ -198,7 +199,7 @@ VoteCounts FitnessEvaluator::CountFast(int side, const PlaneHomography& h, const
   in.height = frame_.hue[side].rows;
   in.codes = pixel_code_[side].data();
   in.threshold_match = t_match_;
-  if (by_value_) {
+  if (tone_votes_) {
     in.in_tone = in_tone_.data();
     in.threshold_tone = t_tone_;
   }
@@ -287,7 +288,7 @@ double FitnessEvaluator::SoftVotesFast(int side, const PlaneHomography& h, const
   in.in_x = in_x_.data();
   in.in_y = in_y_.data();
   in.in_hue = in_hue_.data();
-  in.in_tone = by_value_ ? in_tone_.data() : nullptr;
+  in.in_tone = tone_votes_ ? in_tone_.data() : nullptr;
   in.in_count = PaddedCount(subset.in);
   in.out_x = out_x_.data();
   in.out_y = out_y_.data();

@@ -107,6 +107,9 @@ class FitnessEvaluator {
   // The model votes achromatic points by tone (ModelOptions::achromatic_points "value"): the
   // points' tone codes (kNoModelTone for the others), the pixels' sheet values, the threshold.
   bool by_value_ = false;
+  // Some point is achromatic: only then do the kernels need their tone test (without any, the
+  // test never matches and the kernels without it give the same votes, faster).
+  bool tone_votes_ = false;
   std::vector<int32_t> in_tone_;
   std::array<double, 2> sheet_value_{NAN, NAN};
   int t_tone_ = 0;
