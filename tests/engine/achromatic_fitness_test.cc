@@ -155,7 +155,7 @@ void ExpectEveryTargetEqualsTheReference(const FitnessEvaluator& fitness, const 
         worst = std::max(worst, std::abs(c.f - cr.f));
       }
     }
-    std::printf("kernels with tone votes, %s: %zu poses x 2 subsets, counts identical, largest continuous "
+    std::printf("kernels on a model made by value, %s: %zu poses x 2 subsets, counts identical, largest continuous "
                 "|F difference| %.3g\n", KernelTargetName(target), poses.size(), worst);
   }
   ForceKernelTarget(0);
@@ -204,6 +204,12 @@ TEST(AchromaticFitnessTest, EverySimdTargetEqualsTheReferenceAtTheEdges) {
     poses.push_back(p);
   }
   ExpectEveryTargetEqualsTheReference(fitness, poses);
+  // A model made by value without achromatic points: its kernels skip the tone test, while the
+  // pixels below min_chroma still have no hue.
+  PhotoModel all_hue = model;
+  for (ModelPoint& p : all_hue.points) p.achromatic = false;
+  const FitnessEvaluator without_tone(all_hue, PrepareFrame(DefaultRig(), left, right, options.hue), options);
+  ExpectEveryTargetEqualsTheReference(without_tone, poses);
 }
 
 TEST(AchromaticFitnessTest, TheValueVotesPeakAtTheTruthOfTheGreyCloth) {
