@@ -24,6 +24,7 @@
 #include "engine/json_reader.h"
 #include "labfit/lab_evaluator.h"
 #include "reports/fitness_cells.h"
+#include "reports/lab_twin_targets.h"
 #include "reports/statistics.h"
 
 namespace photomodel {
@@ -105,19 +106,10 @@ int Run(int argc, char** argv) {
   }
   std::map<std::string, double> mean_rho;
   for (const auto& l : s.light_sources) {
-    std::vector<double> all, deviations, rhos;
-    for (const auto& c : cloths) {
-      std::vector<double> f;
-      for (double x : s.lux) f.push_back(cell_mean(c, l, x));
-      const double m = Mean(f);
-      for (double v : f) deviations.push_back((v - m) * (v - m));
-      all.insert(all.end(), f.begin(), f.end());
-      const double rho = SpearmanRho(s.lux, f);
-      if (std::isfinite(rho)) rhos.push_back(rho);
-    }
-    mean_rho[l] = Mean(rhos);
+    const LightPattern p = PatternOf(grid, l);  // the report's own computation (lab_twin_targets.h)
+    mean_rho[l] = p.mean_spearman;
     std::printf("%-12s mean F %.3f  min cell %.3f  within-cloth RMS over lux %.3f  mean Spearman(F, lux) %+.2f\n",
-                l.c_str(), Mean(all), Min(all), std::sqrt(Mean(deviations)), mean_rho[l]);
+                l.c_str(), p.mean, p.min, p.within_cloth_rms, p.mean_spearman);
   }
   if (mean_rho.count("fluorescent") && mean_rho.count("led")) {
     std::vector<double> d;

@@ -32,10 +32,8 @@ std::string SimulatorLight(const SimulationSettings& settings, const std::string
 
 std::string ObjectiveText(LabObjective objective) {
   return objective == LabObjective::kGaBest
-             ? "RMS of (the best F of one GA run per frame - measured best fitness) over the fit "
-               "cells (--objective ga)"
-             : "RMS of (simulated F at the true pose - measured best fitness) over the fit cells; "
-               "no GA run (--objective truth)";
+             ? "the best F of one GA run per frame (--objective ga)"
+             : "simulated F at the true pose, no GA run (--objective truth)";
 }
 
 void CheckPredictable(const Json& simulate, const FitnessGrid& cells,

@@ -25,7 +25,8 @@ enum class LabObjective {
   kGaBest,  // the best F of one GA run per frame (seeded by the frame, the same in every lab)
 };
 
-// What is minimised under `objective`, in words (the fit's summary and the preset's provenance).
+// What a cell's simulated value is under `objective`, in words ("F at the true pose of each
+// frame (--objective truth)"); lab_fit.h FitObjectiveText says what is minimised.
 std::string ObjectiveText(LabObjective objective);
 
 struct LabEvaluationOptions {

@@ -14,12 +14,10 @@
 namespace photomodel {
 namespace {
 
-FitnessGrid CellsOf(const FitnessGrid& prediction, const FitnessGrid& cells) {
-  FitnessGrid out;
-  for (const auto& c : cells)
-    if (const auto v = GridLookup(prediction, c.light_source, c.cloth, c.lux))
-      out.push_back({c.light_source, c.cloth, c.lux, *v});
-  return out;
+// The value minimised for a prediction of the fit cells: the chosen RMS, the cloth offsets
+// estimated on those same cells.
+double Minimised(const FitnessGrid& prediction, const FitnessGrid& fit_cells, DistanceKind kind) {
+  return Distance(prediction, fit_cells, EstimateClothOffsets(prediction, fit_cells)).Of(kind);
 }
 
 // A start naming a preset is spelled out, so the fitted preset stands on its own (a preset cannot
@@ -51,13 +49,20 @@ LabScore ScoreLab(const LabFitInput& input) {
   score.prediction = evaluator.Predict(score.lab, input.table.cells, [&] { progress.Step(); },
                                        &score.without_model);
   progress.Finish();
-  score.fit = Distance(CellsOf(score.prediction, split.fit), split.fit);
-  score.held_out = Distance(CellsOf(score.prediction, split.held_out), split.held_out);
-  score.all = Distance(score.prediction, input.table.cells);
+  const SplitDistance distance = DistanceOnSplit(score.prediction, split.fit, split.held_out);
+  score.offsets = distance.offsets;
+  score.fit = distance.fit;
+  score.held_out = distance.held_out;
+  score.all = distance.all;
   score.claims_predicted = EvaluateTableClaims(score.prediction, input.recognition_threshold);
   score.claims_measured = EvaluateTableClaims(input.table.cells, input.recognition_threshold);
   score.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return score;
+}
+
+std::string FitObjectiveText(const LabFitInput& input) {
+  return DistanceKindText(input.distance) + "; a cell's simulated value: " +
+         ObjectiveText(input.evaluation.objective) + "; measured: the table's best fitness";
 }
 
 LabFitPlan PlanLabFit(const LabFitInput& input) {
@@ -89,7 +94,8 @@ std::string DescribePlan(const LabFitInput& input, const LabFitPlan& plan) {
          std::to_string(plan.frames) + " frames rendered" +
          (input.evaluation.objective == LabObjective::kGaBest
               ? ", each searched by one GA run (objective ga)"
-              : ", F at each frame's true pose (objective truth)");
+              : ", F at each frame's true pose (objective truth)") +
+         ", distance " + DistanceKindName(input.distance);
 }
 
 LabFitResult FitLab(const LabFitInput& input) {
@@ -113,11 +119,13 @@ LabFitResult FitLab(const LabFitInput& input) {
   // The start lab on every cell: what the fit improves on.
   result.start_prediction =
       evaluator.Predict(result.start, input.table.cells, step, &result.start_without_model);
-  result.start_fit = Distance(CellsOf(result.start_prediction, split.fit), split.fit);
-  result.start_held_out = Distance(CellsOf(result.start_prediction, split.held_out), split.held_out);
+  const SplitDistance start = DistanceOnSplit(result.start_prediction, split.fit, split.held_out);
+  result.start_offsets = start.offsets;
+  result.start_fit = start.fit;
+  result.start_held_out = start.held_out;
 
-  // The objective: RMS over the fit cells. A choice parameter maps many points to one lab: each
-  // distinct lab is simulated once.
+  // The objective: the chosen RMS over the fit cells. A choice parameter maps many points to one
+  // lab: each distinct lab is simulated once.
   std::map<std::string, double> simulated;
   const UnitObjective objective = [&](const std::vector<double>& u) {
     const Json simulate = SimulateAt(input.parameters, result.start, resolved, u);
@@ -127,11 +135,11 @@ LabFitResult FitLab(const LabFitInput& input) {
       return it->second;
     }
     std::vector<std::string> without_model;
-    const double rms =
-        Distance(evaluator.Predict(simulate, split.fit, step, &without_model), split.fit).rms;
+    const double value = Minimised(evaluator.Predict(simulate, split.fit, step, &without_model),
+                                   split.fit, input.distance);
     result.labs_without_a_model += !without_model.empty();
-    simulated[key] = rms;
-    return rms;
+    simulated[key] = value;
+    return value;
   };
   result.search = MinimizeWithCmaes(objective, dimensions, input.search);
   result.labs_simulated = static_cast<int64_t>(simulated.size());
@@ -145,9 +153,11 @@ LabFitResult FitLab(const LabFitInput& input) {
   result.fitted_prediction =
       evaluator.Predict(result.fitted, input.table.cells, step, &result.fitted_without_model);
   progress.Finish();
-  result.fit = Distance(CellsOf(result.fitted_prediction, split.fit), split.fit);
-  result.held_out = Distance(CellsOf(result.fitted_prediction, split.held_out), split.held_out);
-  result.all = Distance(result.fitted_prediction, input.table.cells);
+  const SplitDistance fitted = DistanceOnSplit(result.fitted_prediction, split.fit, split.held_out);
+  result.offsets = fitted.offsets;
+  result.fit = fitted.fit;
+  result.held_out = fitted.held_out;
+  result.all = fitted.all;
 
   const double threshold = input.recognition_threshold;
   result.claims_measured = EvaluateTableClaims(input.table.cells, threshold);

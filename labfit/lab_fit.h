@@ -1,7 +1,7 @@
 // Fitting a simulated lab to a measured fitness table (issue 15 item 6, docs/lab_fit.md): CMA-ES
-// over at most 6 physical parameters (labfit/fit_parameters.h), minimising the RMS distance between
-// the simulator's F at the true pose (labfit/lab_evaluator.h) and the measured table on the fit
-// cells; the held-out cells are predicted by the fitted lab and scored, and the paper's claims
+// over at most 6 physical parameters (labfit/fit_parameters.h), minimising the RMS distance (plain
+// or cloth-centred, labfit/table_distance.h) between the simulator's F (labfit/lab_evaluator.h)
+// and the measured table on the fit cells; the held-out cells are predicted by the fitted lab and scored, and the paper's claims
 // C1-C4 are evaluated on the prediction.
 #pragma once
 
@@ -28,6 +28,7 @@ struct LabFitInput {
   MeasuredTable table;
   CellSplit split;
   LabEvaluationOptions evaluation;
+  DistanceKind distance = DistanceKind::kPlain;  // which RMS is minimised (--distance)
   CmaesSearchOptions search;
   double recognition_threshold = 0.3;  // for C1 (the paper's)
   std::FILE* progress = nullptr;       // progress lines (stderr); null: silent
@@ -43,6 +44,8 @@ struct LabFitResult {
   FitnessGrid fit_cells, held_out_cells;  // the measured table, split
   FitnessGrid start_prediction, fitted_prediction;  // every cell, by the start and the fitted lab
   TableDistance start_fit, start_held_out, fit, held_out, all;
+  // The per-cloth offsets of the cloth-centred distance, estimated on the fit cells of each lab.
+  ClothOffsets start_offsets, offsets;
   std::vector<ClaimResult> claims_measured, claims_held_out, claims_predicted;
   CmaesSearchResult search;
   int64_t labs_simulated = 0;  // distinct settings simulated (a choice parameter repeats some)
@@ -68,6 +71,10 @@ std::string DescribePlan(const LabFitInput& input, const LabFitPlan& plan);
 
 LabFitResult FitLab(const LabFitInput& input);
 
+// What the fit minimises, in words: the distance (DistanceKindText) of the objective's cell values
+// (ObjectiveText) to the measured best fitness.
+std::string FitObjectiveText(const LabFitInput& input);
+
 // One lab scored without a search (`photomodel fit-lab --evaluate`): the --base settings (a
 // preset named there spelled out; the parameter set is not used) on every cell of the table.
 struct LabScore {
@@ -76,6 +83,7 @@ struct LabScore {
   FitnessGrid prediction;
   std::vector<std::string> without_model;
   TableDistance fit, held_out, all;  // on the split's fit cells, held-out cells, all cells
+  ClothOffsets offsets;              // estimated on the fit cells
   std::vector<ClaimResult> claims_predicted, claims_measured;
   double cpu_seconds = 0;
 };

@@ -1,15 +1,33 @@
 #include "labfit/lab_fit_report.h"
 
+#include <algorithm>
+
 #include "reports/table.h"
 #include "reports/trial_groups.h"
 
 namespace photomodel {
+namespace {
+
+// "No.1 +0.120, No.2 -0.034, ..." in the cloths' natural order.
+std::string OffsetsText(const ClothOffsets& offsets) {
+  std::vector<std::string> cloths;
+  for (const auto& [cloth, offset] : offsets) cloths.push_back(cloth);
+  std::sort(cloths.begin(), cloths.end(), NaturalLess);
+  std::string text;
+  for (const auto& c : cloths) {
+    const double v = offsets.at(c);
+    text += (text.empty() ? "" : ", ") + c + " " + (v >= 0 ? "+" : "") + FormatNumber(v, 3);
+  }
+  return text.empty() ? std::string("none") : text;
+}
+
+}  // namespace
 
 std::string LabFitSummary(const LabFitInput& input, const LabFitResult& r) {
   std::string out = "fit-lab: " + input.table.source + ", " + std::to_string(r.fit_cells.size()) +
                     " fit cells (" + input.split.Describe() + "), " +
                     std::to_string(r.held_out_cells.size()) + " held out\n";
-  out += "objective: " + ObjectiveText(input.evaluation.objective) + "\n";
+  out += "minimised: " + FitObjectiveText(input) + "\n";
   out += "CMA-ES: " + std::to_string(r.search.evaluations) + " evaluations (" +
          std::to_string(r.labs_simulated) + " distinct labs simulated), seed " +
          std::to_string(input.search.seed) + "; CPU " + FormatNumber(r.cpu_seconds, 1) +
@@ -28,6 +46,8 @@ std::string LabFitSummary(const LabFitInput& input, const LabFitResult& r) {
   out += "  fitted lab, fit cells:     " + DescribeDistance(r.fit) + "\n";
   out += "  fitted lab, held-out cells: " + DescribeDistance(r.held_out) + "\n";
   out += "  fitted lab, all cells:     " + DescribeDistance(r.all) + "\n";
+  out += "  the fitted lab's cloth offsets (mean residual less the overall mean, fit cells): " +
+         OffsetsText(r.offsets) + "\n";
   auto list = [](const std::vector<std::string>& cloths) {
     std::string text;
     for (const auto& c : cloths) text += (text.empty() ? "" : ", ") + c;
@@ -53,6 +73,7 @@ std::string LabScoreSummary(const LabFitInput& input, const LabScore& s) {
   out += "  cells of the fit part (" + input.split.Describe() + "): " + DescribeDistance(s.fit) + "\n";
   out += "  the other cells:  " + DescribeDistance(s.held_out) + "\n";
   out += "  all cells:        " + DescribeDistance(s.all) + "\n";
+  out += "  cloth offsets of the cloth-centred RMS (fit part): " + OffsetsText(s.offsets) + "\n";
   std::string missing;
   for (const auto& c : s.without_model) missing += (missing.empty() ? "" : ", ") + c;
   out += "cloths without a photo-model (F = 0): " + (missing.empty() ? std::string("none") : missing) + "\n";

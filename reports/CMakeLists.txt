@@ -17,6 +17,7 @@ add_library(photomodel_reports
   fitness_tables.cc
   gnuplot.cc
   html_writer.cc
+  lab_twin_targets.cc
   markdown_writer.cc
   model_pose_accuracy.cc
   model_pose_errors.cc

@@ -13,6 +13,7 @@
 #include "reports/fitness_tables.h"
 #include "reports/gnuplot.h"
 #include "reports/html_writer.h"
+#include "reports/lab_twin_targets.h"
 #include "reports/markdown_writer.h"
 #include "reports/pose_accuracy.h"
 #include "reports/recognition.h"
@@ -102,6 +103,7 @@ ReportDocument BuildReport(const RunData& run, const PaperTables* paper, bool gn
   d.sections.push_back(OverviewSection(run, c, gnuplot));
   d.sections.push_back(BuildFitnessSection(c));
   d.sections.push_back(BuildClaimsSection(c));
+  d.sections.push_back(BuildLabTwinSection(c));
   d.sections.push_back(BuildDistributionSection(c));
   d.sections.push_back(BuildPoseAccuracySection(c));
   d.sections.push_back(BuildRecognitionSection(c));

@@ -10,7 +10,11 @@ namespace {
 // "RMS 0.448, r 0.09 over 72 cells" from a fit-lab distance object.
 std::string DistanceText(const Json& d) {
   if (!d.is_object() || !d.contains("rms")) return "not recorded";
-  return "RMS " + FormatNumber(d.value("rms", 0.0)) + ", Pearson r " +
+  const std::string centred =
+      d.contains("cloth_centred_rms") && d["cloth_centred_rms"].is_number()
+          ? " (cloth-centred " + FormatNumber(d["cloth_centred_rms"].get<double>()) + ")"
+          : "";
+  return "RMS " + FormatNumber(d.value("rms", 0.0)) + centred + ", Pearson r " +
          FormatNumber(d.value("pearson_r", 0.0), 2) + " over " +
          std::to_string(d.value("cells", 0)) + " cells (mean " +
          FormatNumber(d.value("mean_simulated", 0.0)) + " simulated, " +

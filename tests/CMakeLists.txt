@@ -94,6 +94,7 @@ add_executable(reports_tests
   reports/bop_metrics_test.cc
   reports/bop_toolkit_rules.cc
   reports/figures_test.cc
+  reports/lab_twin_targets_test.cc
   reports/model_pose_errors_test.cc
   reports/paired_tests_test.cc
   reports/report_test.cc
@@ -151,6 +152,7 @@ add_executable(labfit_tests
   labfit/fit_parameters_test.cc
   labfit/lab_fit_test.cc
   labfit/measured_table_test.cc
+  labfit/table_distance_test.cc
 )
 target_link_libraries(labfit_tests PRIVATE photomodel_labfit photomodel_warnings GTest::gtest_main)
 target_compile_definitions(labfit_tests PRIVATE PHOTOMODEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -36,6 +36,7 @@ struct FitLabArgs {
   std::optional<long long> repeats, generations, population, jobs, seed;
   std::optional<double> sigma0;
   std::string objective = "truth";
+  std::string distance = "plain";
   bool check = false, quiet = false, evaluate = false;
   std::string command;  // the command line, for provenance
 };
@@ -89,6 +90,7 @@ LabFitInput MakeInput(const FitLabArgs& a) {
   if (a.fitness_options) in.evaluation.fitness = LoadFitnessOptions(a.fitness_options);
   in.evaluation.repeats = static_cast<int>(a.repeats.value_or(1));
   in.evaluation.objective = a.objective == "ga" ? LabObjective::kGaBest : LabObjective::kTruth;
+  in.distance = ParseDistanceKind(a.distance).value();  // CLI::IsMember checked the name
   in.evaluation.jobs = static_cast<int>(a.jobs.value_or(0));
   in.search.population = static_cast<int>(a.population.value_or(0));
   in.search.generations = static_cast<int>(a.generations.value_or(12));
@@ -131,7 +133,8 @@ Command AddFitLabCommand(CLI::App& parent) {
   cmd->footer(
       "Fits at most 6 unknown physical parameters of the simulated lab (a parameter-set file: JSON "
       "pointers into the \"simulate\" settings with bounds and sources) to a measured fitness "
-      "table, by CMA-ES (pagmo, seeded) on the RMS distance between the simulator's fitness (at the "
+      "table, by CMA-ES (pagmo, seeded) on the RMS distance (plain, or with --distance "
+      "cloth-centred each cloth's mean residual removed) between the simulator's fitness (at the "
       "true pose, or with --objective ga the best of one GA run per frame) and the table on the "
       "fit cells; predicts the held-out cells; writes the "
       "fitted lab as a simulation preset {description, provenance, simulate}. Progress with an ETA "
@@ -167,6 +170,14 @@ Command AddFitLabCommand(CLI::App& parent) {
                   "(what the paper's tables hold; ~1000x the evaluations, docs/lab_fit.md)")
       ->check(CLI::IsMember({"truth", "ga"}))
       ->type_name("truth|ga");
+  cmd->add_option("--distance", a->distance,
+                  "what is minimised: plain = RMS of (simulated - measured) over the fit cells "
+                  "(default); cloth-centred = the same after removing each cloth's mean residual "
+                  "(estimated on the fit cells, applied unchanged to the held-out ones; the overall "
+                  "mean residual kept): a cloth's level is its reflectance, not a lab parameter "
+                  "(docs/lab_fit.md)")
+      ->check(CLI::IsMember({"plain", "cloth-centred"}))
+      ->type_name("plain|cloth-centred");
   AddInteger(*cmd, "--generations", a->generations, 0, 100000,
              "CMA-ES generations after the initial population (default 12)");
   AddInteger(*cmd, "--population", a->population, 5, 100000,

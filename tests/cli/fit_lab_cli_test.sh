@@ -13,6 +13,10 @@ expect_exit 2 "missing required option --out (unless --check or --evaluate)" "fi
 expect_exit 0 "each searched by one GA run (objective ga)" "fit-lab --check --objective ga" \
   "$bin" fit-lab --check --objective ga
 expect_exit 2 "--objective: bogus not in {truth,ga}" "unknown objective" "$bin" fit-lab --check --objective bogus
+expect_exit 0 "distance cloth-centred" "fit-lab --check --distance cloth-centred" \
+  "$bin" fit-lab --check --distance cloth-centred
+expect_exit 2 "--distance: centered not in {plain,cloth-centred}" "unknown distance" \
+  "$bin" fit-lab --check --distance centered
 
 param() {  # param FILE JSON-OF-ONE-PARAMETER-LIST
   printf '{"parameters": %s}\n' "$2" > "$1"

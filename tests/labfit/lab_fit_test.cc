@@ -104,6 +104,30 @@ TEST(LabFit, RecoversAKnownWhiteBalanceGainAndPredictsTheHeldOutCells) {
   for (size_t i = 0; i < again.size(); ++i) EXPECT_DOUBLE_EQ(again[i].value, r.fitted_prediction[i].value);
 }
 
+// The cloth-centred distance: a table made at the known gain with each cloth's level moved (as a
+// different reflectance would move it) gives the plain RMS a floor the lab cannot reach, while the
+// centred RMS still finds the gain: what it minimises is the search's best value.
+TEST(LabFit, ClothCentredDistanceIgnoresPerClothLevelsAndStillRecoversTheGain) {
+  const double truth = 1.9;
+  LabFitInput in = SyntheticFit(truth, Cells({"No.3", "No.7"}, {"fluorescent"}, {700, 1000, 1300}));
+  for (auto& c : in.table.cells) c.value += c.cloth == "No.3" ? 0.2 : -0.2;
+  in.split.fit_lux = {700, 1300};
+  in.distance = DistanceKind::kClothCentred;
+  const LabFitResult r = FitLab(in);
+  EXPECT_NEAR(r.fitted_values[0].get<double>(), truth, 0.1);
+  EXPECT_DOUBLE_EQ(r.fit.centred_rms, r.search.best_value);
+  EXPECT_LT(r.fit.centred_rms, r.start_fit.centred_rms);
+  EXPECT_LT(r.held_out.centred_rms, 0.05);
+  // Residual = simulated - measured: the cloth measured 0.2 higher has offset -0.2.
+  EXPECT_NEAR(r.offsets.at("No.3"), -0.2, 0.05);
+  EXPECT_NEAR(r.offsets.at("No.7"), 0.2, 0.05);
+  EXPECT_GT(r.fit.rms, 0.15);  // the levels stay in the plain RMS: nothing in the lab absorbed them
+  const Json preset = LabPresetJson(in, r, "test lab", {"photomodel fit-lab --test", "2026-01-01T00:00:00Z"});
+  EXPECT_EQ(preset["provenance"]["distance"], "cloth-centred");
+  EXPECT_DOUBLE_EQ(preset["provenance"]["fit"]["cloth_centred_rms"].get<double>(), r.fit.centred_rms);
+  EXPECT_DOUBLE_EQ(preset["provenance"]["cloth_offsets"]["No.3"].get<double>(), r.offsets.at("No.3"));
+}
+
 TEST(LabFit, RecoversAKnownLampSpectrumAmongChoices) {
   LabFitInput in;
   in.evaluation.jobs = 2;

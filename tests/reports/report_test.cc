@@ -79,7 +79,7 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
   const fs::path out = fs::path(dir_) / "report";
   const std::string md = ReadText(out / "report.md");
   const std::string html = ReadText(out / "index.html");
-  for (const char* id : {"overview", "fitness", "claims", "distributions", "pose_accuracy",
+  for (const char* id : {"overview", "fitness", "claims", "lab_twin", "distributions", "pose_accuracy",
                          "recognition", "convergence", "timing", "settings", "files"}) {
     EXPECT_NE(md.find(std::string("<a id=\"") + id + "\">"), std::string::npos) << id;
     EXPECT_NE(html.find(std::string("<section id=\"") + id + "\">"), std::string::npos) << id;
@@ -89,7 +89,8 @@ TEST_F(ReportTest, HasEverySectionAndFile) {
         "C6", "hue_scale", "git_commit", "false_recognitions", "aRT", "te<=5mm"})
     EXPECT_NE(md.find(text), std::string::npos) << text;
   for (const char* table :
-       {"fitness", "fitness_wide_fluorescent", "fitness_wide_led", "claims", "distribution_peaks",
+       {"fitness", "fitness_wide_fluorescent", "fitness_wide_led", "claims", "lab_twin_targets",
+        "distribution_peaks",
         "pose_errors", "pose_recall", "object_models", "pose_errors_model",
         "pose_errors_model_by_cloth", "recognition", "convergence", "settings_benchmark", "timing",
         "settings", "provenance"})

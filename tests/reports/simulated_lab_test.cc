@@ -21,13 +21,14 @@ TEST(SimulatedLabFacts, FittedPresetShowsItsValuesObjectiveAndBothDistances) {
       {"parameters", {{{"name", "deformation"}, {"value", 22.5}}, {{"name", "LED"}, {"value", "LED-B4"}}}},
       {"split", {{"fit", "lux 100, 700, 1300"}}},
       {"fit", {{"rms", 0.21}, {"pearson_r", 0.3}, {"cells", 72}, {"mean_simulated", 0.8}, {"mean_measured", 0.75}}},
-      {"held_out", {{"rms", 0.25}, {"pearson_r", 0.2}, {"cells", 48}, {"mean_simulated", 0.79}, {"mean_measured", 0.76}}}};
+      {"held_out", {{"rms", 0.25}, {"cloth_centred_rms", 0.12}, {"pearson_r", 0.2}, {"cells", 48}, {"mean_simulated", 0.79}, {"mean_measured", 0.76}}}};
   const auto lines = PresetFacts("paper_lab_fitted", "The paper's lab, fitted.", provenance);
   EXPECT_TRUE(AnyContains(lines, "preset `paper_lab_fitted`"));
   EXPECT_TRUE(AnyContains(lines, "deformation 22.5; LED LED-B4"));
   EXPECT_TRUE(AnyContains(lines, "one GA run per frame"));
   EXPECT_TRUE(AnyContains(lines, "fit cells (lux 100, 700, 1300) RMS 0.210, Pearson r 0.30 over 72 cells"));
-  EXPECT_TRUE(AnyContains(lines, "held-out cells RMS 0.250, Pearson r 0.20 over 48 cells"));
+  // A fit of the cloth-centred era records both RMS; an older one only the plain.
+  EXPECT_TRUE(AnyContains(lines, "held-out cells RMS 0.250 (cloth-centred 0.120), Pearson r 0.20 over 48 cells"));
 }
 
 TEST(SimulatedLabFacts, HandSetPresetSaysSoAndPlainLabsAndDatasetsAreNamed) {

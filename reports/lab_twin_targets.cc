@@ -1,0 +1,191 @@
+#include "reports/lab_twin_targets.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "reports/paired_tests.h"
+#include "reports/statistics.h"
+#include "reports/trial_groups.h"
+
+namespace photomodel {
+namespace {
+
+// Issue 15's "done when" bounds (its text; the mean levels are relative to the paper's tables).
+constexpr double kMeanTolerance = 0.15;
+constexpr double kDifferenceLow = 0.12, kDifferenceHigh = 0.35, kDifferenceAlpha = 0.01;
+constexpr double kTrendDifferenceAbove = 0.2;
+constexpr double kWithinLow = 0.07, kWithinHigh = 0.25;
+
+// The cells of `grid` that `other` also has.
+FitnessGrid Common(const FitnessGrid& grid, const FitnessGrid& other) {
+  FitnessGrid out;
+  for (const auto& v : grid)
+    if (GridLookup(other, v.light_source, v.cloth, v.lux)) out.push_back(v);
+  return out;
+}
+
+std::string Fmt(double v, int digits = 3) { return FormatNumber(v, digits); }
+std::string Signed(double v, int digits = 3) {
+  std::string text = v >= 0 ? "+" : "";
+  text += Fmt(v, digits);
+  return text;
+}
+std::string PText(double p) { return p < 1e-4 ? "p < 0.0001" : "p = " + FormatNumber(p, 4); }
+std::string DifferenceText(const LampDifference& d) {
+  return Signed(d.mean) + " over " + std::to_string(d.cells) + " cells, Wilcoxon " + PText(d.p_value);
+}
+
+}  // namespace
+
+LightPattern PatternOf(const FitnessGrid& grid, const std::string& light_source) {
+  std::map<std::string, std::vector<std::pair<double, double>>> by_cloth;  // lux, F
+  std::vector<double> all;
+  for (const auto& v : grid)
+    if (SameLight(v.light_source, light_source)) {
+      by_cloth[v.cloth].emplace_back(v.lux, v.value);
+      all.push_back(v.value);
+    }
+  LightPattern p;
+  p.cells = all.size();
+  if (all.empty()) return p;
+  p.mean = Mean(all);
+  p.min = Min(all);
+  std::vector<double> squared_deviations, rhos;
+  for (auto& [cloth, cells] : by_cloth) {
+    std::sort(cells.begin(), cells.end());
+    std::vector<double> lux, f;
+    for (const auto& [l, v] : cells) {
+      lux.push_back(l);
+      f.push_back(v);
+    }
+    const double m = Mean(f);
+    for (double v : f) squared_deviations.push_back((v - m) * (v - m));
+    const double rho = SpearmanRho(lux, f);
+    if (std::isfinite(rho)) rhos.push_back(rho);
+  }
+  p.within_cloth_rms = std::sqrt(Mean(squared_deviations));
+  p.cloths = rhos.size();
+  p.mean_spearman = Mean(rhos);
+  return p;
+}
+
+LampDifference FluorescentMinusLed(const FitnessGrid& grid) {
+  std::vector<double> d;
+  for (const auto& v : grid)
+    if (SameLight(v.light_source, "fluorescent"))
+      if (const auto led = GridLookup(grid, "led", v.cloth, v.lux)) d.push_back(v.value - *led);
+  LampDifference out;
+  out.cells = d.size();
+  if (d.empty()) return out;
+  out.mean = Mean(d);
+  out.p_value = WilcoxonSignedRankTest(d).p_value;
+  return out;
+}
+
+std::vector<LabTwinTarget> EvaluateLabTwinTargets(const FitnessGrid& means_all,
+                                                  const FitnessGrid& best_all,
+                                                  const FitnessGrid& paper_all, double threshold) {
+  const FitnessGrid means = Common(means_all, paper_all), best = Common(best_all, paper_all);
+  const FitnessGrid paper = Common(paper_all, means);
+  const LightPattern fl = PatternOf(means, "fluorescent"), led = PatternOf(means, "led");
+  const LightPattern paper_fl = PatternOf(paper, "fluorescent"), paper_led = PatternOf(paper, "led");
+  if (fl.cells == 0 || led.cells == 0) return {};
+  std::vector<LabTwinTarget> targets;
+
+  const auto reached = [&](const FitnessGrid& g) {
+    return static_cast<size_t>(
+        std::count_if(g.begin(), g.end(), [&](const GridValue& v) { return v.value >= threshold; }));
+  };
+  const size_t c1 = reached(best);
+  targets.push_back({"C1: cells whose best of trials reaches " + Fmt(threshold, 2), "all " +
+                         std::to_string(best.size()),
+                     std::to_string(reached(paper)) + " of " + std::to_string(paper.size()),
+                     std::to_string(c1) + " of " + std::to_string(best.size()),
+                     static_cast<double>(c1), c1 == best.size(), 0});
+
+  for (const auto& [name, ours, theirs] :
+       {std::tuple{"fluorescent", fl, paper_fl}, std::tuple{"LED", led, paper_led}}) {
+    const double low = theirs.mean - kMeanTolerance, high = theirs.mean + kMeanTolerance;
+    targets.push_back({std::string("mean F, ") + name + " (" + std::to_string(ours.cells) + " cells)",
+                       Fmt(low) + " to " + Fmt(high) + " (the paper's +- " + Fmt(kMeanTolerance, 2) + ")",
+                       Fmt(theirs.mean), Fmt(ours.mean), ours.mean,
+                       ours.mean >= low && ours.mean <= high});
+  }
+
+  const LampDifference diff = FluorescentMinusLed(means), paper_diff = FluorescentMinusLed(paper);
+  targets.push_back({"fluorescent - LED, paired over the matched cells",
+                     Fmt(kDifferenceLow, 2) + " to " + Fmt(kDifferenceHigh, 2) + ", p < " +
+                         Fmt(kDifferenceAlpha, 2),
+                     DifferenceText(paper_diff), DifferenceText(diff), diff.mean,
+                     diff.mean >= kDifferenceLow && diff.mean <= kDifferenceHigh &&
+                         diff.p_value < kDifferenceAlpha});
+
+  const double trend = led.mean_spearman - fl.mean_spearman;
+  const auto trend_text = [](const LightPattern& l, const LightPattern& f) {
+    return Signed(l.mean_spearman - f.mean_spearman, 2) + " (LED " + Signed(l.mean_spearman, 2) +
+           ", fluorescent " + Signed(f.mean_spearman, 2) + ")";
+  };
+  targets.push_back({"LED - fluorescent: mean over cloths of Spearman's rho(F, lux)",
+                     "> " + Signed(kTrendDifferenceAbove, 1), trend_text(paper_led, paper_fl),
+                     trend_text(led, fl), trend, trend > kTrendDifferenceAbove});
+
+  for (const auto& [name, ours, theirs] :
+       {std::tuple{"fluorescent", fl, paper_fl}, std::tuple{"LED", led, paper_led}})
+    targets.push_back({std::string("within-cloth RMS over lux, ") + name,
+                       Fmt(kWithinLow, 2) + " to " + Fmt(kWithinHigh, 2), Fmt(theirs.within_cloth_rms),
+                       Fmt(ours.within_cloth_rms), ours.within_cloth_rms,
+                       ours.within_cloth_rms >= kWithinLow && ours.within_cloth_rms <= kWithinHigh});
+  return targets;
+}
+
+Section BuildLabTwinSection(const ReportContext& c) {
+  Section s("lab_twin", "The lab twin against the paper (issue 15's targets)");
+  if (!c.paper) {
+    s.Add(Paragraph{"Needs the paper's Tables 1-2 (reports/data/paper_tables.json): not found."});
+    return s;
+  }
+  s.Add(Paragraph{
+      "Issue 15's \"done when\" list for a simulated lab that reproduces the paper's Tables 1-2, "
+      "on the cells this run shares with them (docs/lab_fit.md, \"The targets\"). C1 is read from "
+      "the best of each cell's trials; every other row from the cell means over trials (the "
+      "expected value of one GA run, which is what a cell of the paper holds). The within-cloth "
+      "RMS is that of each cell about its cloth x light mean over lux; Spearman's rho of F with "
+      "lux is averaged over all cloths of a light (no exceptions), the LED's minus the "
+      "fluorescent's. The column \"the paper's tables\" is the same computation on the paper."});
+  const FitnessGrid paper = GridOfPaper(*c.paper);
+  const auto settings = Settings(c.run->trials);
+  for (const auto& setting : settings) {
+    const auto trials =
+        Select(c.run->trials, [&](const TrialRecord& t) { return t.setting == setting; });
+    const auto cells = FitnessCells(trials, c.recognition_threshold);
+    const auto targets =
+        EvaluateLabTwinTargets(GridOfMeans(cells), GridOfBest(cells), paper, c.recognition_threshold);
+    if (targets.empty()) {
+      s.Add(Paragraph{"Setting " + setting + ": needs cells of the paper's under both fluorescent "
+                      "and LED light; not evaluated."});
+      continue;
+    }
+    Table t;
+    t.id = "lab_twin_targets";
+    if (settings.size() > 1) t.id += "_" + FileStem(setting);
+    t.title = "Issue 15's targets (setting " + setting + ")";
+    t.columns = {"target", "bound", "the paper's tables", "this run", "value", "met"};
+    size_t met = 0;
+    for (const auto& target : targets) {
+      met += target.met;
+      t.AddRow({target.name, target.target, target.paper, target.value,
+                Cell::Number(target.number, target.digits), target.met ? "yes" : "no"});
+    }
+    t.note = std::to_string(met) + " of " + std::to_string(targets.size()) +
+             " targets met. The issue's last targets (the main job within 2 minutes on 2 cores, "
+             "the one-change table) are not properties of a run's trials: see the Timing section "
+             "and datasets/README.md.";
+    s.Add(t);
+  }
+  if (settings.empty()) s.Add(Paragraph{"No trials: no target is testable."});
+  return s;
+}
+
+}  // namespace photomodel
