@@ -16,6 +16,8 @@
 namespace photomodel {
 namespace {
 
+using testing::RandomPoseNear;
+
 // A grey cloth (300 x 200 mm with a tab, so no turn maps it onto itself) with a black band at one
 // end; both greys have a slightly greenish hue, within 30 degrees of the green sheet's, so the
 // paper's rule sees no cloth at all.
@@ -56,17 +58,6 @@ const GreyScene& SharedGreyScene() {
     return s;
   }();
   return scene;
-}
-
-Pose RandomPoseNear(Rng& rng, const Pose& center, double spread_mm) {
-  Pose p = center;
-  p.x_mm += rng.Uniform(-spread_mm, spread_mm);
-  p.y_mm += rng.Uniform(-spread_mm, spread_mm);
-  p.z_mm += rng.Uniform(-spread_mm, spread_mm);
-  p.e1 = rng.Uniform(-0.3, 0.3);
-  p.e2 = rng.Uniform(-0.3, 0.3);
-  p.e3 = rng.Uniform(-1, 1);
-  return p;
 }
 
 TEST(ToneImageTest, IsValueAndChroma) {
@@ -137,7 +128,7 @@ TEST(AchromaticModelTest, JsonRoundTripKeepsValuesAndFlags) {
 
 // Both kernels, every instruction set: the paper form's counts identical to the reference, the
 // continuous form within its documented tolerance (docs/fitness.md).
-void ExpectEveryTargetEqualsTheReference(const FitnessEvaluator& fitness, const std::vector<Pose>& poses) {
+void ExpectBothKernelsOnEveryTargetEqualTheReference(const FitnessEvaluator& fitness, const std::vector<Pose>& poses) {
   const std::vector<int64_t> targets = AvailableKernelTargets();
   ASSERT_FALSE(targets.empty());
   for (int64_t target : targets) {
@@ -167,7 +158,7 @@ TEST(AchromaticFitnessTest, EverySimdTargetEqualsTheReferenceOnTheGreyCloth) {
   Rng rng(53);
   std::vector<Pose> poses{s.truth};
   for (int i = 0; i < 150; ++i) poses.push_back(RandomPoseNear(rng, s.truth, 60));
-  ExpectEveryTargetEqualsTheReference(fitness, poses);
+  ExpectBothKernelsOnEveryTargetEqualTheReference(fitness, poses);
 }
 
 // A mixed model (the demo shirt by value: its white pocket is achromatic, the rest by hue) on random
@@ -203,13 +194,13 @@ TEST(AchromaticFitnessTest, EverySimdTargetEqualsTheReferenceAtTheEdges) {
     p.z_mm = -p.z_mm;
     poses.push_back(p);
   }
-  ExpectEveryTargetEqualsTheReference(fitness, poses);
+  ExpectBothKernelsOnEveryTargetEqualTheReference(fitness, poses);
   // A model made by value without achromatic points: its kernels skip the tone test, while the
   // pixels below min_chroma still have no hue.
   PhotoModel all_hue = model;
   for (ModelPoint& p : all_hue.points) p.achromatic = false;
   const FitnessEvaluator without_tone(all_hue, PrepareFrame(DefaultRig(), left, right, options.hue), options);
-  ExpectEveryTargetEqualsTheReference(without_tone, poses);
+  ExpectBothKernelsOnEveryTargetEqualTheReference(without_tone, poses);
 }
 
 TEST(AchromaticFitnessTest, TheValueVotesPeakAtTheTruthOfTheGreyCloth) {

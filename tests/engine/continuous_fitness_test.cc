@@ -11,22 +11,12 @@
 namespace photomodel {
 namespace {
 
+using testing::RandomPoseNear;
 using testing::SharedScene;
 
 // The documented tolerance between the fast path and the reference (float lanes against a double
 // sum): docs/fitness.md.
 double Tolerance(double f) { return 1e-5 * std::max(1.0, std::abs(f)); }
-
-Pose RandomPoseNear(Rng& rng, const Pose& center, double spread_mm) {
-  Pose p = center;
-  p.x_mm += rng.Uniform(-spread_mm, spread_mm);
-  p.y_mm += rng.Uniform(-spread_mm, spread_mm);
-  p.z_mm += rng.Uniform(-spread_mm, spread_mm);
-  p.e1 = rng.Uniform(-0.3, 0.3);
-  p.e2 = rng.Uniform(-0.3, 0.3);
-  p.e3 = rng.Uniform(-1, 1);
-  return p;
-}
 
 void ExpectEveryTargetWithinTolerance(const FitnessEvaluator& fitness, const std::vector<Pose>& poses,
                                       const std::vector<ModelSubset>& subsets) {

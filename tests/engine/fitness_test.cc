@@ -13,7 +13,7 @@ namespace {
 
 using testing::SharedScene;
 
-Pose RandomPoseNear(Rng& rng, const Pose& center) {
+Pose RandomPoseInWideRange(Rng& rng, const Pose& center) {
   Pose p = center;
   p.x_mm += rng.Uniform(-250, 250);
   p.y_mm += rng.Uniform(-250, 250);
@@ -34,7 +34,7 @@ TEST(FitnessTest, FastPathEqualsReferenceOnRenderedPairs) {
       const FitnessEvaluator fitness(s.model, s.prepared, options);
       Rng rng(11);
       for (int i = 0; i < 300; ++i) {
-        const Pose p = RandomPoseNear(rng, s.truth);
+        const Pose p = RandomPoseInWideRange(rng, s.truth);
         const FitnessResult fast = fitness.Evaluate(p), reference = fitness.EvaluateReference(p);
         ASSERT_EQ(fast.counts[0], reference.counts[0]) << ToString(p);
         ASSERT_EQ(fast.counts[1], reference.counts[1]) << ToString(p);
@@ -65,7 +65,7 @@ TEST(FitnessTest, EverySimdTargetEqualsTheReference) {
   const FitnessEvaluator fitness(s.model, s.prepared, FitnessOptions{});
   Rng rng(17);
   std::vector<Pose> poses;
-  for (int i = 0; i < 200; ++i) poses.push_back(RandomPoseNear(rng, s.truth));
+  for (int i = 0; i < 200; ++i) poses.push_back(RandomPoseInWideRange(rng, s.truth));
   ExpectEveryTargetEqualsTheReference(fitness, poses);
 }
 
@@ -88,7 +88,7 @@ TEST(FitnessTest, EverySimdTargetEqualsTheReferenceAtTheEdges) {
   Rng rng(23);
   std::vector<Pose> poses;
   for (int i = 0; i < 100; ++i) {
-    Pose p = RandomPoseNear(rng, s.truth);
+    Pose p = RandomPoseInWideRange(rng, s.truth);
     p.x_mm = s.truth.x_mm + rng.Uniform(-900, 900);  // partly or wholly out of the image
     p.y_mm = s.truth.y_mm + rng.Uniform(-900, 900);
     poses.push_back(p);
@@ -130,7 +130,7 @@ TEST(FitnessTest, FastPathEqualsReferenceOnRandomImagesWithAchromaticPixels) {
     options.hue_scale = image == 2 ? HueScale::kOpenCv180 : HueScale::kDegrees360;
     const FitnessEvaluator fitness(s.model, PrepareFrame(s.rig, left, right, options.hue), options);
     for (int i = 0; i < 200; ++i) {
-      const Pose p = RandomPoseNear(rng, s.truth);
+      const Pose p = RandomPoseInWideRange(rng, s.truth);
       const FitnessResult fast = fitness.Evaluate(p), reference = fitness.EvaluateReference(p);
       ASSERT_EQ(fast.counts[0], reference.counts[0]);
       ASSERT_EQ(fast.counts[1], reference.counts[1]);

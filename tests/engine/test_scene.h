@@ -4,6 +4,7 @@
 
 #include "engine/fitness.h"
 #include "engine/photo_model.h"
+#include "engine/rng.h"
 #include "engine/synthetic_scene.h"
 
 namespace photomodel::testing {
@@ -29,6 +30,19 @@ inline const TestScene& SharedScene() {
     return s;
   }();
   return scene;
+}
+
+// A pose within +-spread_mm of `center` on each axis, tilted up to about 17 deg, at any in-plane
+// angle: the poses on which fast paths are compared with their references.
+inline Pose RandomPoseNear(Rng& rng, const Pose& center, double spread_mm) {
+  Pose p = center;
+  p.x_mm += rng.Uniform(-spread_mm, spread_mm);
+  p.y_mm += rng.Uniform(-spread_mm, spread_mm);
+  p.z_mm += rng.Uniform(-spread_mm, spread_mm);
+  p.e1 = rng.Uniform(-0.3, 0.3);
+  p.e2 = rng.Uniform(-0.3, 0.3);
+  p.e3 = rng.Uniform(-1, 1);
+  return p;
 }
 
 }  // namespace photomodel::testing

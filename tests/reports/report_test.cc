@@ -345,9 +345,9 @@ TEST(Claims, C6CountsASymmetricTurnAsTheTruth) {
     Distribution d;
     d.kind = Distribution::Kind::kAngle;
     // Assigned from std::string: gcc 12 at -O3 warns falsely (-Wstringop-overflow) on assigning
-    // this literal once the test is inlined into a unity-build batch.
+    // a literal to these strings once the test is inlined into a unity-build batch.
     d.cloth = std::string("No.11");
-    d.axis = "z";
+    d.axis = std::string("z");
     d.light_source = light;
     d.lux = lux;
     for (int a = -180; a <= 180; a += 2) {
