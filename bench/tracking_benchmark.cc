@@ -26,11 +26,14 @@ struct Sequence {
   std::vector<StereoFrame> frames;
 };
 
-// The model and kind "accurate"'s refinement model (gap-free, the silhouette origin: the setting
-// bench/README.md's tracking table was measured with; the kind's default is the paper's origin).
+// The model and kind "accurate"'s second-round refinement model (gap-free, the silhouette origin:
+// the setting bench/README.md's tracking table was measured with). The kind's defaults are the
+// paper's origin and, since the third round, achromatic points too, which tracked no better
+// (No.10's rotation error 0.37 -> 0.53 deg, bench/README.md).
 std::pair<PhotoModel, RefinementModel> Models(const ModelImagePair& images, const ModelCamera& camera) {
   AccurateOptions options;
   options.refine_origin = "silhouette";
+  options.refine_model = Json{{"outer_gap_px", 0}};
   return {BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{}),
           *BuildRefinementModel(images, camera, ModelOptions{}, options)};
 }
