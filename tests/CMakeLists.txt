@@ -140,7 +140,7 @@ set_tests_properties(experiments_schema_test PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME bad_input_catalog COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_catalog.sh $<TARGET_FILE:photomodel>)
 
 # Fault injection (tests/faults): kill -9 at 10 seeded random moments, a full disk, a read-only
-# output directory, a second session on a run directory at 20 moments. The last two mount a tmpfs and report "skipped" (77) when not root.
+# output directory, a second session on a run directory at 10 moments. The last two mount a tmpfs and report "skipped" (77) when not root.
 foreach(fault kill_random full_disk read_only concurrent_sessions)
   add_test(NAME fault_${fault} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}_test.sh $<TARGET_FILE:photomodel>)
   set_tests_properties(fault_${fault} PROPERTIES SKIP_RETURN_CODE 77)
