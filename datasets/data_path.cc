@@ -24,4 +24,16 @@ std::string DataPath(const std::string& relative) {
   return path;
 }
 
+std::string DataRelativePath(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(DataRoot(), ec);
+  if (ec) return path;
+  const fs::path full = fs::weakly_canonical(path, ec);
+  if (ec) return path;
+  const fs::path relative = full.lexically_relative(root);
+  if (relative.empty() || *relative.begin() == "..") return path;
+  return relative.generic_string();
+}
+
 }  // namespace photomodel

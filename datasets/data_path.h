@@ -10,5 +10,9 @@ namespace photomodel {
 std::string DataRoot();
 // DataRoot() + "/" + relative; throws InputError naming the path if it does not exist.
 std::string DataPath(const std::string& relative);
+// `path` relative to the data root when it lies inside it ("reports/data/paper_tables.json"),
+// else unchanged: what provenance records, so that a file written in one checkout still names
+// the right file in another.
+std::string DataRelativePath(const std::string& path);
 
 }  // namespace photomodel

@@ -1,5 +1,6 @@
 #include "labfit/lab_preset.h"
 
+#include "datasets/data_path.h"
 #include "engine/batch/manifest.h"
 
 namespace photomodel {
@@ -31,9 +32,9 @@ Json LabPresetJson(const LabFitInput& input, const LabFitResult& r, const std::s
       {"command", facts.command},
       {"date", facts.date},
       {"program", ProvenanceJson()},
-      {"parameter_set", input.parameters.path},
+      {"parameter_set", DataRelativePath(input.parameters.path)},
       {"parameters", parameters},
-      {"table", input.table.source},
+      {"table", DataRelativePath(input.table.source)},
       {"split", {{"fit", input.split.Describe()},
                  {"fit_cells", r.fit_cells.size()},
                  {"held_out_cells", r.held_out_cells.size()}}},

@@ -14,6 +14,7 @@
 #include "apps/photomodel/cli_options.h"
 #include "apps/photomodel/cli_common.h"
 #include "apps/photomodel/commands.h"
+#include "datasets/data_path.h"
 #include "engine/batch/results_store.h"
 #include "engine/error.h"
 #include "labfit/lab_fit.h"
@@ -117,8 +118,10 @@ int FitLab(const FitLabArgs& a) {
   if (!a.quiet) std::fprintf(stderr, "fit-lab: %s\n", DescribePlan(input, plan).c_str());
   const LabFitResult result = FitLab(input);
   const std::string description = a.description.value_or(
-      "A simulated lab fitted by photomodel fit-lab to " + input.table.source + " (" +
-      (input.parameters.description.empty() ? input.parameters.path : input.parameters.description) + ")");
+      "A simulated lab fitted by photomodel fit-lab to " + DataRelativePath(input.table.source) + " (" +
+      (input.parameters.description.empty() ? DataRelativePath(input.parameters.path)
+                                             : input.parameters.description) +
+      ")");
   WriteJsonFile(a.out, LabPresetJson(input, result, description, {a.command, IsoTimeUtc()}));
   if (a.cells) WriteText(*a.cells, LabFitCellsCsv(result));
   std::cout << LabFitSummary(input, result) << "\npreset written to " << a.out << "\n";

@@ -356,5 +356,16 @@ TEST_F(BrokenPresetTest, ErrorsInAPresetFileNameTheFileAndTheField) {
   EXPECT_NE(extra.find("fitted"), std::string::npos) << extra;
 }
 
+// A fitted preset's provenance names its table and parameter set relative to the data root, so it
+// stays right in another checkout; a file elsewhere keeps its path.
+TEST(DataRelativePathTest, InsideTheDataRootRelativeElsewhereUnchanged) {
+  const std::string table = DataPath("reports/data/paper_tables.json");
+  EXPECT_EQ(DataRelativePath(table), "reports/data/paper_tables.json");
+  EXPECT_EQ(DataRelativePath(DataRoot() + "/datasets/../reports/data/paper_tables.json"),
+            "reports/data/paper_tables.json");
+  const std::string outside = (std::filesystem::temp_directory_path() / "my_lab.csv").string();
+  EXPECT_EQ(DataRelativePath(outside), outside);
+}
+
 }  // namespace
 }  // namespace photomodel
