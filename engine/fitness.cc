@@ -9,10 +9,6 @@
 
 namespace photomodel {
 
-namespace {
-
-}  // namespace
-
 int32_t FitnessEvaluator::ToneCode(double value, double sheet_value) {
   return FitnessOptions::ToneUnits(value / sheet_value);
 }
