@@ -247,6 +247,29 @@ void BM_PrepareFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond);
 
+// What a new frame costs each evaluator before its first evaluation (the pixel codes of both
+// images, and for a model with achromatic points the sheet's value): paid twice per tracking frame
+// and three times per kind-accurate recognition. range(0): 0 the paper's model (hue only), 1 with
+// achromatic points by value (kind accurate's models).
+void BM_FitnessEvaluatorSetup(benchmark::State& state) {
+  const auto& s = Scene();
+  static const PhotoModel by_value = [&] {
+    ModelOptions options;
+    options.achromatic_points = AchromaticPoints::kValue;
+    const ModelImagePair images =
+        RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
+    return BuildPhotoModel(images.background_rgb, images.cloth_rgb, DefaultModelCamera(), options);
+  }();
+  const PhotoModel& model = state.range(0) == 0 ? s.model : by_value;
+  s.prepared.Tone(0);  // computed once per frame, outside the evaluators
+  s.prepared.Tone(1);
+  for (auto _ : state) {
+    const FitnessEvaluator fitness(model, s.prepared, FitnessOptions{});
+    benchmark::DoNotOptimize(&fitness);
+  }
+}
+BENCHMARK(BM_FitnessEvaluatorSetup)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // A whole recognition at the paper's settings (60 individuals, 12 bits, default stop rule).
 void BM_RecognitionPaperSettings(benchmark::State& state) {
   const auto& s = Scene();

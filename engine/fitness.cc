@@ -87,8 +87,17 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
     if (d <= t_out_background_) bits |= kCodeOutBackgroundBit;
     return static_cast<PixelCode>(bits);
   };
-  std::array<PixelCode, kHueTenthsPerTurn> hue_code{};
-  for (int h = 0; h < kHueTenthsPerTurn; ++h) hue_code[h] = chromatic_code(h);
+  // Index h + 1, so that kNoHue (-1) gives 0: no hue, no vote either way.
+  std::array<PixelCode, kHueTenthsPerTurn + 1> hue_code{};
+  for (int h = 0; h < kHueTenthsPerTurn; ++h) hue_code[h + 1] = chromatic_code(h);
+  auto code_of_hue = [&](int16_t h) {
+    const unsigned index = static_cast<unsigned>(h + 1);
+    return index <= static_cast<unsigned>(kHueTenthsPerTurn) ? hue_code[index] : chromatic_code(h);
+  };
+  std::array<bool, 256> achromatic_chroma{};  // by value: a chroma below the model's min_chroma
+  if (by_value_)
+    for (int c = 0; c < 256; ++c)
+      achromatic_chroma[c] = IsAchromaticTone(c, model_.options.min_chroma);
   for (int side = 0; side < 2; ++side) {
     const cv::Mat& hue = frame_.hue[side];
     auto& codes = pixel_code_[side];
@@ -97,30 +106,33 @@ FitnessEvaluator::FitnessEvaluator(const PhotoModel& model, const PreparedFrame&
     if (hue.total() >= (size_t{1} << 24))
       throw InputError("hue image", "at most 16777215 pixels per image for the fitness kernel");
     codes.assign(hue.total() + kCodePadding, 0);
+    if (!by_value_) {
+      for (int r = 0; r < hue.rows; ++r) {
+        const int16_t* h = hue.ptr<int16_t>(r);
+        PixelCode* out = codes.data() + static_cast<size_t>(r) * hue.cols;
+        for (int c = 0; c < hue.cols; ++c) out[c] = code_of_hue(h[c]);
+      }
+      continue;
+    }
     // Achromatic pixels carry their tone instead of a hue: values relative to the sheet's in this
     // image (its median, or the model's when too little of the sheet is seen), by a table.
-    std::array<int32_t, 256> tone_code{};
     const cv::Mat& tone = frame_.Tone(side);
-    if (by_value_) {
-      if (tone.size() != hue.size() || tone.type() != CV_8UC2)
-        throw InputError("prepared frame", "no tone image of the hue image's size: the model's achromatic "
-                                           "points need one (PrepareFrame makes it)");
-      sheet_value_[side] = photomodel::SheetValue(hue, tone, background_tenths_, t_in_background_, model_.options.min_chroma)
-                               .value_or(model_.background_value);
-      for (int v = 0; v < 256; ++v) tone_code[v] = ToneCode(v / 255.0, sheet_value_[side]);
-    }
+    if (tone.size() != hue.size() || tone.type() != CV_8UC2)
+      throw InputError("prepared frame",
+                       "no tone image of the hue image's size: the model's achromatic "
+                       "points need one (PrepareFrame makes it)");
+    sheet_value_[side] = photomodel::SheetValue(hue, tone, background_tenths_, t_in_background_,
+                                                model_.options.min_chroma)
+                             .value_or(model_.background_value);
+    std::array<PixelCode, 256> tone_pixel_code{};
+    for (int v = 0; v < 256; ++v)
+      tone_pixel_code[v] = AchromaticCode(ToneCode(v / 255.0, sheet_value_[side]));
     for (int r = 0; r < hue.rows; ++r) {
       const int16_t* h = hue.ptr<int16_t>(r);
-      const uint8_t* t = by_value_ ? tone.ptr<uint8_t>(r) : nullptr;
-      for (int c = 0; c < hue.cols; ++c) {
-        PixelCode code = 0;
-        if (t && IsAchromaticPixel(cv::Vec2b(t[2 * c], t[2 * c + 1]))) {
-          code = AchromaticCode(tone_code[t[2 * c]]);
-        } else if (h[c] != kNoHue) {
-          code = h[c] >= 0 && h[c] < kHueTenthsPerTurn ? hue_code[h[c]] : chromatic_code(h[c]);
-        }
-        codes[static_cast<size_t>(r) * hue.cols + c] = code;
-      }
+      const uint8_t* t = tone.ptr<uint8_t>(r);
+      PixelCode* out = codes.data() + static_cast<size_t>(r) * hue.cols;
+      for (int c = 0; c < hue.cols; ++c)
+        out[c] = achromatic_chroma[t[2 * c + 1]] ? tone_pixel_code[t[2 * c]] : code_of_hue(h[c]);
     }
   }
 }

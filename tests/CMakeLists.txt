@@ -19,6 +19,7 @@ add_executable(engine_tests
   engine/pose_tracker_test.cc
   engine/rng_test.cc
   engine/scan_test.cc
+  engine/sheet_value_test.cc
   engine/truth_frame_test.cc
   engine/undistortion_test.cc
 )
