@@ -52,6 +52,19 @@ std::pair<PhotoModel, RefinementModel> Models(const ModelImagePair& images, cons
           *BuildRefinementModel(images, camera, ModelOptions{}, options)};
 }
 
+// An estimate's error in the truth's own axes: the turn from the truth to the estimate as a
+// rotation vector (degrees; x and y are tilts, z in-plane) and the shift of its origin (mm; z is
+// depth).
+struct SignedPoseError {
+  Eigen::Vector3d turn_deg, shift_mm;
+};
+SignedPoseError SignedErrorInModelAxes(const Pose& estimate, const Pose& truth) {
+  const RigidTransform t = PoseToTransform(truth), e = PoseToTransform(estimate);
+  const Eigen::AngleAxisd turn(t.linear().transpose() * e.linear());
+  return {turn.axis() * turn.angle() * 180.0 / M_PI,
+          t.linear().transpose() * (e.translation() - t.translation())};
+}
+
 // range(0): GA generations per frame; range(1): 0 the GA alone, 1 refined each frame on the
 // continuous fitness of the tracked model, 2 on kind "accurate"'s refinement model with its fitness
 // options (AccurateFitnessOptions: out-of-view points at the in-view mean), reported in its frame,
@@ -66,6 +79,8 @@ void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evalua
   options.motion_prior = motion_prior;
   if (refine_evaluations > 0) options.refine_options.max_evaluations = refine_evaluations;
   double error_sum = 0, angle_sum = 0, te_sum = 0, re_sum = 0;
+  Eigen::Vector3d signed_turn_sum = Eigen::Vector3d::Zero();   // the error's signed turn and shift,
+  Eigen::Vector3d signed_shift_sum = Eigen::Vector3d::Zero();  // in the model's own axes
   int64_t measured = 0, steps = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -90,6 +105,9 @@ void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evalua
         angle_sum += std::abs(InPlaneErrorDeg(step.pose, truth));
         te_sum += TranslationErrorMm(step.pose, truth);
         re_sum += RotationErrorDeg(step.pose, truth);
+        const SignedPoseError signed_error = SignedErrorInModelAxes(step.pose, truth);
+        signed_turn_sum += signed_error.turn_deg;
+        signed_shift_sum += signed_error.shift_mm;
         ++measured;
       }
     }
@@ -99,6 +117,11 @@ void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evalua
   state.counters["in_plane_error_deg"] = angle_sum / static_cast<double>(measured);
   state.counters["te_mm"] = te_sum / static_cast<double>(measured);
   state.counters["re_deg"] = re_sum / static_cast<double>(measured);
+  // Bias, not spread: the mean signed tilts about the model's x and y and the depth along its z
+  // (a mean far from 0 beside a small spread is where the fitness peaks; bench/README.md).
+  state.counters["tilt_x_deg"] = signed_turn_sum.x() / static_cast<double>(measured);
+  state.counters["tilt_y_deg"] = signed_turn_sum.y() / static_cast<double>(measured);
+  state.counters["depth_mm"] = signed_shift_sum.z() / static_cast<double>(measured);
 }
 
 // The demo shirt by the ideal renderer, moving along MovingClothPose.
