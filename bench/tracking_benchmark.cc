@@ -69,7 +69,8 @@ SignedPoseError SignedErrorInModelAxes(const Pose& estimate, const Pose& truth) 
 // continuous fitness of the tracked model, 2 on kind "accurate"'s refinement model with its fitness
 // options (AccurateFitnessOptions: out-of-view points at the in-view mean), reported in its frame,
 // 3 as 2 with the first frame's pose detected by the feature peer (PoseTracker::SetInitialPoses);
-// range(2), when given: the refinement's evaluations per frame (default TrackingRefineDefaults()).
+// range(2), when given: the refinement's evaluations per frame (the Budget families; default
+// TrackingRefineDefaults()) or the model camera's height (BM_TrackingIdealModelDistance).
 // `motion_prior`: TrackingOptions::motion_prior (off for the ablation).
 void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evaluations = 0,
                    bool motion_prior = true) {
@@ -124,21 +125,34 @@ void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evalua
   state.counters["depth_mm"] = signed_shift_sum.z() / static_cast<double>(measured);
 }
 
-// The demo shirt by the ideal renderer, moving along MovingClothPose.
-const Sequence& IdealSequence() {
-  static const Sequence s = [] {
-    const ModelImagePair images =
-        RenderIdealModelImages(DefaultModelCamera(), DemoShirt(), DefaultBackgroundRgb());
-    auto [model, refine] = Models(images, DefaultModelCamera());
-    return Sequence{std::move(model),           std::move(refine),
-                    DefaultModelCamera(),       DefaultRig(),
-                    RenderMovingCloth(kFrames), Peer(images, DefaultModelCamera())};
-  }();
-  return s;
+// The demo shirt by the ideal renderer, moving along MovingClothPose, its model photographed by the
+// built-in model camera at `model_distance_mm` above the table (its own: 1000 mm).
+const Sequence& IdealSequence(int model_distance_mm = 1000) {
+  static std::map<int, Sequence> cache;
+  auto it = cache.find(model_distance_mm);
+  if (it != cache.end()) return it->second;
+  ModelCamera camera = DefaultModelCamera();
+  camera.distance_to_table_mm = model_distance_mm;
+  const ModelImagePair images = RenderIdealModelImages(camera, DemoShirt(), DefaultBackgroundRgb());
+  auto [model, refine] = Models(images, camera);
+  Sequence s{std::move(model), std::move(refine), camera, DefaultRig(), RenderMovingCloth(kFrames),
+             Peer(images, camera)};
+  return cache.emplace(model_distance_mm, std::move(s)).first->second;
 }
 
 void BM_TrackingIdeal(benchmark::State& state) { TrackSequence(state, IdealSequence()); }
 BENCHMARK(BM_TrackingIdeal)->ArgsProduct({{4, 8, 16}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond);
+
+// BM_TrackingIdealModelDistance/8/2/<mm>: argument 2 with the model photographed from other heights.
+// The renderer is exact, so what moves the mean tilt and depth here is how the model's pixels and
+// sampling grid fall on the shirt (bench/README.md, "Eighth round"); at 685 mm a model pixel is as
+// large on the cloth as a frame's.
+void BM_TrackingIdealModelDistance(benchmark::State& state) {
+  TrackSequence(state, IdealSequence(static_cast<int>(state.range(2))));
+}
+BENCHMARK(BM_TrackingIdealModelDistance)
+    ->ArgsProduct({{8}, {2}, {600, 640, 685, 740, 800, 900, 1000}})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_TrackingIdealBudget(benchmark::State& state) {
   TrackSequence(state, IdealSequence(), static_cast<int>(state.range(2)));
