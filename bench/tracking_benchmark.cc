@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "datasets/moving_sequence.h"
 #include "datasets/stereo_simulator.h"
 #include "engine/batch/trial_method.h"
 #include "engine/feature_pose.h"
@@ -176,13 +177,7 @@ const Sequence& SimulatedSequence(const std::string& cloth, const std::string& l
              simulator.Rig(),
              {},
              Peer(images, simulator.GetModelCamera())};
-  const FrameKey key{cloth, Condition{light, lux}, 0};
-  for (int i = 0; i < kFrames; ++i) {
-    const Pose pose = MovingClothPose(i, kFrames);
-    StereoFrame frame = simulator.RenderFrameAtPose(key, pose, i);
-    frame.meta.ground_truth = pose;
-    s.frames.push_back(std::move(frame));
-  }
+  s.frames = RenderMovingSequence(simulator, cloth, Condition{light, lux}, kFrames);
   return cache.emplace(name, std::move(s)).first->second;
 }
 

@@ -18,6 +18,7 @@ add_library(photomodel_datasets
   image_io.cc
   jpeg_structure.cc
   lab_deformation.cc
+  moving_sequence.cc
   natural_light.cc
   png_structure.cc
   reflectance_basis.cc

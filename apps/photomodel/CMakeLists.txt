@@ -11,6 +11,7 @@ add_executable(photomodel
   cli_common.cc
   live_input.cc
   cmd_estimate.cc
+  cmd_track.cc
   cmd_fitness.cc
   cmd_model.cc
   cmd_render.cc

@@ -66,13 +66,13 @@ std::string VersionText() {
 
 // In `photomodel --help` order.
 std::vector<Command> AddCommands(CLI::App& app) {
-  return {AddModelCommand(app),       AddFitnessCommand(app),   AddEstimateCommand(app),
-          AddScanCommand(app),        AddRenderCommand(app),    AddRigImportCommand(app),
-          AddSimulateCommand(app),    AddFitLabCommand(app),    AddDatasetCommand(app),
-          AddReportCommand(app),
-          AddExportBopCommand(app),   AddCalibrateCommand(app), AddCaptureTestCommand(app),
-          AddArmCommand(app),         AddCaptureCommand(app),   AddRunCommand(app),
-          AddMergeCommand(app),       AddSlurmCommand(app)};
+  return {AddModelCommand(app),     AddFitnessCommand(app),     AddEstimateCommand(app),
+          AddTrackCommand(app),     AddScanCommand(app),        AddRenderCommand(app),
+          AddRigImportCommand(app), AddSimulateCommand(app),    AddFitLabCommand(app),
+          AddDatasetCommand(app),   AddReportCommand(app),      AddExportBopCommand(app),
+          AddCalibrateCommand(app), AddCaptureTestCommand(app), AddArmCommand(app),
+          AddCaptureCommand(app),   AddRunCommand(app),         AddMergeCommand(app),
+          AddSlurmCommand(app)};
 }
 
 std::string& CommandLineStore() {

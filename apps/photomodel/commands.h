@@ -24,6 +24,7 @@ struct Command {
 Command AddModelCommand(CLI::App& parent);
 Command AddFitnessCommand(CLI::App& parent);
 Command AddEstimateCommand(CLI::App& parent);
+Command AddTrackCommand(CLI::App& parent);
 Command AddScanCommand(CLI::App& parent);
 Command AddRenderCommand(CLI::App& parent);
 Command AddRigImportCommand(CLI::App& parent);

@@ -14,6 +14,7 @@ done <<'USAGE'
 model
 fitness
 estimate
+track
 scan
 render
 rig-import CALIBRATION...
@@ -48,6 +49,23 @@ expect_exit 0 "error" "estimate --demo" "$bin" estimate --demo --seed 1
 expect_exit 0 '"kind": "accurate"' "estimate --method accurate" "$bin" estimate "${common[@]}" --method accurate --json --seed 2
 printf '{"form": "continuous"}\n' > "$work/continuous.json"
 expect_exit 0 '"continuous"' "fitness, continuous form" "$bin" fitness "${common[@]}" --fitness-options "$work/continuous.json" --pose 10,-5,690,0,0,0.2
+
+# Tracking: the simulator's moving cloth; the accurate method's per-frame refinement tracks No.10
+# within a degree (0.44 deg measured over frames 4-11), the GA alone does not (10 deg).
+expect_exit 0 "mean error after the first 4 frames" "track --method accurate" "$bin" track --simulate No.10 \
+  --light led --lux 100 --frames 12 --warmup 4 --method accurate --out "$work/track.jsonl" --quiet
+[ "$(wc -l < "$work/track.jsonl")" = 12 ] && pass "track: a line per frame" || fail "track: a line per frame"
+python3 - "$work/track.jsonl" <<'PY' && pass "track: accurate within 1 deg" || fail "track: accurate within 1 deg"
+import json, sys
+rows = [json.loads(line) for line in open(sys.argv[1])]
+errors = [r["rotation_error_deg"] for r in rows[4:]]
+sys.exit(0 if sum(errors) / len(errors) < 1.0 else 1)
+PY
+expect_exit 2 "expected --simulate CLOTH or --dataset DIR" "track without frames" "$bin" track
+expect_exit 2 "--cloth requires --dataset" "track --cloth alone" "$bin" track --cloth No.1
+expect_exit 2 'unknown cloth "No.13"' "track: unknown cloth" "$bin" track --simulate No.13
+expect_exit 2 "cannot write file" "track: unwritable --out, before tracking" "$bin" track --simulate No.10 \
+  --out "$work/no/such/dir/t.jsonl"
 
 # Bad input.
 expect_exit 2 "image file not found" "missing image" "$bin" fitness --model "$work/model.json" \

@@ -17,6 +17,11 @@ expect_exit 0 "" "simulate again" "$bin" simulate "$work/spec.json" --out "$work
 if diff -r "$work/a" "$work/b" >/dev/null; then pass "same seed, same bytes"; else fail "same seed, same bytes"; fi
 expect_exit 0 ": OK" "dataset check" "$bin" dataset check "$work/a"
 expect_exit 0 "led: 300 lx" "dataset info" "$bin" dataset info "$work/a"
+expect_exit 0 "1 frames" "track over a dataset" "$bin" track --dataset "$work/a" --cloth No.3 \
+  --model-light led --model-lux 300 --quiet
+expect_exit 2 "no model images for No.3 under fluorescent 700 lx (available: led 300 lx)" \
+  "track names the model images it lacks" "$bin" track --dataset "$work/a" --cloth No.3 --quiet
+expect_exit 2 'no frames of "No.5"' "track: a cloth the dataset lacks" "$bin" track --dataset "$work/a" --cloth No.5
 rm "$work/a/frames/No.3/led_300lx_r0_right.png"
 expect_exit 2 "led_300lx_r0_right.png: image file not found" "check reports a missing image" "$bin" dataset check "$work/a"
 echo '{"format": "photomodel-dataset", "version": 2}' > "$work/b/manifest.json"
