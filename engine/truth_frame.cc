@@ -21,4 +21,19 @@ std::optional<Pose> GroundTruthInModelFrame(const FrameMeta& meta, const PhotoMo
   return WithModelOrigin(*meta.ground_truth, origin_mm);
 }
 
+Pose NearestSymmetricTruth(const Pose& estimate, const Pose& truth,
+                           const std::vector<double>& symmetries_deg, double* turn_deg) {
+  double best_turn = 0;
+  double best_error = RotationErrorDeg(estimate, truth);
+  for (double turn : symmetries_deg) {
+    const double error = RotationErrorDeg(estimate, TurnedAboutModelZ(truth, turn));
+    if (error < best_error) {
+      best_error = error;
+      best_turn = turn;
+    }
+  }
+  if (turn_deg) *turn_deg = best_turn;
+  return best_turn == 0 ? truth : TurnedAboutModelZ(truth, best_turn);
+}
+
 }  // namespace photomodel

@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/frame_source.h"
 #include "engine/photo_model.h"
@@ -19,5 +20,11 @@ namespace photomodel {
 std::optional<Pose> GroundTruthInModelFrame(const FrameMeta& meta, const PhotoModel& model,
                                             const ModelCamera& model_camera,
                                             const std::string& where);
+
+// Of `truth` and its turns about the model's z by `symmetries_deg` (FrameMeta::symmetries_deg), the
+// one nearest `estimate` in rotation (`truth` itself on a tie); `turn_deg`, when given, gets that
+// turn (0 for `truth`).
+Pose NearestSymmetricTruth(const Pose& estimate, const Pose& truth,
+                           const std::vector<double>& symmetries_deg, double* turn_deg = nullptr);
 
 }  // namespace photomodel

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include "apps/photomodel/cli_common.h"
@@ -26,7 +27,7 @@ namespace {
 struct TrackArgs {
   std::optional<std::string> simulate, dataset, cloth, light, fitness_options, out, model_light;
   std::optional<double> lux, model_lux;
-  std::optional<long long> frames, generations, warmup, seed;
+  std::optional<long long> frames, generations, warmup, seed, simulator_seed;
   std::string method = "ga";
   bool quiet = false;
 };
@@ -49,6 +50,7 @@ Condition ModelReference(const TrackArgs& a) {
 Sequence SimulatedSequence(const TrackArgs& a) {
   SimulationSettings settings;
   settings.cloths = {*a.simulate};
+  if (a.simulator_seed) settings.seed = static_cast<uint64_t>(*a.simulator_seed);
   StereoSimulator simulator(settings);
   const Condition condition{a.light.value_or("fluorescent"), a.lux.value_or(700)};
   Sequence s;
@@ -116,15 +118,22 @@ int Track(const TrackArgs& a) {
   options.refine = accurate;
   PoseTracker tracker(model, s.rig, fitness_options, SearchSpace::PaperDefault(), options,
                       static_cast<uint64_t>(a.seed.value_or(1)));
-  // Kind accurate's refinement model (its default origin: poses stay in the paper's frame) and its
-  // feature peer on the first frame: detect, then track (bench/README.md, "Seventh round").
-  const AccurateOptions accurate_options;
+  // Kind accurate's refinement model and its feature peer on the first frame: detect, then track,
+  // as the tracking benchmark's argument 3 (bench/README.md, "Seventh round"). The model's origin
+  // is its filled silhouette's centroid, as there (with the paper's, No.4's stripes tracked at
+  // 1.46 deg instead of 0.22 on the benchmark's sequence); the tracker reports in that frame, and
+  // the poses written are moved back into the paper's, every other command's.
+  AccurateOptions accurate_options;
+  accurate_options.refine_origin = "silhouette";
   std::optional<FeaturePoseEstimator> peer;
+  Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();
   if (accurate) {
-    if (const auto refine =
-            BuildRefinementModel(s.model_images, s.model_camera, ModelOptions{}, accurate_options))
+    if (const auto refine = BuildRefinementModel(s.model_images, s.model_camera, ModelOptions{},
+                                                 accurate_options)) {
       tracker.SetRefinementModel(*refine,
                                  AccurateFitnessOptions(fitness_options, accurate_options));
+      refine_origin_mm = refine->origin_mm;
+    }
     peer.emplace(s.model_images, s.model_camera, ModelOptions{}, *accurate_options.feature_seed);
   }
   const int warmup = static_cast<int>(a.warmup.value_or(10));
@@ -148,7 +157,8 @@ int Track(const TrackArgs& a) {
     const double cpu_start = ThreadCpuSeconds();
     if (i == 0 && peer)
       tracker.SetInitialPoses(PeerSeeds(peer->Estimate(s.rig, frame.left_rgb, frame.right_rgb)));
-    const TrackingStep step = tracker.Step(frame.left_rgb, frame.right_rgb);
+    TrackingStep step = tracker.Step(frame.left_rgb, frame.right_rgb);
+    step.pose = WithModelOrigin(step.pose, -refine_origin_mm);
     const double cpu = ThreadCpuSeconds() - cpu_start;
     cpu_total += cpu;
     Json line{{"frame", i},
@@ -157,8 +167,10 @@ int Track(const TrackArgs& a) {
               {"fitness", step.fitness},
               {"evaluations", step.evaluations},
               {"cpu_ms", 1e3 * cpu}};
-    const std::optional<Pose> truth =
+    std::optional<Pose> truth =
         GroundTruthInModelFrame(frame.meta, model, s.model_camera, frame.meta.key.ToString());
+    // A symmetric cloth (the plain towel: 180 degrees) is as right turned by its symmetry.
+    if (truth) truth = NearestSymmetricTruth(step.pose, *truth, frame.meta.symmetries_deg);
     if (truth) {
       ++with_truth;
       const double te = TranslationErrorMm(step.pose, *truth),
@@ -247,6 +259,10 @@ Command AddTrackCommand(CLI::App& parent) {
       ->check(CLI::IsMember({"ga", kAccurateMethodKind}));
   AddFitnessOptionsFile(*cmd, a->fitness_options);
   AddSeed(*cmd, a->seed, "random seed of the GA (default 1)");
+  AddInteger(
+      *cmd, "--simulator-seed", a->simulator_seed, 0, std::numeric_limits<long long>::max(),
+      "with --simulate: the seed of the simulator's noise and scene (default 1, the benchmark's)")
+      ->needs(simulate);
   cmd->add_option("--out", a->out, "write the per-frame JSON lines here (- for stdout)")
       ->type_name("FILE.jsonl");
   AddQuiet(*cmd, a->quiet, "no per-frame progress on stderr");

@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "engine/pose_json.h"
+#include "engine/truth_frame.h"
 
 namespace photomodel {
 namespace {
@@ -211,16 +212,9 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
     r.symmetries_deg = symmetries_deg;
     // Of the truth and its symmetric turns, the one nearest the estimate in rotation.
     double best_turn = 0;
-    double best_error = RotationErrorDeg(s.best_pose, *ground_truth);
-    for (double turn : symmetries_deg) {
-      const double error = RotationErrorDeg(s.best_pose, TurnedAboutModelZ(*ground_truth, turn));
-      if (error < best_error) {
-        best_error = error;
-        best_turn = turn;
-      }
-    }
+    const Pose truth =
+        NearestSymmetricTruth(s.best_pose, *ground_truth, symmetries_deg, &best_turn);
     r.symmetry_deg = best_turn;
-    const Pose truth = best_turn == 0 ? *ground_truth : TurnedAboutModelZ(*ground_truth, best_turn);
     r.translation_error_mm = TranslationErrorMm(s.best_pose, truth);
     r.rotation_error_deg = RotationErrorDeg(s.best_pose, truth);
     r.in_plane_error_deg = InPlaneErrorDeg(s.best_pose, truth);

@@ -114,6 +114,25 @@ TEST(TruthFrameTest, ARefinementModelsTruthIsInItsOwnFrame) {
   EXPECT_NEAR(TranslationErrorMm(in_refine, expected), 0.0, 1e-9);
 }
 
+// A towel turned by half is the same towel: an estimate near the turned truth is measured against
+// it, any other against the truth itself.
+TEST(TruthFrameTest, TheNearestSymmetricTruthIsTheTurnTheEstimateIsNear) {
+  const Pose truth = PoseFromEulerDeg(10, -5, 690, 30, 2);
+  const Pose turned = TurnedAboutModelZ(truth, 180);
+  const Pose near_turned = PoseFromEulerDeg(11, -5, 690, 210.5, 2);
+  double turn = -1;
+  EXPECT_NEAR(RotationErrorDeg(NearestSymmetricTruth(near_turned, truth, {180}, &turn), turned),
+              0.0, 1e-4);
+  EXPECT_EQ(turn, 180);
+  EXPECT_GT(RotationErrorDeg(near_turned, NearestSymmetricTruth(near_turned, truth, {}, &turn)),
+            170);
+  EXPECT_EQ(turn, 0);
+  const Pose near_truth = PoseFromEulerDeg(10, -5, 691, 31, 2);
+  EXPECT_NEAR(RotationErrorDeg(NearestSymmetricTruth(near_truth, truth, {180}, &turn), truth), 0.0,
+              1e-4);
+  EXPECT_EQ(turn, 0);
+}
+
 TEST(TruthFrameTest, TruthFrameNamesRoundTrip) {
   for (TruthFrame f : {TruthFrame::kModel, TruthFrame::kModelCameraAxis})
     EXPECT_EQ(TruthFrameFromString(ToString(f), "test"), f);
