@@ -12,11 +12,10 @@
 
 #include "datasets/moving_sequence.h"
 #include "datasets/stereo_simulator.h"
-#include "engine/batch/trial_method.h"
-#include "engine/feature_pose.h"
 #include "engine/moving_cloth.h"
 #include "engine/pose_tracker.h"
 #include "engine/synthetic_scene.h"
+#include "engine/tracking_detection.h"
 #include "engine/truth_frame.h"
 
 namespace photomodel {
@@ -31,26 +30,25 @@ struct Sequence {
   ModelCamera model_camera;
   StereoRig rig;
   std::vector<StereoFrame> frames;
-  // Detect, then track: the feature peer with kind "accurate"'s seed settings, made from the same
-  // model images; with refinement 3 it finds the cloth on the first frame, timed with the frames.
-  std::shared_ptr<const FeaturePoseEstimator> peer;
+  // Detect, then track (engine/tracking_detection.h): with refinement 3 it finds the cloth on the
+  // first frame, timed with the frames.
+  std::shared_ptr<const TrackingDetector> detector;
 };
 
-std::shared_ptr<const FeaturePoseEstimator> Peer(const ModelImagePair& images,
-                                                 const ModelCamera& camera) {
-  return std::make_shared<const FeaturePoseEstimator>(images, camera, ModelOptions{},
-                                                      *AccurateOptions{}.feature_seed);
-}
-
-// The model and kind "accurate"'s refinement model as the kind makes it by default (gap-free,
-// achromatic points by value, contour points), with its origin at S_in's silhouette. Since the
-// motion prior it tracks better than the second round's gap-free model alone, which the benchmark
-// used before (bench/README.md, "Seventh round (2026-12-22): tracking with a motion prior").
-std::pair<PhotoModel, RefinementModel> Models(const ModelImagePair& images, const ModelCamera& camera) {
-  AccurateOptions options;
-  options.refine_origin = "silhouette";
-  return {BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{}),
-          *BuildRefinementModel(images, camera, ModelOptions{}, options)};
+// The model, kind "accurate"'s refinement model as tracking makes it (gap-free, achromatic points
+// by value, contour points; its origin at S_in's silhouette: TrackingAccurateOptions) and the first
+// frame's detector, all from the same model images. Since the motion prior this model tracks
+// better than the second round's gap-free model alone, which the benchmark used before
+// (bench/README.md, "Seventh round (2026-12-22): tracking with a motion prior").
+Sequence Models(const ModelImagePair& images, const ModelCamera& camera, const StereoRig& rig) {
+  PhotoModel model =
+      BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{});
+  RefinementModel refine =
+      *BuildRefinementModel(images, camera, ModelOptions{}, TrackingAccurateOptions());
+  auto detector = std::make_shared<const TrackingDetector>(images, camera, model, FitnessOptions{},
+                                                           TrackingAccurateOptions(),
+                                                           SearchSpace::PaperDefault(), 1);
+  return Sequence{std::move(model), std::move(refine), camera, rig, {}, std::move(detector)};
 }
 
 // An estimate's error in the truth's own axes: the turn from the truth to the estimate as a
@@ -69,7 +67,8 @@ SignedPoseError SignedErrorInModelAxes(const Pose& estimate, const Pose& truth) 
 // range(0): GA generations per frame; range(1): 0 the GA alone, 1 refined each frame on the
 // continuous fitness of the tracked model, 2 on kind "accurate"'s refinement model with its fitness
 // options (AccurateFitnessOptions: out-of-view points at the in-view mean), reported in its frame,
-// 3 as 2 with the first frame's pose detected by the feature peer (PoseTracker::SetInitialPoses);
+// 3 as 2 with the first frame's pose detected (TrackingDetector: the feature peer, or where it
+// finds nothing the single-shot accurate pipeline; PoseTracker::SetInitialPoses);
 // range(2), when given: the refinement's evaluations per frame (the Budget families; default
 // TrackingRefineDefaults()) or the model camera's height (BM_TrackingIdealModelDistance).
 // `motion_prior`: TrackingOptions::motion_prior (off for the ablation).
@@ -92,8 +91,8 @@ void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evalua
                                  AccurateFitnessOptions(FitnessOptions{}, AccurateOptions{}));
     state.ResumeTiming();
     if (state.range(1) == 3)
-      tracker.SetInitialPoses(PeerSeeds(
-          s.peer->Estimate(s.rig, s.frames.front().left_rgb, s.frames.front().right_rgb)));
+      tracker.SetInitialPoses(
+          s.detector->Detect(s.rig, s.frames.front().left_rgb, s.frames.front().right_rgb));
     for (size_t i = 0; i < s.frames.size(); ++i) {
       const TrackingStep step = tracker.Step(s.frames[i].left_rgb, s.frames[i].right_rgb);
       ++steps;
@@ -139,9 +138,8 @@ const Sequence& IdealSequence(int model_distance_mm = 1000) {
   ModelCamera camera = DefaultModelCamera();
   camera.distance_to_table_mm = model_distance_mm;
   const ModelImagePair images = RenderIdealModelImages(camera, DemoShirt(), DefaultBackgroundRgb());
-  auto [model, refine] = Models(images, camera);
-  Sequence s{std::move(model), std::move(refine), camera, DefaultRig(), RenderMovingCloth(kFrames),
-             Peer(images, camera)};
+  Sequence s = Models(images, camera, DefaultRig());
+  s.frames = RenderMovingCloth(kFrames);
   return cache.emplace(model_distance_mm, std::move(s)).first->second;
 }
 
@@ -174,13 +172,7 @@ const Sequence& SimulatedSequence(const std::string& cloth, const std::string& l
   settings.cloths = {cloth};
   StereoSimulator simulator(settings);
   const ModelImagePair images = simulator.RenderModelImages(cloth, Condition{"fluorescent", 700});
-  auto [model, refine] = Models(images, simulator.GetModelCamera());
-  Sequence s{std::move(model),
-             std::move(refine),
-             simulator.GetModelCamera(),
-             simulator.Rig(),
-             {},
-             Peer(images, simulator.GetModelCamera())};
+  Sequence s = Models(images, simulator.GetModelCamera(), simulator.Rig());
   s.frames = RenderMovingSequence(simulator, cloth, Condition{light, lux}, kFrames);
   return cache.emplace(name, std::move(s)).first->second;
 }

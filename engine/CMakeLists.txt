@@ -46,6 +46,7 @@ add_library(photomodel_engine
   sheet_value.cc
   pose.cc
   pose_tracker.cc
+  tracking_detection.cc
   moving_cloth.cc
   pose_json.cc
   prepared_frame.cc

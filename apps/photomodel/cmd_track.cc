@@ -16,9 +16,9 @@
 #include "engine/batch/trial_method.h"
 #include "engine/batch/trial_record.h"
 #include "engine/error.h"
-#include "engine/feature_pose.h"
 #include "engine/pose_json.h"
 #include "engine/pose_tracker.h"
+#include "engine/tracking_detection.h"
 #include "engine/truth_frame.h"
 
 namespace photomodel::cli {
@@ -118,23 +118,20 @@ int Track(const TrackArgs& a) {
   options.refine = accurate;
   PoseTracker tracker(model, s.rig, fitness_options, SearchSpace::PaperDefault(), options,
                       static_cast<uint64_t>(a.seed.value_or(1)));
-  // Kind accurate's refinement model and its feature peer on the first frame: detect, then track,
-  // as the tracking benchmark's argument 3 (bench/README.md, "Seventh round"). The model's origin
-  // is its filled silhouette's centroid, as there (with the paper's, No.4's stripes tracked at
-  // 1.46 deg instead of 0.22 on the benchmark's sequence); the tracker reports in that frame, and
-  // the poses written are moved back into the paper's, every other command's.
-  AccurateOptions accurate_options;
-  accurate_options.refine_origin = "silhouette";
-  std::optional<FeaturePoseEstimator> peer;
-  Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();
+  // Kind accurate's refinement model, and the first frame detected (engine/tracking_detection.h),
+  // as the tracking benchmark's argument 3 (bench/README.md, "Seventh round"). The tracker reports
+  // in the refinement model's frame (TrackingAccurateOptions: the silhouette's origin), and the
+  // poses written are moved back into the paper's, every other command's.
+  const AccurateOptions accurate_options = TrackingAccurateOptions();
+  std::optional<TrackingDetector> detector;
+  std::optional<RefinementModel> refine;
   if (accurate) {
-    if (const auto refine = BuildRefinementModel(s.model_images, s.model_camera, ModelOptions{},
-                                                 accurate_options)) {
+    refine = BuildRefinementModel(s.model_images, s.model_camera, ModelOptions{}, accurate_options);
+    if (refine)
       tracker.SetRefinementModel(*refine,
                                  AccurateFitnessOptions(fitness_options, accurate_options));
-      refine_origin_mm = refine->origin_mm;
-    }
-    peer.emplace(s.model_images, s.model_camera, ModelOptions{}, *accurate_options.feature_seed);
+    detector.emplace(s.model_images, s.model_camera, model, fitness_options, accurate_options,
+                     SearchSpace::PaperDefault(), static_cast<uint64_t>(a.seed.value_or(1)));
   }
   const int warmup = static_cast<int>(a.warmup.value_or(10));
   if (!a.quiet)
@@ -155,21 +152,24 @@ int Track(const TrackArgs& a) {
   for (size_t i = 0; i < s.frames.size(); ++i) {
     const StereoFrame& frame = s.frames[i];
     const double cpu_start = ThreadCpuSeconds();
-    if (i == 0 && peer)
-      tracker.SetInitialPoses(PeerSeeds(peer->Estimate(s.rig, frame.left_rgb, frame.right_rgb)));
-    TrackingStep step = tracker.Step(frame.left_rgb, frame.right_rgb);
-    step.pose = WithModelOrigin(step.pose, -refine_origin_mm);
+    if (i == 0 && detector)
+      tracker.SetInitialPoses(detector->Detect(s.rig, frame.left_rgb, frame.right_rgb));
+    const TrackingStep step = tracker.Step(frame.left_rgb, frame.right_rgb);
     const double cpu = ThreadCpuSeconds() - cpu_start;
     cpu_total += cpu;
+    // The step's pose is in the refinement model's frame; the line's in the paper's.
+    const Pose pose = refine ? WithModelOrigin(step.pose, -refine->origin_mm) : step.pose;
     Json line{{"frame", i},
               {"key", frame.meta.key.ToString()},
-              {"pose", PoseToJson(step.pose)},
+              {"pose", PoseToJson(pose)},
               {"fitness", step.fitness},
               {"evaluations", step.evaluations},
               {"cpu_ms", 1e3 * cpu}};
-    std::optional<Pose> truth =
-        GroundTruthInModelFrame(frame.meta, model, s.model_camera, frame.meta.key.ToString());
-    // A symmetric cloth (the plain towel: 180 degrees) is as right turned by its symmetry.
+    // Errors in the step's frame, as the tracking benchmark's: a symmetric cloth (the plain towel:
+    // 180 degrees) is as right turned by its symmetry, about the centre of its silhouette there
+    // (S_in's centroid, the paper's origin, can lie a millimetre or two off a towel's centre).
+    std::optional<Pose> truth = GroundTruthInModelFrame(frame.meta, refine ? refine->model : model,
+                                                        s.model_camera, frame.meta.key.ToString());
     if (truth) truth = NearestSymmetricTruth(step.pose, *truth, frame.meta.symmetries_deg);
     if (truth) {
       ++with_truth;
@@ -186,7 +186,7 @@ int Track(const TrackArgs& a) {
     if (lines && !(*lines << line.dump() << std::endl))
       throw InputError(*a.out, "write failed (disk full?)");
     if (!a.quiet) {
-      std::fprintf(stderr, "frame %3zu  F %.4f  %s", i, step.fitness, ToString(step.pose).c_str());
+      std::fprintf(stderr, "frame %3zu  F %.4f  %s", i, step.fitness, ToString(pose).c_str());
       if (truth)
         std::fprintf(stderr, "  te %.2f mm  re %.2f deg",
                      line["translation_error_mm"].get<double>(),
@@ -220,15 +220,21 @@ Command AddTrackCommand(CLI::App& parent) {
       "on each (engine/pose_tracker.h). --method ga (default) is that alone, the paper's real-time "
       "multi-step GA; --method accurate also refines each frame on the continuous fitness of kind "
       "accurate's refinement model, from the GA's best or the pose extrapolated from the last two, "
-      "and finds the cloth on the first frame with the feature peer (docs/ga.md, bench/README.md). "
+      "and finds the cloth on the first frame with the feature peer, or where it finds nothing "
+      "with "
+      "the single-shot accurate pipeline (docs/ga.md, bench/README.md). "
       "Frames: --simulate CLOTH renders the simulator's plain lab with the cloth moving (80 mm "
       "across, a 30 degree turn; datasets/moving_sequence.h), or --dataset DIR --cloth ID takes a "
       "dataset's frames of one cloth in the order of their repeats. The model is made from the "
       "model "
       "images under --model-light and --model-lux (default fluorescent 700 lx, the paper's). Per "
       "frame, a JSON line (frame, key, pose, fitness, "
-      "evaluations, cpu_ms, and with a ground truth translation_error_mm and rotation_error_deg) "
-      "goes to --out; progress to stderr; the frame rate and mean errors to stdout.");
+      "evaluations, cpu_ms, and with a ground truth translation_error_mm and rotation_error_deg, "
+      "against the truth or a symmetric cloth's turn of it) goes to --out; progress to stderr; the "
+      "frame rate and mean errors to stdout. Poses are in the photo-model's frame (the paper's: "
+      "origin at S_in's centroid); with --method accurate the errors are measured in its "
+      "refinement "
+      "model's frame (origin at the silhouette's centroid), as the tracking benchmark's.");
   auto a = std::make_shared<TrackArgs>();
   CLI::Option* simulate =
       cmd->add_option("--simulate", a->simulate,
