@@ -190,6 +190,10 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
                                          std::to_string(expected.width) + "x" +
                                          std::to_string(expected.height));
   CV_Assert(background_rgb.type() == CV_8UC3 && cloth_rgb.type() == CV_8UC3);
+  if (cv::norm(background_rgb, cloth_rgb, cv::NORM_INF) == 0)
+    throw InputError("model images",
+                     "the cloth image is the background image, pixel for pixel: expected the "
+                     "table with the cloth on it and the empty table");
 
   // The undistorted border has no hue: it is neither cloth nor part of the background's mean.
   cv::Mat background_tone, cloth_tone;

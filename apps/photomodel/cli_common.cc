@@ -64,9 +64,9 @@ const std::string& Required(const std::optional<std::string>& value, const std::
   return *value;
 }
 
-StereoInputs LoadStereoInputs(const StereoPaths& paths) {
+StereoInputs LoadStereoInputs(const StereoPaths& paths, bool need_model) {
   StereoInputs in;
-  in.model = LoadModel(Required(paths.model, "--model"));
+  if (need_model || paths.model) in.model = LoadModel(Required(paths.model, "--model"));
   in.rig = LoadRig(Required(paths.rig, "--rig"));
   in.left_rgb = ReadImageRgb8(Required(paths.left, "--left"));
   in.right_rgb = ReadImageRgb8(Required(paths.right, "--right"));

@@ -35,7 +35,8 @@ struct StereoInputs {
   StereoRig rig;
   cv::Mat left_rgb, right_rgb;
 };
-StereoInputs LoadStereoInputs(const StereoPaths& paths);
+// Without `need_model`, a missing --model leaves `model` empty for the caller to make.
+StereoInputs LoadStereoInputs(const StereoPaths& paths, bool need_model = true);
 // The value of an option the handler needs although CLI11 could not require it (it depends on
 // other options): InputError "missing required option --left" otherwise.
 const std::string& Required(const std::optional<std::string>& value, const std::string& option);

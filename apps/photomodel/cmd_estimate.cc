@@ -6,9 +6,10 @@
 #include "apps/photomodel/cli_common.h"
 #include "apps/photomodel/commands.h"
 #include "apps/photomodel/live_input.h"
-#include "engine/error.h"
+#include "datasets/image_io.h"
 #include "engine/accurate_estimator.h"
 #include "engine/batch/trial_method.h"
+#include "engine/error.h"
 #include "engine/estimator.h"
 #include "engine/optim/summary_json.h"
 #include "engine/pose_json.h"
@@ -20,6 +21,9 @@ namespace {
 struct EstimateArgs {
   StereoPaths inputs;
   std::optional<std::string> fitness_options, optimizer, search, truth, live;
+  // The model camera's images (photomodel model's inputs): kind accurate's own models and feature
+  // seed are made from them.
+  std::optional<std::string> model_background, model_cloth, model_camera;
   std::string method = "ga";
   std::optional<long long> seed;
   bool demo = false, json = false, progress = false;
@@ -85,7 +89,15 @@ int Estimate(const EstimateArgs& a) {
   if (truth) space.RequireContains(*truth, "--truth");
 
   StereoInputs in;
-  std::optional<ModelImagePair> model_images;  // with --demo: kind "accurate" builds its own views
+  // With --demo or --model-background/--model-cloth/--model-camera: kind "accurate" builds its own
+  // models and feature seed from them.
+  std::optional<ModelImagePair> model_images;
+  ModelCamera model_camera = DefaultModelCamera();
+  if (a.model_background) {
+    model_images = ModelImagePair{ReadImageRgb8(*a.model_background),
+                                  ReadImageRgb8(Required(a.model_cloth, "--model-cloth"))};
+    model_camera = LoadModelCamera(Required(a.model_camera, "--model-camera"));
+  }
   if (a.demo) {
     const PlanarCloth shirt = DemoShirt();
     const Pose demo_truth = PoseFromEulerDeg(20, -15, kObservationDistanceMm, 30);
@@ -102,6 +114,17 @@ int Estimate(const EstimateArgs& a) {
                   ToString(demo_truth).c_str(), in.model.inner_count(), in.model.outer_count());
   } else if (a.live) {
     in = LoadLiveStereoInputs(a.inputs, *a.live);
+  } else if (model_images && !a.inputs.model) {
+    // The photo-model from the same images, with the default model options (`photomodel model`).
+    in = LoadStereoInputs(a.inputs, /*need_model=*/false);
+    try {
+      in.model = BuildPhotoModel(model_images->background_rgb, model_images->cloth_rgb,
+                                 model_camera, ModelOptions{});
+    } catch (const InputError& e) {  // name the files: the engine only sees the images
+      throw InputError(
+          "--model-background " + *a.model_background + " --model-cloth " + *a.model_cloth,
+          e.what());
+    }
   } else {
     in = LoadStereoInputs(a.inputs);
   }
@@ -124,21 +147,27 @@ int Estimate(const EstimateArgs& a) {
     Eigen::Vector2d refine_origin_mm = Eigen::Vector2d::Zero();
     std::vector<Pose> seeds;
     if (model_images) {
-      if (const auto model = BuildRefinementModel(*model_images, DefaultModelCamera(), in.model.options, accurate_options)) {
+      if (const auto model = BuildRefinementModel(*model_images, model_camera, in.model.options,
+                                                  accurate_options)) {
         refine.emplace(model->model, frame, own_fitness);
         refine_origin_mm = model->origin_mm;
       }
-      if (const auto model = BuildSearchModel(*model_images, DefaultModelCamera(), in.model.options, accurate_options))
+      if (const auto model =
+              BuildSearchModel(*model_images, model_camera, in.model.options, accurate_options))
         search.emplace(model->model, frame, own_fitness);
       if (accurate_options.feature_seed)
-        seeds = PeerSeeds(FeaturePoseEstimator(*model_images, DefaultModelCamera(), in.model.options,
+        seeds = PeerSeeds(FeaturePoseEstimator(*model_images, model_camera, in.model.options,
                                                *accurate_options.feature_seed)
                               .Estimate(in.rig, in.left_rgb, in.right_rgb));
     } else if (!accurate_options.refine_model.is_null() || !accurate_options.search_model.is_null() ||
                !accurate_options.fitness.is_null() || accurate_options.refine_origin != "s_in" ||
                accurate_options.feature_seed) {
-      std::fprintf(stderr, "note: --method accurate with a model file (no model images): the refinement "
-                           "uses that model in its own frame with the spec's fitness and there is no feature seed (docs/ga.md)\n");
+      std::fprintf(
+          stderr,
+          "note: --method accurate with a model file and no model images (--model-background, "
+          "--model-cloth, --model-camera): the refinement uses that model in its own frame with "
+          "the "
+          "spec's fitness and there is no feature seed (docs/ga.md)\n");
     }
     result = EstimateAccurate({fitness, refine ? *refine : fitness, space, seeds, refine_origin_mm,
                                search ? &*search : nullptr},
@@ -188,13 +217,26 @@ Command AddEstimateCommand(CLI::App& parent) {
                   "on that model and has no feature seed")
       ->type_name("NAME")
       ->check(MethodName());
+  CLI::Option* background =
+      AddImageFile(*cmd, "--model-background", a->model_background,
+                   "model camera image of the empty table (with --model-cloth and --model-camera: "
+                   "kind accurate's own models and feature seed are made from them, and --model "
+                   "may be left out: the photo-model is made from them too)");
+  CLI::Option* cloth =
+      AddImageFile(*cmd, "--model-cloth", a->model_cloth, "model camera image with the cloth");
+  CLI::Option* camera = AddInputFile(*cmd, "--model-camera", a->model_camera, InputKind::kRig,
+                                     "model camera JSON (camera + distance_to_table_mm)");
+  background->needs(cloth)->needs(camera);
+  cloth->needs(background);
+  camera->needs(background);
   AddSearchFile(*cmd, a->search);
   AddSeed(*cmd, a->seed, "random seed of the search (default 1)");
   AddPose(*cmd, "--truth", a->truth, "ground-truth pose, to report the pose error and F at it");
   CLI::Option* demo =
       cmd->add_flag("--demo", a->demo, "use the built-in synthetic example instead of files");
   AddLive(*cmd, a->live)->excludes(demo);
-  for (const char* name : {"--model", "--rig", "--left", "--right"})
+  for (const char* name : {"--model", "--rig", "--left", "--right", "--model-background",
+                           "--model-cloth", "--model-camera"})
     cmd->get_option(name)->excludes(demo);
   for (const char* name : {"--left", "--right"}) cmd->get_option(name)->excludes("--live");
   AddJson(*cmd, a->json, "print JSON instead of text");

@@ -47,6 +47,14 @@ expect_exit 0 "" "scan angle json" "$bin" scan "${common[@]}" --base 10,-5,690,0
 grep -q '"angle_deg"' "$work/angle.json" && pass "angle scan json" || fail "angle scan json"
 expect_exit 0 "error" "estimate --demo" "$bin" estimate --demo --seed 1
 expect_exit 0 '"kind": "accurate"' "estimate --method accurate" "$bin" estimate "${common[@]}" --method accurate --json --seed 2
+# With the model camera's images, kind accurate makes its own models and feature seed from them
+# (and the photo-model too, without --model): 0.49 mm and 0.58 deg on this scene.
+model_images=(--model-background "$work/scene/model_background.png" --model-cloth "$work/scene/model_cloth.png"
+  --model-camera "$work/scene/model_camera.json")
+"$bin" estimate --rig "$work/scene/rig.json" --left "$work/scene/left.png" --right "$work/scene/right.png" \
+  "${model_images[@]}" --method accurate --json --seed 2 --truth 10,-5,690,0,0,0.2 > "$work/accurate_images.json" 2>&1
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); sys.exit(0 if d["translation_error_mm"] < 2 and d["rotation_error_deg"] < 1.5 else 1)' \
+  "$work/accurate_images.json" && pass "estimate --method accurate from model images" || fail "estimate --method accurate from model images"
 printf '{"form": "continuous"}\n' > "$work/continuous.json"
 expect_exit 0 '"continuous"' "fitness, continuous form" "$bin" fitness "${common[@]}" --fitness-options "$work/continuous.json" --pose 10,-5,690,0,0,0.2
 
