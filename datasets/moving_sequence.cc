@@ -4,16 +4,20 @@
 
 namespace photomodel {
 
+StereoFrame RenderMovingFrame(StereoSimulator& simulator, const std::string& cloth_id,
+                              const Condition& condition, int index, int frames) {
+  StereoFrame frame = simulator.RenderFrameAtPose(FrameKey{cloth_id, condition, 0},
+                                                  MovingClothPose(index, frames), index);
+  frame.meta.key.repeat = index;  // the frame's place in the sequence, for its label
+  return frame;
+}
+
 std::vector<StereoFrame> RenderMovingSequence(StereoSimulator& simulator,
                                               const std::string& cloth_id,
                                               const Condition& condition, int frames) {
   std::vector<StereoFrame> sequence;
-  const FrameKey key{cloth_id, condition, 0};
-  for (int i = 0; i < frames; ++i) {
-    StereoFrame frame = simulator.RenderFrameAtPose(key, MovingClothPose(i, frames), i);
-    frame.meta.key.repeat = i;  // the frame's place in the sequence, for its label
-    sequence.push_back(std::move(frame));
-  }
+  for (int i = 0; i < frames; ++i)
+    sequence.push_back(RenderMovingFrame(simulator, cloth_id, condition, i, frames));
   return sequence;
 }
 

@@ -11,9 +11,12 @@
 
 namespace photomodel {
 
-// `frames` frames of `cloth_id` under `condition`, their keys' repeat the frame's index; with the
-// simulator's ground truth on, each frame's is its pose (in the cloth's frame, as every simulated
-// truth: FrameMeta::truth_frame).
+// Frame `index` of a sequence of `frames` frames of `cloth_id` under `condition`, its key's repeat
+// the index; with the simulator's ground truth on, its truth is its pose (in the cloth's frame, as
+// every simulated truth: FrameMeta::truth_frame).
+StereoFrame RenderMovingFrame(StereoSimulator& simulator, const std::string& cloth_id,
+                              const Condition& condition, int index, int frames);
+// All of them.
 std::vector<StereoFrame> RenderMovingSequence(StereoSimulator& simulator,
                                               const std::string& cloth_id,
                                               const Condition& condition, int frames);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -32,13 +33,15 @@ struct TrackArgs {
   bool quiet = false;
 };
 
-// What is tracked: the frames in order, and what the model is made from.
+// What is tracked: the frames in order, made or read one at a time (a long sequence is never held
+// whole), and what the model is made from.
 struct Sequence {
   std::string description;
   ModelImagePair model_images;
   ModelCamera model_camera;
   StereoRig rig;
-  std::vector<StereoFrame> frames;
+  size_t frames = 0;
+  std::function<StereoFrame(size_t)> frame;
 };
 
 // The condition the model photo was taken under: --model-light and --model-lux, by default the
@@ -51,16 +54,19 @@ Sequence SimulatedSequence(const TrackArgs& a) {
   SimulationSettings settings;
   settings.cloths = {*a.simulate};
   if (a.simulator_seed) settings.seed = static_cast<uint64_t>(*a.simulator_seed);
-  StereoSimulator simulator(settings);
+  auto simulator = std::make_shared<StereoSimulator>(settings);
   const Condition condition{a.light.value_or("fluorescent"), a.lux.value_or(700)};
   Sequence s;
   s.description = "simulator, " + *a.simulate + " moving under " + condition.light_source + " at " +
                   std::to_string(static_cast<int>(condition.lux)) + " lx";
-  s.model_images = simulator.RenderModelImages(*a.simulate, ModelReference(a));
-  s.model_camera = simulator.GetModelCamera();
-  s.rig = simulator.Rig();
-  s.frames = RenderMovingSequence(simulator, *a.simulate, condition,
-                                  static_cast<int>(a.frames.value_or(40)));
+  s.model_images = simulator->RenderModelImages(*a.simulate, ModelReference(a));
+  s.model_camera = simulator->GetModelCamera();
+  s.rig = simulator->Rig();
+  s.frames = static_cast<size_t>(a.frames.value_or(40));
+  const int count = static_cast<int>(s.frames);
+  s.frame = [simulator, cloth = *a.simulate, condition, count](size_t i) {
+    return RenderMovingFrame(*simulator, cloth, condition, static_cast<int>(i), count);
+  };
   return s;
 }
 
@@ -69,7 +75,7 @@ Sequence SimulatedSequence(const TrackArgs& a) {
 Sequence DatasetSequence(const TrackArgs& a) {
   const std::string& cloth = Required(a.cloth, "--cloth");
   const Json spec{{"path", *a.dataset}};
-  const std::unique_ptr<FrameSource> source = OpenFrameSource(JsonReader(spec, "--dataset"), "");
+  const std::shared_ptr<FrameSource> source = OpenFrameSource(JsonReader(spec, "--dataset"), "");
   std::vector<FrameKey> keys;
   std::vector<std::string> conditions;
   for (const FrameKey& k : source->Keys()) {
@@ -98,11 +104,14 @@ Sequence DatasetSequence(const TrackArgs& a) {
   if (a.frames && static_cast<size_t>(*a.frames) < keys.size())
     keys.resize(static_cast<size_t>(*a.frames));
   Sequence s;
-  s.description = source->Describe() + ", " + keys.front().ToString() + " and on";
+  s.description = source->Describe() + ", the frames of " + cloth + " under " +
+                  keys.front().condition.light_source + " " +
+                  std::to_string(static_cast<int>(keys.front().condition.lux)) + " lx";
   s.model_images = source->LoadModelImages(cloth, ModelReference(a));
   s.model_camera = source->GetModelCamera();
   s.rig = source->Rig();
-  for (const FrameKey& k : keys) s.frames.push_back(source->LoadFrame(k));
+  s.frames = keys.size();
+  s.frame = [source, keys](size_t i) { return source->LoadFrame(keys[i]); };
   return s;
 }
 
@@ -135,9 +144,8 @@ int Track(const TrackArgs& a) {
   }
   const int warmup = static_cast<int>(a.warmup.value_or(10));
   if (!a.quiet)
-    std::fprintf(stderr, "tracking %zu frames: %s; method %s, %d generations per frame\n",
-                 s.frames.size(), s.description.c_str(), a.method.c_str(),
-                 options.generations_per_frame);
+    std::fprintf(stderr, "tracking %zu frames: %s; method %s, %d generations per frame\n", s.frames,
+                 s.description.c_str(), a.method.c_str(), options.generations_per_frame);
   // Opened before the first frame, so a path that cannot be written costs no tracking; a line per
   // frame, flushed, so an interrupted run keeps the frames it did.
   std::ofstream out_file;
@@ -149,8 +157,8 @@ int Track(const TrackArgs& a) {
   FILE* summary = a.out && *a.out == "-" ? stderr : stdout;  // stdout holds the lines then
   double cpu_total = 0, te_sum = 0, re_sum = 0;
   int measured = 0, with_truth = 0;
-  for (size_t i = 0; i < s.frames.size(); ++i) {
-    const StereoFrame& frame = s.frames[i];
+  for (size_t i = 0; i < s.frames; ++i) {
+    const StereoFrame frame = s.frame(i);
     const double cpu_start = ThreadCpuSeconds();
     if (i == 0 && detector)
       tracker.SetInitialPoses(detector->Detect(s.rig, frame.left_rgb, frame.right_rgb));
@@ -197,7 +205,7 @@ int Track(const TrackArgs& a) {
   std::fprintf(summary,
                "%zu frames, %.1f frames/s (CPU of the tracking steps, the first frame's detection "
                "included)\n",
-               s.frames.size(), static_cast<double>(s.frames.size()) / cpu_total);
+               s.frames, static_cast<double>(s.frames) / cpu_total);
   if (measured > 0)
     std::fprintf(summary,
                  "mean error after the first %d frames: translation %.2f mm, rotation %.2f deg\n",
