@@ -20,6 +20,7 @@ add_executable(engine_tests
   engine/rng_test.cc
   engine/scan_test.cc
   engine/sheet_value_test.cc
+  engine/tracking_detection_test.cc
   engine/truth_frame_test.cc
   engine/undistortion_test.cc
 )
