@@ -1,14 +1,15 @@
 #include "apps/photomodel/cli_app.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
-#include <memory>
 #include <iostream>
+#include <memory>
+#include <opencv2/core/utils/logger.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "apps/photomodel/cli_errors.h"
 #include "apps/photomodel/commands.h"
@@ -92,6 +93,10 @@ const std::string& CommandLineText() { return CommandLineStore(); }
 
 int RunCli(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) CommandLineStore().append(i ? " " : "").append(argv[i]);
+  // Errors are the project's own messages (issue 14): OpenCV's warnings ("[ WARN:...] imread_:
+  // can't open/read file" at an image sequence's end) only when OPENCV_LOG_LEVEL asks for them.
+  if (std::getenv("OPENCV_LOG_LEVEL") == nullptr)
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   CLI::App app(std::string("photomodel ") + build_info::kVersion +
                    ": photo-model-based 3D pose recognition of cloths (GA, stereo)",
                "photomodel");

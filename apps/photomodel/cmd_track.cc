@@ -10,7 +10,9 @@
 
 #include "apps/photomodel/cli_common.h"
 #include "apps/photomodel/commands.h"
+#include "apps/photomodel/live_input.h"
 #include "datasets/frame_source_factory.h"
+#include "datasets/image_io.h"
 #include "datasets/moving_sequence.h"
 #include "datasets/stereo_simulator.h"
 #include "engine/accurate_estimator.h"
@@ -21,27 +23,30 @@
 #include "engine/pose_tracker.h"
 #include "engine/tracking_detection.h"
 #include "engine/truth_frame.h"
+#include "hw/camera/live_frame_source.h"
 
 namespace photomodel::cli {
 namespace {
 
 struct TrackArgs {
   std::optional<std::string> simulate, dataset, cloth, light, fitness_options, out, model_light;
+  std::optional<std::string> live, rig, model_background, model_cloth, model_camera;
   std::optional<double> lux, model_lux;
   std::optional<long long> frames, generations, warmup, seed, simulator_seed;
   std::string method = "ga";
   bool quiet = false;
 };
 
-// What is tracked: the frames in order, made or read one at a time (a long sequence is never held
-// whole), and what the model is made from.
+// What is tracked: the frames in order, made, read or grabbed one at a time (a long sequence is
+// never held whole), and what the model is made from. `frame(i)` is nullopt where a live source
+// has ended (an image sequence's last file).
 struct Sequence {
   std::string description;
   ModelImagePair model_images;
   ModelCamera model_camera;
   StereoRig rig;
-  size_t frames = 0;
-  std::function<StereoFrame(size_t)> frame;
+  size_t frames = 0;  // at most
+  std::function<std::optional<StereoFrame>(size_t)> frame;
 };
 
 // The condition the model photo was taken under: --model-light and --model-lux, by default the
@@ -65,7 +70,8 @@ Sequence SimulatedSequence(const TrackArgs& a) {
   s.frames = static_cast<size_t>(a.frames.value_or(40));
   const int count = static_cast<int>(s.frames);
   s.frame = [simulator, cloth = *a.simulate, condition, count](size_t i) {
-    return RenderMovingFrame(*simulator, cloth, condition, static_cast<int>(i), count);
+    return std::optional<StereoFrame>(
+        RenderMovingFrame(*simulator, cloth, condition, static_cast<int>(i), count));
   };
   return s;
 }
@@ -111,14 +117,51 @@ Sequence DatasetSequence(const TrackArgs& a) {
   s.model_camera = source->GetModelCamera();
   s.rig = source->Rig();
   s.frames = keys.size();
-  s.frame = [source, keys](size_t i) { return source->LoadFrame(keys[i]); };
+  s.frame = [source, keys](size_t i) {
+    return std::optional<StereoFrame>(source->LoadFrame(keys[i]));
+  };
+  return s;
+}
+
+// Live stereo sources (--live LEFT,RIGHT: cameras, video files, image sequences; hw/README.md), the
+// model from --model-background, --model-cloth and --model-camera. No ground truth. A grab that
+// fails after the first frame ends the sequence (an image sequence's last file); on the first it
+// is an error.
+Sequence LiveSequence(const TrackArgs& a) {
+  const StereoRig rig = LoadRig(Required(a.rig, "--rig"));
+  Sequence s;
+  s.model_images = ModelImagePair{ReadImageRgb8(Required(a.model_background, "--model-background")),
+                                  ReadImageRgb8(Required(a.model_cloth, "--model-cloth"))};
+  s.model_camera = LoadModelCamera(Required(a.model_camera, "--model-camera"));
+  s.rig = rig;
+  const auto [left, right] = SplitLiveSpec(*a.live);
+  StereoCaptureOptions options;
+  options.left = ParseVideoSourceSpec(left, "--live (left)");
+  options.right = ParseVideoSourceSpec(right, "--live (right)");
+  auto source = std::make_shared<LiveFrameSource>(std::make_unique<StereoCapture>(options), rig,
+                                                  s.model_camera);
+  s.description = source->Describe();
+  s.frames = static_cast<size_t>(a.frames.value_or(100));
+  s.frame = [source](size_t i) -> std::optional<StereoFrame> {
+    try {
+      StereoFrame frame = source->LoadFrame(source->Keys().front());
+      frame.meta.key.repeat = static_cast<int>(i);
+      return frame;
+    } catch (const InputError& e) {
+      if (i == 0) throw;
+      std::fprintf(stderr, "the live source ended after %zu frames: %s\n", i, e.what());
+      return std::nullopt;
+    }
+  };
   return s;
 }
 
 int Track(const TrackArgs& a) {
   const FitnessOptions fitness_options = LoadFitnessOptions(a.fitness_options);
   const bool accurate = a.method == kAccurateMethodKind;
-  const Sequence s = a.simulate ? SimulatedSequence(a) : DatasetSequence(a);
+  const Sequence s = a.simulate ? SimulatedSequence(a)
+                     : a.live   ? LiveSequence(a)
+                                : DatasetSequence(a);
   const PhotoModel model = BuildPhotoModel(s.model_images.background_rgb, s.model_images.cloth_rgb,
                                            s.model_camera, ModelOptions{});
   TrackingOptions options;
@@ -157,8 +200,12 @@ int Track(const TrackArgs& a) {
   FILE* summary = a.out && *a.out == "-" ? stderr : stdout;  // stdout holds the lines then
   double cpu_total = 0, te_sum = 0, re_sum = 0;
   int measured = 0, with_truth = 0;
+  size_t tracked = 0;
   for (size_t i = 0; i < s.frames; ++i) {
-    const StereoFrame frame = s.frame(i);
+    const std::optional<StereoFrame> next = s.frame(i);
+    if (!next) break;
+    const StereoFrame& frame = *next;
+    ++tracked;
     const double cpu_start = ThreadCpuSeconds();
     if (i == 0 && detector)
       tracker.SetInitialPoses(detector->Detect(s.rig, frame.left_rgb, frame.right_rgb));
@@ -205,7 +252,7 @@ int Track(const TrackArgs& a) {
   std::fprintf(summary,
                "%zu frames, %.1f frames/s (CPU of the tracking steps, the first frame's detection "
                "included)\n",
-               s.frames, static_cast<double>(s.frames) / cpu_total);
+               tracked, static_cast<double>(tracked) / cpu_total);
   if (measured > 0)
     std::fprintf(summary,
                  "mean error after the first %d frames: translation %.2f mm, rotation %.2f deg\n",
@@ -233,9 +280,10 @@ Command AddTrackCommand(CLI::App& parent) {
       "the single-shot accurate pipeline (docs/ga.md, bench/README.md). "
       "Frames: --simulate CLOTH renders the simulator's plain lab with the cloth moving (80 mm "
       "across, a 30 degree turn; datasets/moving_sequence.h), or --dataset DIR --cloth ID takes a "
-      "dataset's frames of one cloth in the order of their repeats. The model is made from the "
-      "model "
-      "images under --model-light and --model-lux (default fluorescent 700 lx, the paper's). Per "
+      "dataset's frames of one cloth in the order of their repeats (the model from its model "
+      "images under --model-light and --model-lux, default fluorescent 700 lx, the paper's), or "
+      "--live LEFT,RIGHT grabs them from cameras, video files or image sequences (the model from "
+      "--model-background, --model-cloth, --model-camera; no ground truth). Per "
       "frame, a JSON line (frame, key, pose, fitness, "
       "evaluations, cpu_ms, and with a ground truth translation_error_mm and rotation_error_deg, "
       "against the truth or a symmetric cloth's turn of it) goes to --out; progress to stderr; the "
@@ -251,7 +299,26 @@ Command AddTrackCommand(CLI::App& parent) {
   CLI::Option* dataset =
       cmd->add_option("--dataset", a->dataset, "a dataset directory (datasets/README.md)")
           ->type_name("DIR");
-  simulate->excludes(dataset);
+  CLI::Option* live = AddLive(*cmd, a->live);
+  live->description(
+      "track frames grabbed from live sources (v4l2:N, gst:PIPELINE, images:PATTERN, file:VIDEO; "
+      "hw/README.md) with --rig and the model images; up to --frames (default 100), or until an "
+      "image sequence or video ends");
+  simulate->excludes(dataset)->excludes(live);
+  dataset->excludes(live);
+  CLI::Option* rig =
+      AddInputFile(*cmd, "--rig", a->rig, InputKind::kRig, "with --live: the stereo rig JSON");
+  CLI::Option* background =
+      AddImageFile(*cmd, "--model-background", a->model_background,
+                   "with --live: the model camera's image of the empty table");
+  CLI::Option* cloth_image =
+      AddImageFile(*cmd, "--model-cloth", a->model_cloth, "with --live: its image with the cloth");
+  CLI::Option* camera = AddInputFile(*cmd, "--model-camera", a->model_camera, InputKind::kRig,
+                                     "with --live: the model camera JSON");
+  for (CLI::Option* o : {rig, background, cloth_image, camera}) {
+    o->needs(live);
+    live->needs(o);
+  }
   cmd->add_option("--cloth", a->cloth, "with --dataset: the cloth whose frames are tracked")
       ->type_name("ID")
       ->needs(dataset);
@@ -281,8 +348,9 @@ Command AddTrackCommand(CLI::App& parent) {
       ->type_name("FILE.jsonl");
   AddQuiet(*cmd, a->quiet, "no per-frame progress on stderr");
   return {cmd, [a] {
-            if (!a->simulate && !a->dataset)
-              throw InputError("track", "expected --simulate CLOTH or --dataset DIR");
+            if (!a->simulate && !a->dataset && !a->live)
+              throw InputError("track",
+                               "expected --simulate CLOTH, --dataset DIR or --live LEFT,RIGHT");
             return Track(*a);
           }};
 }

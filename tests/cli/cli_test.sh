@@ -69,7 +69,23 @@ rows = [json.loads(line) for line in open(sys.argv[1])]
 errors = [r["rotation_error_deg"] for r in rows[4:]]
 sys.exit(0 if sum(errors) / len(errors) < 1.0 else 1)
 PY
-expect_exit 2 "expected --simulate CLOTH or --dataset DIR" "track without frames" "$bin" track
+expect_exit 2 "expected --simulate CLOTH, --dataset DIR or --live LEFT,RIGHT" "track without frames" "$bin" track
+# Live sources: rendered pairs served as image sequences; the sequence's end ends the tracking, in
+# the project's words only (OpenCV's own warning about the missing next file is not shown).
+mkdir -p "$work/seq"
+for i in 0 1 2; do
+  "$bin" render --pose $((i * 3)),0,685,0,0,0.1 --out-dir "$work/seq/r$i" >/dev/null
+  cp "$work/seq/r$i/left.png" "$work/seq/left_0$i.png"
+  cp "$work/seq/r$i/right.png" "$work/seq/right_0$i.png"
+done
+live_out=$("$bin" track --live "images:$work/seq/left_%02d.png,images:$work/seq/right_%02d.png" \
+  --rig "$work/seq/r0/rig.json" --model-background "$work/seq/r0/model_background.png" \
+  --model-cloth "$work/seq/r0/model_cloth.png" --model-camera "$work/seq/r0/model_camera.json" --quiet 2>&1)
+grep -q "the live source ended after 3 frames" <<<"$live_out" && grep -q "^3 frames" <<<"$live_out" \
+  && ! grep -q "WARN" <<<"$live_out" && pass "track --live over an image sequence" \
+  || fail "track --live over an image sequence: $live_out"
+expect_exit 2 "--live requires --model-background" "track --live without the model images" "$bin" track \
+  --live "images:$work/seq/left_%02d.png,images:$work/seq/right_%02d.png" --rig "$work/seq/r0/rig.json"
 expect_exit 2 "--cloth requires --dataset" "track --cloth alone" "$bin" track --cloth No.1
 expect_exit 2 'unknown cloth "No.13"' "track: unknown cloth" "$bin" track --simulate No.13
 expect_exit 2 "cannot write file" "track: unwritable --out, before tracking" "$bin" track --simulate No.10 \
