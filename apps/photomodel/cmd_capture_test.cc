@@ -28,10 +28,7 @@ CameraSettings LoadSettings(const std::optional<std::string>& path) {
 }
 
 int CaptureTest(const CaptureTestArgs& args) {
-  const auto [left, right] = SplitLiveSpec(args.live);
-  StereoCaptureOptions options;
-  options.left = ParseVideoSourceSpec(left, "--live (left)");
-  options.right = ParseVideoSourceSpec(right, "--live (right)");
+  StereoCaptureOptions options = LiveCaptureOptions(args.live);
   options.left_settings = LoadSettings(args.left_settings);
   options.right_settings = LoadSettings(args.right_settings);
   options.warmup_frames = static_cast<int>(args.warmup.value_or(0));

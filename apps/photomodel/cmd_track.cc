@@ -134,12 +134,7 @@ Sequence LiveSequence(const TrackArgs& a) {
                                   ReadImageRgb8(Required(a.model_cloth, "--model-cloth"))};
   s.model_camera = LoadModelCamera(Required(a.model_camera, "--model-camera"));
   s.rig = rig;
-  const auto [left, right] = SplitLiveSpec(*a.live);
-  StereoCaptureOptions options;
-  options.left = ParseVideoSourceSpec(left, "--live (left)");
-  options.right = ParseVideoSourceSpec(right, "--live (right)");
-  auto source = std::make_shared<LiveFrameSource>(std::make_unique<StereoCapture>(options), rig,
-                                                  s.model_camera);
+  auto source = std::make_shared<LiveFrameSource>(OpenLiveCapture(*a.live), rig, s.model_camera);
   s.description = source->Describe();
   s.frames = static_cast<size_t>(a.frames.value_or(100));
   s.frame = [source](size_t i) -> std::optional<StereoFrame> {

@@ -26,15 +26,23 @@ std::pair<std::string, std::string> SplitLiveSpec(const std::string& text) {
   return {text.substr(0, at), text.substr(at + width)};
 }
 
-StereoInputs LoadLiveStereoInputs(const StereoPaths& paths, const std::string& live) {
-  StereoInputs in;
-  in.model = LoadModel(Required(paths.model, "--model"));
-  in.rig = LoadRig(Required(paths.rig, "--rig"));
+StereoCaptureOptions LiveCaptureOptions(const std::string& live) {
   const auto [left, right] = SplitLiveSpec(live);
   StereoCaptureOptions options;
   options.left = ParseVideoSourceSpec(left, "--live (left)");
   options.right = ParseVideoSourceSpec(right, "--live (right)");
-  LiveFrameSource source(std::make_unique<StereoCapture>(options), in.rig, DefaultModelCamera());
+  return options;
+}
+
+std::unique_ptr<StereoCapture> OpenLiveCapture(const std::string& live) {
+  return std::make_unique<StereoCapture>(LiveCaptureOptions(live));
+}
+
+StereoInputs LoadLiveStereoInputs(const StereoPaths& paths, const std::string& live) {
+  StereoInputs in;
+  in.model = LoadModel(Required(paths.model, "--model"));
+  in.rig = LoadRig(Required(paths.rig, "--rig"));
+  LiveFrameSource source(OpenLiveCapture(live), in.rig, DefaultModelCamera());
   StereoFrame frame = source.LoadFrame(source.Keys().front());
   in.left_rgb = std::move(frame.left_rgb);
   in.right_rgb = std::move(frame.right_rgb);
