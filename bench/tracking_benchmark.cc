@@ -43,11 +43,10 @@ struct Sequence {
 Sequence Models(const ModelImagePair& images, const ModelCamera& camera, const StereoRig& rig) {
   PhotoModel model =
       BuildPhotoModel(images.background_rgb, images.cloth_rgb, camera, ModelOptions{});
-  RefinementModel refine =
-      *BuildRefinementModel(images, camera, ModelOptions{}, TrackingAccurateOptions());
   auto detector = std::make_shared<const TrackingDetector>(images, camera, model, FitnessOptions{},
                                                            TrackingAccurateOptions(),
                                                            SearchSpace::PaperDefault(), 1);
+  RefinementModel refine = *detector->refinement_model();
   return Sequence{std::move(model), std::move(refine), camera, rig, {}, std::move(detector)};
 }
 

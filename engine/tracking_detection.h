@@ -5,6 +5,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+
 #include <optional>
 #include <vector>
 
@@ -33,6 +34,9 @@ class TrackingDetector {
   // "Eighth round").
   std::vector<Pose> Detect(const StereoRig& rig, const cv::Mat& left_rgb,
                            const cv::Mat& right_rgb) const;
+  // The refinement model it searches with (BuildRefinementModel of `options`), for the tracker's
+  // PoseTracker::SetRefinementModel: made once, shared.
+  const std::optional<RefinementModel>& refinement_model() const { return refine_; }
 
  private:
   PhotoModel model_;

@@ -1,15 +1,17 @@
 #include "apps/photomodel/cli_app.h"
 
-#include <CLI/CLI.hpp>
+#include <opencv2/core/utils/logger.hpp>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iostream>
 #include <memory>
-#include <opencv2/core/utils/logger.hpp>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "apps/photomodel/cli_errors.h"
 #include "apps/photomodel/commands.h"

@@ -166,8 +166,7 @@ int Estimate(const EstimateArgs& a) {
           stderr,
           "note: --method accurate with a model file and no model images (--model-background, "
           "--model-cloth, --model-camera): the refinement uses that model in its own frame with "
-          "the "
-          "spec's fitness and there is no feature seed (docs/ga.md)\n");
+          "the spec's fitness and there is no feature seed (docs/ga.md)\n");
     }
     result = EstimateAccurate({fitness, refine ? *refine : fitness, space, seeds, refine_origin_mm,
                                search ? &*search : nullptr},

@@ -1,5 +1,6 @@
 // photomodel track: tracking mode on a frame sequence, the population carried from frame to frame
-// (engine/pose_tracker.h), on the simulator's moving cloth or a dataset's frames of one cloth.
+// (engine/pose_tracker.h), on the simulator's moving cloth, a dataset's frames of one cloth or
+// pairs grabbed from live sources.
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -16,7 +17,6 @@
 #include "datasets/moving_sequence.h"
 #include "datasets/stereo_simulator.h"
 #include "engine/accurate_estimator.h"
-#include "engine/batch/trial_method.h"
 #include "engine/batch/trial_record.h"
 #include "engine/error.h"
 #include "engine/pose_json.h"
@@ -173,16 +173,16 @@ int Track(const TrackArgs& a) {
   std::optional<TrackingDetector> detector;
   std::optional<RefinementModel> refine;
   if (accurate) {
-    refine = BuildRefinementModel(s.model_images, s.model_camera, ModelOptions{}, accurate_options);
+    detector.emplace(s.model_images, s.model_camera, model, fitness_options, accurate_options,
+                     SearchSpace::PaperDefault(), static_cast<uint64_t>(a.seed.value_or(1)));
+    refine = detector->refinement_model();
     if (refine)
       tracker.SetRefinementModel(*refine,
                                  AccurateFitnessOptions(fitness_options, accurate_options));
-    detector.emplace(s.model_images, s.model_camera, model, fitness_options, accurate_options,
-                     SearchSpace::PaperDefault(), static_cast<uint64_t>(a.seed.value_or(1)));
   }
   const int warmup = static_cast<int>(a.warmup.value_or(10));
   if (!a.quiet)
-    std::fprintf(stderr, "tracking %zu frames: %s; method %s, %d generations per frame\n", s.frames,
+    std::fprintf(stderr, "tracking up to %zu frames: %s; method %s, %d generations per frame\n", s.frames,
                  s.description.c_str(), a.method.c_str(), options.generations_per_frame);
   // Opened before the first frame, so a path that cannot be written costs no tracking; a line per
   // frame, flushed, so an interrupted run keeps the frames it did.

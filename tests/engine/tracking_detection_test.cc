@@ -3,9 +3,9 @@
 #include "engine/tracking_detection.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
 
 #include "engine/synthetic_scene.h"
 #include "engine/truth_frame.h"
