@@ -41,6 +41,7 @@ add_library(photomodel_engine
   optim/pagmo_optimizer.cc
   optim/random_search.cc
   optim/summary_json.cc
+  model_grid.cc
   photo_model.cc
   model_contour.cc
   sheet_value.cc

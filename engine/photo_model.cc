@@ -7,6 +7,7 @@
 
 #include "engine/error.h"
 #include "engine/model_contour.h"
+#include "engine/model_grid.h"
 #include "engine/sheet_value.h"
 #include "engine/undistortion.h"
 
@@ -96,6 +97,9 @@ void ModelOptions::Validate(const std::string& where) const {
     throw InputError(where + ".contour_step_px", "expected 0 (none) <= value <= 100");
   if (!(contour_offset_px >= 0.5 && contour_offset_px <= 20))
     throw InputError(where + ".contour_offset_px", "expected 0.5 <= value <= 20 pixels");
+  if (grid_seed < 0) throw InputError(where + ".grid_seed", "expected a value >= 0");
+  if (grid_points < 0 || grid_points > 1000000)
+    throw InputError(where + ".grid_points", "expected 0 (the step decides) <= value <= 1000000");
   hue.Validate(where + ".hue");
 }
 
@@ -115,6 +119,9 @@ Json ModelOptionsToJson(const ModelOptions& o) {
   if (o.achromatic_points != defaults.achromatic_points) j["achromatic_points"] = ToString(o.achromatic_points);
   if (o.min_chroma != defaults.min_chroma) j["min_chroma"] = o.min_chroma;
   if (o.contour_step_px != defaults.contour_step_px) j["contour_step_px"] = o.contour_step_px;
+  if (o.stratified_grid != defaults.stratified_grid) j["stratified_grid"] = o.stratified_grid;
+  if (o.grid_seed != defaults.grid_seed) j["grid_seed"] = o.grid_seed;
+  if (o.grid_points != defaults.grid_points) j["grid_points"] = o.grid_points;
   if (o.contour_offset_px != defaults.contour_offset_px)
     j["contour_offset_px"] = o.contour_offset_px;
   return j;
@@ -124,7 +131,8 @@ ModelOptions ModelOptionsFromJson(const JsonReader& r) {
   r.RejectUnknownKeys({"background_threshold", "hue_scale", "achromatic", "min_saturation",
                        "min_value", "sampling_step_px", "open_radius_px", "keep_largest_region",
                        "outer_gap_px", "outer_width_px", "achromatic_points", "min_chroma",
-                       "contour_step_px", "contour_offset_px"});
+                       "contour_step_px", "contour_offset_px", "stratified_grid", "grid_seed",
+                       "grid_points"});
   ModelOptions o;
   o.background_threshold = r.NumberIn("background_threshold", 1e-9, 255, o.background_threshold);
   if (r.Has("hue_scale")) o.hue_scale = HueScaleFromString(r.String("hue_scale"), r.Where("hue_scale"));
@@ -142,6 +150,9 @@ ModelOptions ModelOptionsFromJson(const JsonReader& r) {
   o.min_chroma = r.NumberIn("min_chroma", 0, 1, o.min_chroma);
   o.contour_step_px = r.IntegerIn("contour_step_px", 0, 100, o.contour_step_px);
   o.contour_offset_px = r.NumberIn("contour_offset_px", 0.5, 20, o.contour_offset_px);
+  o.stratified_grid = r.Bool("stratified_grid", o.stratified_grid);
+  o.grid_seed = r.IntegerIn("grid_seed", 0, 1000000, o.grid_seed);
+  o.grid_points = r.IntegerIn("grid_points", 0, 1000000, o.grid_points);
   o.Validate(r.Where());
   return o;
 }
@@ -279,15 +290,10 @@ PhotoModel BuildPhotoModel(const cv::Mat& background_rgb, const cv::Mat& cloth_r
     p.achromatic = in && achromatic_at(cloth_tone, y, x);
     return p;
   };
-  const int step = options.sampling_step_px;
-  // Sample on a grid anchored at the image origin so the same images always give the same points.
-  for (int y = step / 2; y < cloth_rgb.rows; y += step) {
-    for (int x = step / 2; x < cloth_rgb.cols; x += step) {
-      const bool in = mask_in.at<uint8_t>(y, x) != 0;
-      const bool out = mask_out.at<uint8_t>(y, x) != 0;
-      if (!in && !out) continue;
-      model.points.push_back(point_at(x, y, x, y, in));
-    }
+  for (const cv::Point& q : ModelGridPixels(cloth_rgb.size(), cv::countNonZero(mask_in), options)) {
+    const bool in = mask_in.at<uint8_t>(q) != 0;
+    const bool out = mask_out.at<uint8_t>(q) != 0;
+    if (in || out) model.points.push_back(point_at(q.x, q.y, q.x, q.y, in));
   }
   if (options.contour_step_px > 0)
     for (const ContourPair& pair :

@@ -47,6 +47,13 @@ struct ModelOptions {
   HueScale hue_scale = HueScale::kDegrees360;
   HueOptions hue;
   int sampling_step_px = 6;        // grid step of model points in the model image
+  // Not the paper's (docs/fitness.md, "The model grid"): each grid point at a fixed pseudo-random
+  // pixel of its cell instead of the cell's centre (stratified sampling; `grid_seed` picks the
+  // draw), and, with grid_points > 0, the cell's side chosen so that about this many points fall
+  // on S_in (sampling_step_px is then not used). false and 0: the paper's regular grid.
+  bool stratified_grid = false;
+  int grid_seed = 0;
+  int grid_points = 0;
   int open_radius_px = 2;          // morphological opening of S_in: removes noise specks
   bool keep_largest_region = true; // drop S_in pixels outside the largest connected region
   int outer_gap_px = 6;            // S_out starts this far outside S_in's edge...

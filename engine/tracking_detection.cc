@@ -7,6 +7,8 @@ namespace photomodel {
 AccurateOptions TrackingAccurateOptions() {
   AccurateOptions options;
   options.refine_origin = "silhouette";
+  options.refine_model["grid_points"] = 2000;
+  options.refine_model["stratified_grid"] = true;
   return options;
 }
 

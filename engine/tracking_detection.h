@@ -17,7 +17,9 @@ namespace photomodel {
 
 // Kind accurate's options as tracking uses them: its defaults with the refinement model's origin at
 // its filled silhouette's centroid (`refine_origin` "silhouette"), with which the tracking
-// benchmark measured (with the paper's origin, No.4's stripes tracked at 1.46 deg instead of 0.22).
+// benchmark measured (with the paper's origin, No.4's stripes tracked at 1.46 deg instead of 0.22),
+// and its grid stratified with about 2000 S_in points (docs/fitness.md, "The model grid": the
+// regular grid's tilt bias kept No.3 0.8 deg off in every frame).
 AccurateOptions TrackingAccurateOptions();
 
 class TrackingDetector {

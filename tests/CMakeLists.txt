@@ -12,6 +12,7 @@ add_executable(engine_tests
   engine/genetic_algorithm_test.cc
   engine/hue_test.cc
   engine/model_contour_test.cc
+  engine/model_grid_test.cc
   engine/json_formats_test.cc
   engine/photo_model_test.cc
   engine/peer_optimizers_test.cc
