@@ -99,12 +99,11 @@ void TrackSequence(benchmark::State& state, const Sequence& s, int refine_evalua
         // The cloth's true pose in the frame the step reports in (the tracked model's, or with
         // refinement 2 or 3 the refinement model's).
         // A symmetric cloth (the plain towel) is as right turned by its symmetry.
+        const PhotoModel& step_model = state.range(1) >= 2 ? s.refine_model.model : s.model;
         const Pose truth = NearestSymmetricTruth(
             step.pose,
-            *GroundTruthInModelFrame(s.frames[i].meta,
-                                     state.range(1) >= 2 ? s.refine_model.model : s.model,
-                                     s.model_camera, "tracking frame"),
-            s.frames[i].meta.symmetries_deg);
+            *GroundTruthInModelFrame(s.frames[i].meta, step_model, s.model_camera, "tracking frame"),
+            SymmetryInModelFrame(s.frames[i].meta, step_model, s.model_camera));
         error_sum += std::hypot(step.pose.x_mm - truth.x_mm, step.pose.y_mm - truth.y_mm);
         angle_sum += std::abs(InPlaneErrorDeg(step.pose, truth));
         te_sum += TranslationErrorMm(step.pose, truth);

@@ -133,7 +133,7 @@ BopExportSummary ExportBop(const RunData& run, const std::string& out_dir,
     const auto symmetries = DeclaredSymmetries(run.trials, layout.cloths[i]);
     models_info[std::to_string(obj_id)] = BopModelInfo(objects[i], symmetries);
     obj_ids.push_back(obj_id);
-    if (!symmetries.empty()) symmetric_ids.push_back(obj_id);
+    if (!symmetries.turns_deg.empty()) symmetric_ids.push_back(obj_id);
     char name[32];
     std::snprintf(name, sizeof name, "obj_%06d.ply", obj_id);
     for (const char* folder : {"models", "models_eval"})

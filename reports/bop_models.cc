@@ -38,8 +38,7 @@ std::string BopPlyText(const ObjectModel& object) {
   return out.str();
 }
 
-std::vector<double> DeclaredSymmetries(const std::vector<TrialRecord>& trials,
-                                       const std::string& cloth) {
+ClothSymmetry DeclaredSymmetries(const std::vector<TrialRecord>& trials, const std::string& cloth) {
   std::optional<std::vector<double>> declared;
   const TrialRecord* first = nullptr;
   for (const auto& t : trials) {
@@ -57,24 +56,32 @@ std::vector<double> DeclaredSymmetries(const std::vector<TrialRecord>& trials,
                        "cloth " + cloth + " declares symmetries_deg " + ListText(turns) +
                            " but trial " + first->trial_id + " declares " + ListText(*declared) +
                            "; BOP's models_info.json holds one set of symmetries per object");
+    } else if (!turns.empty() && (t.symmetry_centre_mm - first->symmetry_centre_mm).norm() > 1e-6) {
+      throw InputError("trials.jsonl:" + std::to_string(t.line),
+                       "cloth " + cloth + "'s symmetry_centre_mm differs from trial " + first->trial_id +
+                           "'s (a model made from other images); BOP's models_info.json holds one "
+                           "set of symmetries per object");
     }
   }
-  return declared.value_or(std::vector<double>{});
+  if (!declared || declared->empty()) return {};
+  return {*declared, first->symmetry_centre_mm};
 }
 
-std::vector<double> BopSymmetryMatrix(double angle_deg) {
+std::vector<double> BopSymmetryMatrix(double angle_deg, const Eigen::Vector2d& centre_mm) {
   const Eigen::Matrix3d r =
       Eigen::AngleAxisd(angle_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d c(centre_mm.x(), centre_mm.y(), 0.0);
+  const Eigen::Vector3d t = c - r * c;  // mm: the turn is about the centre, not the model origin
   std::vector<double> m;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m.push_back(r(i, j));
-    m.push_back(0.0);  // t, mm: the turn is about the model origin
+    m.push_back(t(i));
   }
   for (double v : {0.0, 0.0, 0.0, 1.0}) m.push_back(v);
   return m;
 }
 
-OrderedJson BopModelInfo(const ObjectModel& object, const std::vector<double>& symmetries_deg) {
+OrderedJson BopModelInfo(const ObjectModel& object, const ClothSymmetry& symmetry) {
   Eigen::Vector3d lo = object.points_in_model.front(), hi = lo;
   for (const auto& p : object.points_in_model) {
     lo = lo.cwiseMin(p);
@@ -84,9 +91,9 @@ OrderedJson BopModelInfo(const ObjectModel& object, const std::vector<double>& s
   OrderedJson info = {{"diameter", object.diameter_mm}, {"min_x", lo.x()},   {"min_y", lo.y()},
                {"min_z", lo.z()},                {"size_x", size.x()}, {"size_y", size.y()},
                {"size_z", size.z()}};
-  if (!symmetries_deg.empty()) {
+  if (!symmetry.turns_deg.empty()) {
     OrderedJson list = OrderedJson::array();
-    for (double a : symmetries_deg) list.push_back(BopSymmetryMatrix(a));
+    for (double a : symmetry.turns_deg) list.push_back(BopSymmetryMatrix(a, symmetry.centre_mm));
     info["symmetries_discrete"] = list;
   }
   return info;

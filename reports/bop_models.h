@@ -18,15 +18,16 @@ namespace photomodel {
 std::string BopPlyText(const ObjectModel& object);
 
 // The symmetric turns (degrees) the trials of `cloth` declare (trial field symmetries_deg), each
-// in (0, 360), sorted, without the identity. Throws InputError when two of its trials declare
-// different sets: models_info.json holds one set per object.
-std::vector<double> DeclaredSymmetries(const std::vector<TrialRecord>& trials,
-                                       const std::string& cloth);
+// in (0, 360), sorted, without the identity, and the centre they turn about (symmetry_centre_mm).
+// Throws InputError when two of its trials declare different sets or centres: models_info.json
+// holds one set per object.
+ClothSymmetry DeclaredSymmetries(const std::vector<TrialRecord>& trials, const std::string& cloth);
 
-// Rz(angle) as BOP's row-major 4x4 (16 numbers), computed as engine/pose.h TurnedAboutModelZ does.
-std::vector<double> BopSymmetryMatrix(double angle_deg);
+// The turn by `angle_deg` about the model's z through `centre_mm` as BOP's row-major 4x4 (16
+// numbers): R = Rz(angle), t = c - R c, the transformation engine/truth_frame.h TurnedTruth applies.
+std::vector<double> BopSymmetryMatrix(double angle_deg, const Eigen::Vector2d& centre_mm);
 
 // One models_info.json entry.
-OrderedJson BopModelInfo(const ObjectModel& object, const std::vector<double>& symmetries_deg);
+OrderedJson BopModelInfo(const ObjectModel& object, const ClothSymmetry& symmetry);
 
 }  // namespace photomodel

@@ -31,7 +31,7 @@ std::map<const TrialRecord*, ModelErrors> ComputeErrors(
     e.mssd_mm = MssdError(t.best_pose, *t.ground_truth, o);
     e.mspd_px = run.rig ? MspdError(t.best_pose, *t.ground_truth, o, run.rig->left) : NAN;
     for (double turn : t.symmetries_deg) {
-      const Pose truth = TurnedAboutModelZ(*t.ground_truth, turn);
+      const Pose truth = TurnedTruth(*t.ground_truth, turn, t.symmetry_centre_mm);
       e.mssd_mm = std::min(e.mssd_mm, MssdError(t.best_pose, truth, o));
       if (run.rig) e.mspd_px = std::min(e.mspd_px, MspdError(t.best_pose, truth, o, run.rig->left));
     }

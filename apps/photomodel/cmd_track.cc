@@ -216,11 +216,13 @@ int Track(const TrackArgs& a) {
               {"evaluations", step.evaluations},
               {"cpu_ms", 1e3 * cpu}};
     // Errors in the step's frame, as the tracking benchmark's: a symmetric cloth (the plain towel:
-    // 180 degrees) is as right turned by its symmetry, about the centre of its silhouette there
-    // (S_in's centroid, the paper's origin, can lie a millimetre or two off a towel's centre).
-    std::optional<Pose> truth = GroundTruthInModelFrame(frame.meta, refine ? refine->model : model,
-                                                        s.model_camera, frame.meta.key.ToString());
-    if (truth) truth = NearestSymmetricTruth(step.pose, *truth, frame.meta.symmetries_deg);
+    // 180 degrees) is as right turned by its symmetry about its centre (ClothSymmetry).
+    const PhotoModel& step_model = refine ? refine->model : model;
+    std::optional<Pose> truth =
+        GroundTruthInModelFrame(frame.meta, step_model, s.model_camera, frame.meta.key.ToString());
+    if (truth)
+      truth = NearestSymmetricTruth(step.pose, *truth,
+                                    SymmetryInModelFrame(frame.meta, step_model, s.model_camera));
     if (truth) {
       ++with_truth;
       const double te = TranslationErrorMm(step.pose, *truth),

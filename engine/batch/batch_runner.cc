@@ -74,7 +74,7 @@ class FrameCache {
   struct Use {
     std::shared_ptr<const FitnessEvaluator> fitness;
     std::optional<Pose> ground_truth;
-    std::vector<double> symmetries_deg;
+    ClothSymmetry symmetry;
     std::shared_ptr<const StereoFrame> images;  // only with keep_images
     // The same frame on each refinement and search model of the cloth, by RefineModelKey and SearchModelKey.
     std::map<std::string, std::shared_ptr<const FitnessEvaluator>> refine;
@@ -98,10 +98,10 @@ class FrameCache {
           e.refine[name] = std::make_shared<const FitnessEvaluator>(refine.model.model, prepared, refine.fitness);
       e.ground_truth = GroundTruthInModelFrame(frame.meta, models_.at(key.cloth_id),
                                                source_.GetModelCamera(), key.ToString());
-      e.symmetries_deg = frame.meta.symmetries_deg;
+      e.symmetry = SymmetryInModelFrame(frame.meta, models_.at(key.cloth_id), source_.GetModelCamera());
       if (keep_images_) e.images = std::make_shared<const StereoFrame>(std::move(frame));
     }
-    return Use{e.fitness, e.ground_truth, e.symmetries_deg, e.images, e.refine};
+    return Use{e.fitness, e.ground_truth, e.symmetry, e.images, e.refine};
   }
 
   void Release(const FrameKey& key) {
@@ -120,7 +120,7 @@ class FrameCache {
     int pending = 0;
     std::shared_ptr<const FitnessEvaluator> fitness;
     std::optional<Pose> ground_truth;
-    std::vector<double> symmetries_deg;
+    ClothSymmetry symmetry;
     std::shared_ptr<const StereoFrame> images;
     std::map<std::string, std::shared_ptr<const FitnessEvaluator>> refine;
   };
@@ -330,7 +330,7 @@ RunSummary RunExperiment(ExperimentSpec spec, FrameSource& source, const RunOpti
         const std::optional<double> f_truth =
             use.ground_truth ? std::optional<double>(use.fitness->F(*use.ground_truth)) : std::nullopt;
         const OrderedJson record = MakeTrialRecord(spec, *t, point, result, use.ground_truth, f_truth,
-                                                   use.symmetries_deg, models.at(t->frame.cloth_id), timing);
+                                                   use.symmetry, models.at(t->frame.cloth_id), timing);
         run.Append(record.dump());
         progress.Step();
         std::lock_guard<std::mutex> lock(status_mutex);

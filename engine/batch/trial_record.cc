@@ -100,6 +100,8 @@ OrderedJson TrialRecordToJson(const TrialRecord& t) {
   r["fitness_at_truth"] = OrNull(t.fitness_at_truth);
   r["symmetries_deg"] = t.symmetries_deg;
   r["symmetry_deg"] = OrNull(t.symmetry_deg);
+  if (!t.symmetries_deg.empty())
+    r["symmetry_centre_mm"] = {t.symmetry_centre_mm.x(), t.symmetry_centre_mm.y()};
   r["translation_error_mm"] = OrNull(t.translation_error_mm);
   r["rotation_error_deg"] = OrNull(t.rotation_error_deg);
   r["in_plane_error_deg"] = OrNull(t.in_plane_error_deg);
@@ -150,6 +152,10 @@ TrialRecord TrialRecordFromJson(const JsonReader& r) {
   t.recognized = r.Bool("recognized", false);
   if (r.Has("ground_truth")) t.ground_truth = PoseFromJson(r.Child("ground_truth"));
   if (r.Has("symmetries_deg")) t.symmetries_deg = r.NumberArray("symmetries_deg");
+  if (r.Has("symmetry_centre_mm")) {
+    const std::vector<double> c = r.NumberArray("symmetry_centre_mm", 2);
+    t.symmetry_centre_mm = Eigen::Vector2d(c[0], c[1]);
+  }
   t.fitness_at_truth = OptionalNumber(r, "fitness_at_truth");
   t.symmetry_deg = OptionalNumber(r, "symmetry_deg");
   t.translation_error_mm = OptionalNumber(r, "translation_error_mm");
@@ -185,7 +191,7 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
                             const SweepPoint& point, const EstimateResult& result,
                             const std::optional<Pose>& ground_truth,
                             std::optional<double> fitness_at_truth,
-                            const std::vector<double>& symmetries_deg, const PhotoModel& model,
+                            const ClothSymmetry& symmetry, const PhotoModel& model,
                             const TrialTiming& timing) {
   const OptimizerSummary& s = result.summary;
   TrialRecord r;
@@ -209,11 +215,12 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
   if (ground_truth) {
     r.ground_truth = *ground_truth;
     r.fitness_at_truth = fitness_at_truth;
-    r.symmetries_deg = symmetries_deg;
+    r.symmetries_deg = symmetry.turns_deg;
+    r.symmetry_centre_mm = symmetry.centre_mm;
     // Of the truth and its symmetric turns, the one nearest the estimate in rotation.
     double best_turn = 0;
     const Pose truth =
-        NearestSymmetricTruth(s.best_pose, *ground_truth, symmetries_deg, &best_turn);
+        NearestSymmetricTruth(s.best_pose, *ground_truth, symmetry, &best_turn);
     r.symmetry_deg = best_turn;
     r.translation_error_mm = TranslationErrorMm(s.best_pose, truth);
     r.rotation_error_deg = RotationErrorDeg(s.best_pose, truth);

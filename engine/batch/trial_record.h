@@ -14,6 +14,7 @@
 #include "engine/estimator.h"
 #include "engine/json_reader.h"
 #include "engine/pose.h"
+#include "engine/truth_frame.h"
 
 namespace photomodel {
 
@@ -63,6 +64,10 @@ struct TrialRecord {
   // nearest the estimate: the errors below are against that equally true pose.
   std::vector<double> symmetries_deg;
   std::optional<double> symmetry_deg;
+  // Where the cloth turns about, in the model's frame (ClothSymmetry::centre_mm; written with
+  // symmetries only; records without it turn about the model's origin, as they were made).
+  Eigen::Vector2d symmetry_centre_mm = Eigen::Vector2d::Zero();
+  ClothSymmetry Symmetry() const { return {symmetries_deg, symmetry_centre_mm}; }
   std::optional<double> translation_error_mm;
   std::optional<double> rotation_error_deg;
   std::optional<double> in_plane_error_deg;
@@ -103,7 +108,7 @@ OrderedJson MakeTrialRecord(const ExperimentSpec& spec, const TrialSpec& trial,
                             const SweepPoint& point, const EstimateResult& result,
                             const std::optional<Pose>& ground_truth,
                             std::optional<double> fitness_at_truth,
-                            const std::vector<double>& symmetries_deg, const PhotoModel& model,
+                            const ClothSymmetry& symmetry, const PhotoModel& model,
                             const TrialTiming& timing);
 
 // The fields that depend on the machine and load (wall_seconds, cpu_seconds): equality of two runs

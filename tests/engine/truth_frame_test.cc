@@ -121,16 +121,44 @@ TEST(TruthFrameTest, TheNearestSymmetricTruthIsTheTurnTheEstimateIsNear) {
   const Pose turned = TurnedAboutModelZ(truth, 180);
   const Pose near_turned = PoseFromEulerDeg(11, -5, 690, 210.5, 2);
   double turn = -1;
-  EXPECT_NEAR(RotationErrorDeg(NearestSymmetricTruth(near_turned, truth, {180}, &turn), turned),
+  EXPECT_NEAR(RotationErrorDeg(NearestSymmetricTruth(near_turned, truth, {{180}}, &turn), turned),
               0.0, 1e-4);
   EXPECT_EQ(turn, 180);
-  EXPECT_GT(RotationErrorDeg(near_turned, NearestSymmetricTruth(near_turned, truth, {}, &turn)),
+  EXPECT_GT(RotationErrorDeg(near_turned, NearestSymmetricTruth(near_turned, truth, {{}}, &turn)),
             170);
   EXPECT_EQ(turn, 0);
   const Pose near_truth = PoseFromEulerDeg(10, -5, 691, 31, 2);
-  EXPECT_NEAR(RotationErrorDeg(NearestSymmetricTruth(near_truth, truth, {180}, &turn), truth), 0.0,
+  EXPECT_NEAR(RotationErrorDeg(NearestSymmetricTruth(near_truth, truth, {{180}}, &turn), truth), 0.0,
               1e-4);
   EXPECT_EQ(turn, 0);
+}
+
+// The renderer's truth is of the cloth's frame (the centroid of all its texels); the model's origin
+// is S_in's centroid, right of it on the off-centre scene. A symmetric turn of the truth in the
+// model's frame has to be the cloth turned about its own frame's origin, then moved to the model's.
+TEST(TruthFrameTest, SymmetricTurnsAreAboutTheClothsFrameOrigin) {
+  const OffCentreScene s = MakeOffCentreScene();
+  const Pose cloth_pose = PoseFromEulerDeg(12, -8, 700, 35, 6, -4);
+  StereoFrame frame = RenderIdealStereoFrame(DefaultRig(), s.cloth, cloth_pose, DefaultBackgroundRgb());
+  frame.meta.symmetries_deg = {180};
+  const ClothSymmetry symmetry = SymmetryInModelFrame(frame.meta, s.model, s.camera);
+  ASSERT_EQ(symmetry.turns_deg, std::vector<double>{180});
+  EXPECT_LT(symmetry.centre_mm.x(), -20.0);  // the cloth's centre lies left of S_in's centroid
+  const Pose truth = *GroundTruthInModelFrame(frame.meta, s.model, s.camera, "test");
+  // The cloth's frame turned, then moved to where the model's origin lies on the turned cloth.
+  FrameMeta turned_meta = frame.meta;
+  turned_meta.ground_truth = TurnedAboutModelZ(cloth_pose, 180);
+  const Pose expected = *GroundTruthInModelFrame(turned_meta, s.model, s.camera, "test");
+  const Pose turned = TurnedTruth(truth, 180, symmetry.centre_mm);
+  EXPECT_NEAR(TranslationErrorMm(turned, expected), 0.0, 1e-9);
+  EXPECT_NEAR(RotationErrorDeg(turned, expected), 0.0, 1e-6);
+  // A truth given in the model's frame has no other centre to turn about than the model's origin.
+  frame.meta.truth_frame = TruthFrame::kModel;
+  EXPECT_EQ(SymmetryInModelFrame(frame.meta, s.model, s.camera).centre_mm, Eigen::Vector2d::Zero());
+  // Nor has a cloth without symmetries.
+  frame.meta.truth_frame = TruthFrame::kModelCameraAxis;
+  frame.meta.symmetries_deg.clear();
+  EXPECT_EQ(SymmetryInModelFrame(frame.meta, s.model, s.camera).centre_mm, Eigen::Vector2d::Zero());
 }
 
 TEST(TruthFrameTest, TruthFrameNamesRoundTrip) {

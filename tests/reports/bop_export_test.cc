@@ -302,8 +302,8 @@ TEST(BopExport, DeclaredSymmetriesBecomeRowMajorTurnsAboutTheModelOrigin) {
   std::vector<TrialRecord> trials = {Trial("No.11", 0, 0.9), Trial("No.11", 1, 0.9)};
   trials[0].symmetries_deg = {180, 360};
   trials[1].symmetries_deg = {-180};
-  EXPECT_EQ(DeclaredSymmetries(trials, "No.11"), std::vector<double>{180});
-  const auto m = BopSymmetryMatrix(90);
+  EXPECT_EQ(DeclaredSymmetries(trials, "No.11").turns_deg, std::vector<double>{180});
+  const auto m = BopSymmetryMatrix(90, Eigen::Vector2d::Zero());
   const std::vector<double> expected = {0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   ASSERT_EQ(m.size(), 16u);
   for (size_t i = 0; i < 16; ++i) EXPECT_NEAR(m[i], expected[i], 1e-15) << i;
@@ -312,6 +312,29 @@ TEST(BopExport, DeclaredSymmetriesBecomeRowMajorTurnsAboutTheModelOrigin) {
   ASSERT_EQ(syms.size(), 2u);  // the identity first
   EXPECT_NEAR((syms[1].R * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(0, 1, 0)).norm(), 0, 1e-15);
   trials[1].symmetries_deg = {};
+  EXPECT_THROW(DeclaredSymmetries(trials, "No.11"), InputError);
+}
+
+// A towel whose centre lies off the model's origin turns about the centre: the centre stays where it
+// is, and the matrix is the one TurnedTruth applies.
+TEST(BopExport, SymmetriesTurnAboutTheRecordedCentre) {
+  std::vector<TrialRecord> trials = {Trial("No.11", 0, 0.9), Trial("No.11", 1, 0.9)};
+  for (auto& t : trials) {
+    t.symmetries_deg = {180};
+    t.symmetry_centre_mm = Eigen::Vector2d(3, -1.5);
+  }
+  const ClothSymmetry symmetry = DeclaredSymmetries(trials, "No.11");
+  EXPECT_EQ(symmetry.centre_mm, Eigen::Vector2d(3, -1.5));
+  const auto m = BopSymmetryMatrix(180, symmetry.centre_mm);
+  const auto syms = testing::SymmetryTransformations(Json{{"symmetries_discrete", Json::array({m})}});
+  ASSERT_EQ(syms.size(), 2u);
+  const Eigen::Vector3d centre(3, -1.5, 0);
+  EXPECT_NEAR((syms[1].R * centre + syms[1].t - centre).norm(), 0, 1e-12);
+  const Pose pose = PoseFromEulerDeg(10, 5, 690, 30, 2);
+  const RigidTransform turned = PoseToTransform(TurnedTruth(pose, 180, symmetry.centre_mm));
+  const Eigen::Vector3d p(40, 25, 0);
+  EXPECT_NEAR((turned * p - PoseToTransform(pose) * (syms[1].R * p + syms[1].t)).norm(), 0, 1e-9);
+  trials[1].symmetry_centre_mm = Eigen::Vector2d(0, 0);  // a model from other images
   EXPECT_THROW(DeclaredSymmetries(trials, "No.11"), InputError);
 }
 
