@@ -50,12 +50,11 @@ Interval PercentileInterval(double estimate, std::vector<double>& draws,
 template <class T>
 using Nested = std::vector<std::vector<std::vector<T>>>;  // group, frame, trial
 
+// The draws themselves: `visit` receives each of `resamples` drawn sets of groups in turn (for
+// several statistics of one draw, such as a list of targets).
 template <class T>
-Interval TwoLevelBootstrap(const Nested<T>& groups,
-                           const std::function<double(const Nested<T>&)>& statistic, uint64_t seed,
-                           int resamples = kBootstrapResamples, double level = kIntervalLevel) {
-  std::vector<double> draws;
-  draws.reserve(static_cast<size_t>(resamples));
+void TwoLevelDraws(const Nested<T>& groups, const std::function<void(const Nested<T>&)>& visit,
+                   uint64_t seed, int resamples = kBootstrapResamples) {
   Rng rng(seed);
   Nested<T> drawn(groups.size());
   for (int b = 0; b < resamples; ++b) {
@@ -68,9 +67,23 @@ Interval TwoLevelBootstrap(const Nested<T>& groups,
         for (auto& trial : slot) trial = frame[static_cast<size_t>(rng.Below(frame.size()))];
       }
     }
-    const double value = statistic(drawn);
-    if (value == value) draws.push_back(value);  // NaN draws are left out
+    visit(drawn);
   }
+}
+
+template <class T>
+Interval TwoLevelBootstrap(const Nested<T>& groups,
+                           const std::function<double(const Nested<T>&)>& statistic, uint64_t seed,
+                           int resamples = kBootstrapResamples, double level = kIntervalLevel) {
+  std::vector<double> draws;
+  draws.reserve(static_cast<size_t>(resamples));
+  TwoLevelDraws<T>(
+      groups,
+      [&](const Nested<T>& drawn) {
+        const double value = statistic(drawn);
+        if (value == value) draws.push_back(value);  // NaN draws are left out
+      },
+      seed, resamples);
   return PercentileInterval(statistic(groups), draws, level);
 }
 

@@ -17,6 +17,7 @@ constexpr double kMeanTolerance = 0.15;
 constexpr double kDifferenceLow = 0.12, kDifferenceHigh = 0.35, kDifferenceAlpha = 0.01;
 constexpr double kTrendDifferenceAbove = 0.2;
 constexpr double kWithinLow = 0.07, kWithinHigh = 0.25;
+constexpr uint64_t kLabTwinSeed = 0x6c61627477696eull;  // fixed: the same run, the same intervals
 
 // The cells of `grid` that `other` also has.
 FitnessGrid Common(const FitnessGrid& grid, const FitnessGrid& other) {
@@ -32,6 +33,12 @@ std::string Signed(double v, int digits = 3) {
   text += Fmt(v, digits);
   return text;
 }
+std::string RangeText(const Interval& i, int digits) {
+  std::string text("[");
+  text.append(Fmt(i.low, digits)).append(", ").append(Fmt(i.high, digits)).append("]");
+  return text;
+}
+std::string PercentText(double share) { return Fmt(100.0 * share, 0).append(" %"); }
 std::string PText(double p) { return p < 1e-4 ? "p < 0.0001" : "p = " + FormatNumber(p, 4); }
 std::string DifferenceText(const LampDifference& d) {
   return Signed(d.mean) + " over " + std::to_string(d.cells) + " cells, Wilcoxon " + PText(d.p_value);
@@ -140,6 +147,59 @@ std::vector<LabTwinTarget> EvaluateLabTwinTargets(const FitnessGrid& means_all,
   return targets;
 }
 
+std::vector<TargetSpread> LabTwinTargetSpread(const std::vector<const TrialRecord*>& trials,
+                                              const FitnessGrid& paper, double threshold,
+                                              uint64_t seed, int resamples) {
+  // Cells (light source, cloth, lux) of frames (repeats) of trials' best fitness.
+  std::map<std::tuple<std::string, std::string, double>, std::map<int, std::vector<double>>>
+      by_cell;
+  for (const TrialRecord* t : trials)
+    by_cell[{t->light_source, t->cloth, t->lux}][t->repeat].push_back(t->fitness);
+  std::vector<std::tuple<std::string, std::string, double>> keys;
+  Nested<double> groups;
+  for (const auto& [key, frames] : by_cell) {
+    keys.push_back(key);
+    groups.emplace_back();
+    for (const auto& [repeat, values] : frames) groups.back().push_back(values);
+  }
+  const auto evaluate = [&](const Nested<double>& drawn) {
+    FitnessGrid means, best;
+    for (size_t g = 0; g < drawn.size(); ++g) {
+      const auto& [light, cloth, lux] = keys[g];
+      double sum = 0, top = -INFINITY;
+      size_t n = 0;
+      for (const auto& frame : drawn[g])
+        for (double f : frame) {
+          sum += f;
+          top = std::max(top, f);
+          ++n;
+        }
+      means.push_back({light, cloth, lux, sum / static_cast<double>(n)});
+      best.push_back({light, cloth, lux, top});
+    }
+    return EvaluateLabTwinTargets(means, best, paper, threshold);
+  };
+  const std::vector<LabTwinTarget> observed = evaluate(groups);
+  if (observed.empty()) return {};
+  std::vector<std::vector<double>> numbers(observed.size());
+  std::vector<size_t> met(observed.size(), 0);
+  TwoLevelDraws<double>(
+      groups,
+      [&](const Nested<double>& drawn) {
+        const std::vector<LabTwinTarget> targets = evaluate(drawn);
+        for (size_t k = 0; k < targets.size(); ++k) {
+          numbers[k].push_back(targets[k].number);
+          met[k] += targets[k].met;
+        }
+      },
+      seed, resamples);
+  std::vector<TargetSpread> spread;
+  for (size_t k = 0; k < observed.size(); ++k)
+    spread.push_back({PercentileInterval(observed[k].number, numbers[k]),
+                      static_cast<double>(met[k]) / static_cast<double>(resamples)});
+  return spread;
+}
+
 Section BuildLabTwinSection(const ReportContext& c) {
   Section s("lab_twin", "The lab twin against the paper (issue 15's targets)");
   if (!c.paper) {
@@ -153,7 +213,11 @@ Section BuildLabTwinSection(const ReportContext& c) {
       "expected value of one GA run, which is what a cell of the paper holds). The within-cloth "
       "RMS is that of each cell about its cloth x light mean over lux; Spearman's rho of F with "
       "lux is averaged over all cloths of a light (no exceptions), the LED's minus the "
-      "fluorescent's. The column \"the paper's tables\" is the same computation on the paper."});
+      "fluorescent's. The column \"the paper's tables\" is the same computation on the paper. How "
+      "sure a verdict is: each row's 95% interval and the share of 1000 bootstrap draws that meet "
+      "it, a draw taking each cell's frames with replacement and then the trials of each drawn "
+      "frame (the photo-models stay as they are, so another simulator seed can move a row "
+      "further: docs/lab_fit.md, \"How sure the targets are\")."});
   const FitnessGrid paper = GridOfPaper(*c.paper);
   const auto settings = Settings(c.run->trials);
   for (const auto& setting : settings) {
@@ -171,12 +235,18 @@ Section BuildLabTwinSection(const ReportContext& c) {
     t.id = "lab_twin_targets";
     if (settings.size() > 1) t.id += "_" + FileStem(setting);
     t.title = "Issue 15's targets (setting " + setting + ")";
-    t.columns = {"target", "bound", "the paper's tables", "this run", "met", "value"};
+    const auto spread = LabTwinTargetSpread(trials, paper, c.recognition_threshold,
+                                            DeriveSeed(kLabTwinSeed, setting));
+    t.columns = {"target",       "bound", "the paper's tables",
+                 "this run",     "met",   "95% interval (frames, trials)",
+                 "met in draws", "value"};
     t.csv_only_columns = 1;  // "value": the run's figure as a number, for scripts
     size_t met = 0;
-    for (const auto& target : targets) {
+    for (size_t k = 0; k < targets.size(); ++k) {
+      const LabTwinTarget& target = targets[k];
       met += target.met;
       t.AddRow({target.name, target.target, target.paper, target.value, target.met ? "yes" : "no",
+                RangeText(spread[k].value, target.digits), PercentText(spread[k].share_met),
                 Cell::Number(target.number, target.digits)});
     }
     t.note = std::to_string(met) + " of " + std::to_string(targets.size()) +

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "reports/bootstrap.h"
 #include "reports/fitness_cells.h"
 #include "reports/report_context.h"
 #include "reports/report_document.h"
@@ -48,6 +49,19 @@ struct LabTwinTarget {
 // both have. `threshold` for C1. Empty when either light source is missing from the cells.
 std::vector<LabTwinTarget> EvaluateLabTwinTargets(const FitnessGrid& means, const FitnessGrid& best,
                                                   const FitnessGrid& paper, double threshold);
+
+// How sure each target's verdict is, over the run's own frames: a two-level bootstrap (each cell's
+// frames drawn with replacement, then each drawn frame's trials; reports/bootstrap.h) with every
+// target evaluated on every draw, in the order EvaluateLabTwinTargets gives them. The model photos
+// are one draw per cloth and stay fixed, so a run with another simulator seed can move a target
+// further than this (docs/lab_fit.md, "How sure the targets are"). Empty as EvaluateLabTwinTargets.
+struct TargetSpread {
+  Interval value;          // of LabTwinTarget::number
+  double share_met = NAN;  // the share of the draws that meet the target
+};
+std::vector<TargetSpread> LabTwinTargetSpread(const std::vector<const TrialRecord*>& trials,
+                                              const FitnessGrid& paper, double threshold,
+                                              uint64_t seed, int resamples = 1000);
 
 Section BuildLabTwinSection(const ReportContext& context);
 

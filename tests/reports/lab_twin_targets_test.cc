@@ -70,6 +70,69 @@ TEST(LabTwinTargets, EachTargetFailsOutsideItsBound) {
   EXPECT_FALSE(Find(f, "LED - fluorescent").met);
 }
 
+// Trials on every cell of `grid`: 3 frames of 2 trials each, trial value = the cell's value plus
+// `led_shift` and `frame_offsets[frame]` for LED cells.
+std::vector<TrialRecord> TrialsOn(const FitnessGrid& grid, double led_shift,
+                                  const std::vector<double>& frame_offsets) {
+  std::vector<TrialRecord> trials;
+  for (const GridValue& v : grid)
+    for (int frame = 0; frame < 3; ++frame)
+      for (int trial = 0; trial < 2; ++trial) {
+        TrialRecord t;
+        t.light_source = v.light_source == "fluorescent" ? "fluorescent" : "led";
+        t.cloth = v.cloth;
+        t.lux = v.lux;
+        t.repeat = frame;
+        t.trial = trial;
+        t.fitness = v.value;
+        if (t.light_source == "led")
+          t.fitness += led_shift + frame_offsets[static_cast<size_t>(frame)];
+        trials.push_back(t);
+      }
+  return trials;
+}
+
+std::vector<const TrialRecord*> Pointers(const std::vector<TrialRecord>& trials) {
+  std::vector<const TrialRecord*> p;
+  for (const auto& t : trials) p.push_back(&t);
+  return p;
+}
+
+// Frames that agree leave nothing to resample: every interval is its estimate, every verdict sure.
+TEST(LabTwinTargets, IdenticalFramesGiveSureVerdicts) {
+  const FitnessGrid paper = Paper();
+  const auto trials = TrialsOn(paper, 0, {0, 0, 0});
+  const auto spread = LabTwinTargetSpread(Pointers(trials), paper, 0.3, 7, 200);
+  const auto targets = EvaluateLabTwinTargets(paper, paper, paper, 0.3);
+  ASSERT_EQ(spread.size(), targets.size());
+  for (size_t k = 0; k < spread.size(); ++k) {
+    EXPECT_DOUBLE_EQ(spread[k].value.estimate, targets[k].number) << targets[k].name;
+    EXPECT_NEAR(spread[k].value.low, targets[k].number, 1e-12) << targets[k].name;
+    EXPECT_NEAR(spread[k].value.high, targets[k].number, 1e-12) << targets[k].name;
+    EXPECT_EQ(spread[k].share_met, 1.0) << targets[k].name;
+  }
+}
+
+// The LED level just inside its bound (0.786 against 0.787) with frames 0.1 apart: its interval
+// straddles the bound and about half the draws meet it; the fluorescent level, untouched, stays
+// sure.
+TEST(LabTwinTargets, FramesThatDisagreeNearABoundGiveAnUnsureVerdict) {
+  const FitnessGrid paper = Paper();
+  const auto trials = TrialsOn(paper, 0.149, {-0.1, 0.0, 0.1});
+  const auto spread = LabTwinTargetSpread(Pointers(trials), paper, 0.3, 7, 400);
+  const auto targets = EvaluateLabTwinTargets(paper, paper, paper, 0.3);
+  ASSERT_EQ(spread.size(), 7u);
+  const TargetSpread& led = spread[2];  // C1, mean fluorescent, mean LED, ...
+  ASSERT_EQ(targets[2].name.rfind("mean F, LED", 0), 0u);
+  EXPECT_NEAR(led.value.estimate, 0.637 + 0.149, 5e-4);
+  EXPECT_LT(led.value.low, 0.787);
+  EXPECT_GT(led.value.high, 0.787);
+  EXPECT_GT(led.share_met, 0.2);
+  EXPECT_LT(led.share_met, 0.95);
+  EXPECT_EQ(spread[1].share_met, 1.0);
+  EXPECT_EQ(spread[1].value.low, spread[1].value.high);
+}
+
 TEST(LabTwinTargets, PatternOfAHandMadeGrid) {
   const FitnessGrid g = {{"led", "A", 700, 3}, {"led", "A", 100, 1}, {"led", "A", 400, 2},
                          {"led", "B", 100, 3}, {"led", "B", 400, 2}, {"led", "B", 700, 1},
