@@ -85,3 +85,11 @@ lines = open(sys.argv[1]).read().splitlines(True)
 lines[0] = lines[0].replace('{', '{"index": 0, ', 1)
 open(sys.argv[1], 'w').write(''.join(lines))
 PY
+# And one whose first record has a symmetry centre of one coordinate (it needs [x, y]).
+cp -r "$out/shard_0" "$out/run_short_centre"
+python3 - "$out/run_short_centre/trials.jsonl" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines(True)
+lines[0] = lines[0].replace('{', '{"symmetry_centre_mm": [1.5], ', 1)
+open(sys.argv[1], 'w').write(''.join(lines))
+PY
