@@ -67,7 +67,6 @@ struct TrialRecord {
   // Where the cloth turns about, in the model's frame (ClothSymmetry::centre_mm; written with
   // symmetries only; records without it turn about the model's origin, as they were made).
   Eigen::Vector2d symmetry_centre_mm = Eigen::Vector2d::Zero();
-  ClothSymmetry Symmetry() const { return {symmetries_deg, symmetry_centre_mm}; }
   std::optional<double> translation_error_mm;
   std::optional<double> rotation_error_deg;
   std::optional<double> in_plane_error_deg;
