@@ -4,9 +4,14 @@
 # dataset.simulate seed (its fitness distributions left out), run and reported, then one line per
 # pair with the seven targets and a line with each target's mean and spread over the pairs.
 #   bench/lab_twin_seeds.sh [SPEC] [OUT_DIR] [PAIRS...]     (about 1 min per pair on 2 cores)
+# A probe of one change to the lab or the fitness, without editing a file: SIMULATE='{JSON}' is
+# merged into the spec's dataset.simulate and FITNESS='{JSON}' into its fitness, objects key by key
+# (over a preset, as the simulator merges a spec's keys over it), e.g.
+#   SIMULATE='{"camera": {"white_balance": {"mode": "auto"}}}' bench/lab_twin_seeds.sh "" OUT 2019:1
 set -euo pipefail
 cd "$(dirname "$0")/.."
 spec=${1:-experiments/paper_illumination.json}
+[ -n "$spec" ] || spec=experiments/paper_illumination.json
 out=${2:-$(mktemp -d)}
 shift $(( $# > 2 ? 2 : $# ))
 pairs=("$@")
@@ -16,17 +21,41 @@ mkdir -p "$out"
 for pair in "${pairs[@]}"; do
   ga=${pair%%:*} sim=${pair##*:}
   dir="$out/ga${ga}_sim${sim}"
-  python3 - "$spec" "$ga" "$sim" "$out/ga${ga}_sim${sim}.json" <<'PY'
+  SIMULATE=${SIMULATE:-} FITNESS=${FITNESS:-} python3 - "$spec" "$ga" "$sim" "$out/ga${ga}_sim${sim}.json" <<'PY'
 import json, os, sys
 spec, ga, sim, path = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+
+def merge(base, extra):
+    for key, value in extra.items():
+        if isinstance(value, dict) and isinstance(base.get(key), dict):
+            merge(base[key], value)
+        else:
+            base[key] = value
+
+def overrides(name):
+    text = os.environ.get(name, "")
+    try:
+        value = json.loads(text) if text else {}
+    except json.JSONDecodeError as e:
+        sys.exit(f"lab_twin_seeds.sh: {name}: not JSON: {e}")
+    if not isinstance(value, dict):
+        sys.exit(f"lab_twin_seeds.sh: {name}: expected a JSON object, got {text}")
+    return value
+
 d = json.load(open(spec))
 d["$schema"] = os.path.abspath(os.path.join(os.path.dirname(spec), d.get("$schema", "schema.json")))
 d.pop("distributions", None)
 d["seed"] = ga
-d.setdefault("dataset", {}).setdefault("simulate", {})["seed"] = sim
+simulate = d.setdefault("dataset", {}).setdefault("simulate", {})
+merge(simulate, overrides("SIMULATE"))
+merge(d.setdefault("fitness", {}), overrides("FITNESS"))
+simulate["seed"] = sim
 json.dump(d, open(path, "w"), indent=1)
 PY
-  [ -s "$dir/trials.jsonl" ] || "$pm" run "$out/ga${ga}_sim${sim}.json" --out "$dir" --jobs 2 --quiet > /dev/null
+  # An existing run directory is resumed; photomodel run refuses one made from another spec.
+  resume=()
+  [ -d "$dir" ] && resume=(--resume)
+  "$pm" run "$out/ga${ga}_sim${sim}.json" --out "$dir" --jobs 2 --quiet "${resume[@]}" > /dev/null
   "$pm" report "$dir" --sections lab_twin > /dev/null
 done
 python3 - "$out" "${pairs[@]}" <<'PY'
