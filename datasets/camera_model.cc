@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "datasets/colorimetry.h"
 #include "datasets/illuminant.h"
@@ -339,6 +340,15 @@ void CameraModel::SetOnePushWhite(const Spectrum& irradiance) {
   calibrated_gains_ = GainsForWhite(irradiance);
 }
 
+void CameraModel::SetOnePushWhite(const std::string& light_source, const Spectrum& irradiance) {
+  lamp_gains_[light_source] = GainsForWhite(irradiance);
+}
+
+bool CameraModel::OnePushEachLamp() const {
+  return settings_.white_balance == WhiteBalanceMode::kOnePush &&
+         settings_.one_push_light == kOnePushEachLamp;
+}
+
 Eigen::Vector3d CameraModel::AutoWhiteGains(const Eigen::Vector3d& mean, double* cct_k) const {
   if (!(mean.minCoeff() > 0) || planck_whites_.empty()) {
     if (cct_k != nullptr) *cct_k = 0;
@@ -374,6 +384,10 @@ Eigen::Vector3d CameraModel::ElectronsPerMs(const Spectrum& irradiance,
 }
 
 ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms) const {
+  return Meter(electrons_per_ms, std::string());
+}
+
+ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms, const std::string& light_source) const {
   CV_Assert(electrons_per_ms.type() == CV_32FC3);
   ExposureInfo info;
   // Mean expected signal per channel on a sparse grid (the camera's metering is noiseless enough).
@@ -390,6 +404,11 @@ ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms) const {
     // Grey world over the whole picture, limited to Planckian whites in the allowed range (the
     // FCB-IX11A's AUTO: 3000-7500 K), so a green sheet cannot turn the picture magenta.
     info.white_balance_gains = AutoWhiteGains(mean, &info.white_cct_k);
+  } else if (OnePushEachLamp()) {
+    const auto gains = lamp_gains_.find(light_source);
+    if (gains == lamp_gains_.end())
+      throw std::logic_error("CameraModel::Meter: no one-push white for lamp \"" + light_source + "\"");
+    info.white_balance_gains = gains->second;
   } else {
     info.white_balance_gains = calibrated_gains_;
   }

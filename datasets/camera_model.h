@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <opencv2/core.hpp>
 #include <string>
 #include <utility>
@@ -24,10 +25,15 @@ namespace photomodel {
 enum class ExposureMode { kAuto, kFixed, kFullAuto };
 // kAuto (FCB-IX11A "AUTO"): grey world over the whole picture, limited to Planckian whites of
 // min_cct_k..max_cct_k; kOnePush: a white card under the lab light of `one_push_*`, set by the
-// simulator (CameraModel::SetOnePushWhite); kTemperature: a Planckian white at temperature_k
+// simulator (CameraModel::SetOnePushWhite), or one card per lamp when one_push_light is
+// kOnePushEachLamp; kTemperature: a Planckian white at temperature_k
 // (the FCB's "Indoor" 3200 K and "Outdoor" 5800 K presets).
 enum class WhiteBalanceMode { kCalibrated, kFixed, kAuto, kOnePush, kTemperature };
 enum class TransferCurve { kBt709, kSrgb, kLinear };
+
+// one_push_light naming no single light: the camera is one-pushed again under each lamp (at
+// one_push_lux, with the mean ambient light), as an operator does after changing the lamp.
+inline constexpr const char* kOnePushEachLamp = "each_lamp";
 
 struct SimCameraSettings {
   std::string sensitivity = "nikon_d5100";  // built-in name or CSV (columns R, G, B)
@@ -55,7 +61,8 @@ struct SimCameraSettings {
   Eigen::Vector3d white_balance_gains{1.0, 1.0, 1.0};  // kFixed
   double min_cct_k = 3000.0, max_cct_k = 7500.0;       // kAuto: the whites it may choose
   double temperature_k = 3200.0;                       // kTemperature
-  std::string one_push_light = "fluorescent";          // kOnePush: the lab light (lamp + ambient)
+  std::string one_push_light = "fluorescent";          // kOnePush: the lab light (lamp + ambient),
+                                                       //   or kOnePushEachLamp
   double one_push_lux = 700.0;                         //   and its lux-meter reading
   bool color_matrix = true;  // apply the 3x3 matrix fitted to sRGB on ColorChecker/CES under D65
   TransferCurve transfer = TransferCurve::kBt709;
@@ -98,6 +105,9 @@ class CameraModel {
   // Chooses exposure, gain and white balance for an image of expected electrons per ms
   // (CV_32FC3, camera RGB). `spectrum_hint` is unused by kCalibrated/kFixed.
   ExposureInfo Meter(const cv::Mat& electrons_per_ms) const;
+  // The same for a picture lit by the lamp `light_source`: a camera one-pushed under each lamp
+  // (OnePushEachLamp()) uses that lamp's white; other cameras ignore the name.
+  ExposureInfo Meter(const cv::Mat& electrons_per_ms, const std::string& light_source) const;
   // Exposes: Poisson shot noise (normal approximation), read noise, full-well clipping, gain.
   // Returns the linear raw signal (CV_32FC3, 1 = full scale). `light_factor` scales the light
   // (flicker averaged over the exposure).
@@ -112,6 +122,9 @@ class CameraModel {
   const Eigen::Matrix3d& ColorMatrix() const { return color_matrix_; }
   // One-push white balance: the gains that make a white under `irradiance` neutral.
   void SetOnePushWhite(const Spectrum& irradiance);
+  // One-push white balance under each lamp: the white for pictures lit by `light_source`.
+  void SetOnePushWhite(const std::string& light_source, const Spectrum& irradiance);
+  bool OnePushEachLamp() const;
   // The white-balance gains (green 1) that make a white under `spd` neutral.
   Eigen::Vector3d GainsForWhite(const Spectrum& spd) const;
   // Auto white balance: the gains for a picture whose mean camera RGB is `mean`, and the
@@ -128,6 +141,7 @@ class CameraModel {
   std::array<Spectrum, 3> electron_weights_;
   Eigen::Matrix3d color_matrix_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d calibrated_gains_{1, 1, 1};
+  std::map<std::string, Eigen::Vector3d> lamp_gains_;  // OnePushEachLamp(): per lamp
   double responsivity_scale_ = 1.0;
   std::vector<std::pair<double, Eigen::Vector3d>> planck_whites_;  // kAuto: (K, camera RGB)
   std::vector<uint8_t> transfer_lut_;  // linear [0, 1] in kLutSize steps -> 8-bit

@@ -63,13 +63,20 @@ StereoSimulator::StereoSimulator(SimulationSettings settings) : settings_(std::m
   for (const auto& c : settings_.ResolvedModelConditions()) RelativeSpd(c.light_source);
   for (const auto& key : settings_.Keys()) Assets(key.cloth_id);
   if (settings_.ambient.lux > 0) RelativeSpd(kAmbient);
-  // One-push white balance: a white card under the lab light (lamp dimmed + mean ambient).
+  // One-push white balance: a white card under the lab light (lamp dimmed + mean ambient), or
+  // under each lamp in turn.
   for (auto* camera : {stereo_camera_.get(), model_camera_model_.get()}) {
     const SimCameraSettings& c = camera->settings();
     if (c.white_balance != WhiteBalanceMode::kOnePush) continue;
+    if (camera->OnePushEachLamp()) {
+      for (const auto& [name, spec] : lights_)
+        camera->SetOnePushWhite(name, Irradiance(Condition{name, c.one_push_lux}));
+      continue;
+    }
     if (!lights_.count(c.one_push_light))
       throw InputError("camera.white_balance.one_push.light_source",
-                       "unknown light source \"" + c.one_push_light + "\"");
+                       "unknown light source \"" + c.one_push_light + "\" (expected a light of the " +
+                           "simulation or \"" + kOnePushEachLamp + "\")");
     camera->SetOnePushWhite(Irradiance(Condition{c.one_push_light, c.one_push_lux}));
   }
 }
@@ -361,14 +368,14 @@ cv::Mat StereoSimulator::Shoot(int camera_index, const Light& light,
   cv::Mat rgb;
   double flicker = 1.0;
   if (light.ambient.empty()) {
-    const ExposureInfo info = camera.Meter(light.lamp);
+    const ExposureInfo info = camera.Meter(light.lamp, light_source);
     flicker = FlickerFactor(light_source, info.exposure_ms, rng);
     rgb = camera.Develop(camera.Expose(light.lamp, info, flicker, rng), info);
     if (meta != nullptr) *meta = ExposureInfoToJson(info);
   } else {
     // The camera meters the total; only the lamp flickers.
     const cv::Mat total = light.lamp + light.ambient;
-    const ExposureInfo info = camera.Meter(total);
+    const ExposureInfo info = camera.Meter(total, light_source);
     flicker = FlickerFactor(light_source, info.exposure_ms, rng);
     const cv::Mat flickered = light.lamp * flicker + light.ambient;
     rgb = camera.Develop(camera.Expose(flickered, info, 1.0, rng), info);

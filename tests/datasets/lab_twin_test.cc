@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "datasets/camera_model.h"
 #include "datasets/colorimetry.h"
@@ -271,6 +272,41 @@ TEST(LabCameraTest, OnePushBalancesTheLabLightWithItsAmbient) {
   // ... which is not FL11 alone: the daylight shifts it.
   const Eigen::Vector3d fl11 = sim.Camera(0).GainsForWhite(LoadIlluminant("FL11", "t"));
   EXPECT_GT(std::abs(fl11[2] - info.white_balance_gains[2]), 1e-3);
+}
+
+TEST(LabCameraTest, OnePushUnderEachLampBalancesEveryLampItsOwnWay) {
+  SimulationSettings s = Lab();
+  s.ambient.lux = 80;
+  s.camera.white_balance = WhiteBalanceMode::kOnePush;
+  s.camera.one_push_light = kOnePushEachLamp;
+  s.camera.one_push_lux = 400;
+  s.camera.noise = false;
+  StereoSimulator sim(s);
+  const CameraModel& camera = sim.Camera(0);
+  ASSERT_TRUE(camera.OnePushEachLamp());
+  std::map<std::string, Eigen::Vector3d> gains;
+  for (const std::string lamp : {"fluorescent", "led"}) {
+    SCOPED_TRACE(lamp);
+    // A white card under the lamp at the push's level (plus the mean daylight) comes out neutral.
+    const Eigen::Vector3d white = camera.WhiteResponse(sim.Irradiance(Condition{lamp, 400}));
+    const ExposureInfo info = camera.Meter(cv::Mat(8, 8, CV_32FC3, cv::Scalar(white[0], white[1], white[2])), lamp);
+    const Eigen::Vector3d balanced = white.cwiseProduct(info.white_balance_gains);
+    EXPECT_NEAR(balanced[0] / balanced[1], 1.0, 1e-9);
+    EXPECT_NEAR(balanced[2] / balanced[1], 1.0, 1e-9);
+    gains[lamp] = info.white_balance_gains;
+  }
+  EXPECT_GT((gains["fluorescent"] - gains["led"]).norm(), 0.05);  // the two lamps' whites differ
+  // A picture without its lamp's name is a programming error for such a camera.
+  EXPECT_THROW(camera.Meter(cv::Mat(8, 8, CV_32FC3, cv::Scalar(1, 1, 1))), std::logic_error);
+  // A push under a light the lab does not have is named, with the alternative.
+  s.camera.one_push_light = "halogen";
+  try {
+    StereoSimulator unknown(s);
+    ADD_FAILURE() << "an unknown one-push light was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"halogen\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("each_lamp"), std::string::npos) << e.what();
+  }
 }
 
 Json Parse(const std::string& text) { return ParseJsonText(text, "spec.json"); }
