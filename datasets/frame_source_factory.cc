@@ -20,8 +20,8 @@ std::unique_ptr<FrameSource> OpenFrameSource(const JsonReader& spec, const std::
     if (dir.is_relative() && !base_dir.empty()) dir = std::filesystem::path(base_dir) / dir;
     return std::make_unique<DatasetFrameSource>(dir.string());
   }
-  return std::make_unique<SimulatedFrameSource>(
-      SimulationSettingsFromJson(spec.Child("simulate"), base_dir));
+  const JsonReader simulate = spec.Child("simulate");
+  return MakeSimulatedFrameSource(SimulationSettingsFromJson(simulate, base_dir), simulate);
 }
 
 }  // namespace photomodel

@@ -1,6 +1,7 @@
 #include "datasets/simulated_frame_source.h"
 
 #include "engine/batch/manifest.h"
+#include "engine/error.h"
 #include "engine/rng.h"
 
 namespace photomodel {
@@ -13,6 +14,14 @@ std::string SimulatedFrameSource::Describe() const {
   return "simulation (seed " + std::to_string(settings.seed) + ", " +
          std::to_string(simulator_.Keys().size()) + " frames, settings " +
          HexHash(HashString(SimulationSettingsToJson(settings).dump())).substr(0, 12) + ")";
+}
+
+std::unique_ptr<SimulatedFrameSource> MakeSimulatedFrameSource(SimulationSettings settings, const JsonReader& where) {
+  try {
+    return std::make_unique<SimulatedFrameSource>(std::move(settings));
+  } catch (const InputError& e) {
+    where.Fail("", e.what());
+  }
 }
 
 }  // namespace photomodel

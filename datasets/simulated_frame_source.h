@@ -4,8 +4,11 @@
 // lux, repeat), so sweeps need no re-configuration.
 #pragma once
 
+#include <memory>
+
 #include "datasets/stereo_simulator.h"
 #include "engine/frame_source.h"
+#include "engine/json_reader.h"
 
 namespace photomodel {
 
@@ -27,5 +30,10 @@ class SimulatedFrameSource : public FrameSource {
  private:
   StereoSimulator simulator_;
 };
+
+// The source for settings read from `where` (a simulate object): an error the simulator finds while
+// setting up (a lamp spectrum it cannot load, a one-push under a light the lab lacks) is named with
+// that file and path, as the settings' own errors are.
+std::unique_ptr<SimulatedFrameSource> MakeSimulatedFrameSource(SimulationSettings settings, const JsonReader& where);
 
 }  // namespace photomodel

@@ -28,10 +28,12 @@ struct SimulateArgs {
 int Simulate(const SimulateArgs& a) {
   const Json json = ReadJsonFile(a.spec, InputKind::kSpec);
   const std::string base_dir = std::filesystem::path(a.spec).parent_path().string();
-  SimulationSettings settings = SimulationSettingsFromJson(JsonReader(json, a.spec), base_dir);
+  const JsonReader reader(json, a.spec);
+  SimulationSettings settings = SimulationSettingsFromJson(reader, base_dir);
   if (a.seed) settings.seed = static_cast<uint64_t>(*a.seed);
   const auto start = std::chrono::steady_clock::now();
-  SimulatedFrameSource source(settings);
+  const std::unique_ptr<SimulatedFrameSource> made = MakeSimulatedFrameSource(settings, reader);
+  SimulatedFrameSource& source = *made;
   if (a.contact_sheet) {
     std::vector<std::string> cloths;
     for (const auto& key : source.Keys())
