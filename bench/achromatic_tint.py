@@ -45,10 +45,15 @@ def main():
         sys.exit("usage: achromatic_tint.py POINTS.csv [THRESHOLD_DEG] (POINTS.csv from bench/achromatic_probe)")
     threshold = float(sys.argv[2]) if len(sys.argv) == 3 else 30.0
     cells = collections.defaultdict(list)
-    with open(sys.argv[1], newline="") as f:
-        for row in csv.DictReader(f):
-            if row["inner"] == "1":
-                cells[(row["cloth"], row["light"], int(row["lux"]))].append(row)
+    try:
+        with open(sys.argv[1], newline="") as f:
+            for row in csv.DictReader(f):
+                if row["inner"] == "1":
+                    cells[(row["cloth"], row["light"], int(row["lux"]))].append(row)
+    except OSError as e:
+        sys.exit(f"{sys.argv[1]}: cannot read: {e.strerror}")
+    except (KeyError, ValueError) as e:
+        sys.exit(f"{sys.argv[1]}: not achromatic_probe's CSV (column or value {e})")
     if not cells:
         sys.exit(f"{sys.argv[1]}: no S_in rows (is it achromatic_probe's output?)")
     print("| cloth | light | lux | points | model RGB | model hue | model chroma | frame RGB | frame hue "

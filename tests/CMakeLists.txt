@@ -142,6 +142,12 @@ else()
 endif()
 set_tests_properties(experiments_schema_test PROPERTIES SKIP_RETURN_CODE 77)
 
+# The lab-twin analysis tools in bench/ (Python, standard library only) on hand-made inputs.
+if(PHOTOMODEL_SYSTEM_PYTHON)
+  add_test(NAME bench_tools_test
+           COMMAND ${PHOTOMODEL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_tools_test.py ${CMAKE_SOURCE_DIR})
+endif()
+
 # The bad-input catalog (tests/bad_inputs/catalog.tsv): every case exits 2 with its message.
 add_test(NAME bad_input_catalog COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/run_catalog.sh $<TARGET_FILE:photomodel>)
 
