@@ -387,7 +387,8 @@ ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms) const {
   return Meter(electrons_per_ms, std::string());
 }
 
-ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms, const std::string& light_source) const {
+ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms,
+                                const std::string& light_source) const {
   CV_Assert(electrons_per_ms.type() == CV_32FC3);
   ExposureInfo info;
   // Mean expected signal per channel on a sparse grid (the camera's metering is noiseless enough).
@@ -407,7 +408,8 @@ ExposureInfo CameraModel::Meter(const cv::Mat& electrons_per_ms, const std::stri
   } else if (OnePushEachLamp()) {
     const auto gains = lamp_gains_.find(light_source);
     if (gains == lamp_gains_.end())
-      throw std::logic_error("CameraModel::Meter: no one-push white for lamp \"" + light_source + "\"");
+      throw std::logic_error("CameraModel::Meter: no one-push white for lamp \"" + light_source +
+                             "\"");
     info.white_balance_gains = gains->second;
   } else {
     info.white_balance_gains = calibrated_gains_;

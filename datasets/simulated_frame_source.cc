@@ -16,7 +16,8 @@ std::string SimulatedFrameSource::Describe() const {
          HexHash(HashString(SimulationSettingsToJson(settings).dump())).substr(0, 12) + ")";
 }
 
-std::unique_ptr<SimulatedFrameSource> MakeSimulatedFrameSource(SimulationSettings settings, const JsonReader& where) {
+std::unique_ptr<SimulatedFrameSource> MakeSimulatedFrameSource(SimulationSettings settings,
+                                                               const JsonReader& where) {
   try {
     return std::make_unique<SimulatedFrameSource>(std::move(settings));
   } catch (const InputError& e) {

@@ -34,6 +34,7 @@ class SimulatedFrameSource : public FrameSource {
 // The source for settings read from `where` (a simulate object): an error the simulator finds while
 // setting up (a lamp spectrum it cannot load, a one-push under a light the lab lacks) is named with
 // that file and path, as the settings' own errors are.
-std::unique_ptr<SimulatedFrameSource> MakeSimulatedFrameSource(SimulationSettings settings, const JsonReader& where);
+std::unique_ptr<SimulatedFrameSource> MakeSimulatedFrameSource(SimulationSettings settings,
+                                                               const JsonReader& where);
 
 }  // namespace photomodel

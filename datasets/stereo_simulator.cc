@@ -75,8 +75,9 @@ StereoSimulator::StereoSimulator(SimulationSettings settings) : settings_(std::m
     }
     if (!lights_.count(c.one_push_light))
       throw InputError("camera.white_balance.one_push.light_source",
-                       "unknown light source \"" + c.one_push_light + "\" (expected a light of the " +
-                           "simulation or \"" + kOnePushEachLamp + "\")");
+                       "unknown light source \"" + c.one_push_light +
+                           "\" (expected a light of the simulation or \"" + kOnePushEachLamp +
+                           "\")");
     camera->SetOnePushWhite(Irradiance(Condition{c.one_push_light, c.one_push_lux}));
   }
 }

@@ -289,7 +289,8 @@ TEST(LabCameraTest, OnePushUnderEachLampBalancesEveryLampItsOwnWay) {
     SCOPED_TRACE(lamp);
     // A white card under the lamp at the push's level (plus the mean daylight) comes out neutral.
     const Eigen::Vector3d white = camera.WhiteResponse(sim.Irradiance(Condition{lamp, 400}));
-    const ExposureInfo info = camera.Meter(cv::Mat(8, 8, CV_32FC3, cv::Scalar(white[0], white[1], white[2])), lamp);
+    const ExposureInfo info =
+        camera.Meter(cv::Mat(8, 8, CV_32FC3, cv::Scalar(white[0], white[1], white[2])), lamp);
     const Eigen::Vector3d balanced = white.cwiseProduct(info.white_balance_gains);
     EXPECT_NEAR(balanced[0] / balanced[1], 1.0, 1e-9);
     EXPECT_NEAR(balanced[2] / balanced[1], 1.0, 1e-9);
