@@ -83,6 +83,22 @@ std::vector<FrameKey> SimulationSettings::Keys() const {
   return keys;
 }
 
+void CheckOnePushLights(const SimulationSettings& s, const JsonReader& where) {
+  const auto lights = s.ResolvedLights();
+  for (const std::string key : {"camera", "model_camera_settings"}) {
+    const SimCameraSettings& c = key == "camera" ? s.camera : s.model_camera_settings;
+    if (c.white_balance != WhiteBalanceMode::kOnePush || c.one_push_light == kOnePushEachLamp ||
+        lights.count(c.one_push_light))
+      continue;
+    std::string names;
+    for (const auto& [name, spec] : lights) names.append(names.empty() ? "" : ", ").append(name);
+    where.Fail(key + ".white_balance.one_push.light_source",
+               "unknown light source \"" + c.one_push_light +
+                   "\": expected a light of this simulation (" + names + ") or \"" +
+                   kOnePushEachLamp + "\" (pushed again under each lamp)");
+  }
+}
+
 SimulationSettings SimulationSettingsFromJson(const JsonReader& r, const std::string& base_dir) {
   if (!r.json().is_object() || !r.Has("preset")) return ParseSettings(r, base_dir);
   const SimulationPreset preset = LoadSimulationPreset(r.String("preset"), r.Where("preset"));
@@ -180,6 +196,7 @@ SimulationSettings ParseSettings(const JsonReader& r, const std::string& base_di
   s.model_camera_settings = r.Has("model_camera_settings")
                                 ? SimCameraSettingsFromJson(r.Child("model_camera_settings"))
                                 : s.camera;
+  CheckOnePushLights(s, r);
   auto resolve = [&](const std::string& path) {
     if (path.empty() || base_dir.empty() || !std::filesystem::path(path).is_relative()) return path;
     return (std::filesystem::path(base_dir) / path).string();

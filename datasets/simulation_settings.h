@@ -84,6 +84,10 @@ struct SimulationSettings {
 // datasets/presets/<name>.json and merges the other keys over it (datasets/simulation_preset.h).
 SimulationSettings SimulationSettingsFromJson(const JsonReader& reader,
                                               const std::string& base_dir);
+// Each one-pushed camera's push light is a light of `s` or kOnePushEachLamp; otherwise an
+// InputError at `where` + "camera.white_balance.one_push.light_source" (or the model camera's).
+// SimulationSettingsFromJson checks it; the simulator checks settings made in code.
+void CheckOnePushLights(const SimulationSettings& s, const JsonReader& where);
 Json SimulationSettingsToJson(const SimulationSettings& settings);
 
 // Checks a lux value: positive and at most 200000 (bright sunlight), naming `where`.

@@ -65,6 +65,7 @@ StereoSimulator::StereoSimulator(SimulationSettings settings) : settings_(std::m
   if (settings_.ambient.lux > 0) RelativeSpd(kAmbient);
   // One-push white balance: a white card under the lab light (lamp dimmed + mean ambient), or
   // under each lamp in turn.
+  CheckOnePushLights(settings_, JsonReader(Json::object(), "simulation"));
   for (auto* camera : {stereo_camera_.get(), model_camera_model_.get()}) {
     const SimCameraSettings& c = camera->settings();
     if (c.white_balance != WhiteBalanceMode::kOnePush) continue;
@@ -73,11 +74,6 @@ StereoSimulator::StereoSimulator(SimulationSettings settings) : settings_(std::m
         camera->SetOnePushWhite(name, Irradiance(Condition{name, c.one_push_lux}));
       continue;
     }
-    if (!lights_.count(c.one_push_light))
-      throw InputError("camera.white_balance.one_push.light_source",
-                       "unknown light source \"" + c.one_push_light +
-                           "\" (expected a light of the simulation or \"" + kOnePushEachLamp +
-                           "\")");
     camera->SetOnePushWhite(Irradiance(Condition{c.one_push_light, c.one_push_lux}));
   }
 }

@@ -351,6 +351,17 @@ TEST(SimulationPresetTest, UnknownPresetsAndBadOverridesAreNamed) {
   EXPECT_NE(bad_override.find("luxx"), std::string::npos) << bad_override;
   EXPECT_NE(ErrorOf(Parse(R"({"preset": "../paper_lab"})")).find("unknown simulation preset"),
             std::string::npos);
+  // A one-push under a light the lab lacks is refused when read, at the camera that has it.
+  const std::string push = ErrorOf(Parse(
+      R"({"preset": "paper_lab", "model_camera_settings": {"white_balance": {"one_push": {"light_source": "sun"}}}})"));
+  EXPECT_NE(push.find("spec.json: model_camera_settings.white_balance.one_push.light_source"),
+            std::string::npos)
+      << push;
+  EXPECT_NE(push.find("\"each_lamp\""), std::string::npos) << push;
+  EXPECT_EQ(
+      ErrorOf(Parse(
+          R"({"camera": {"white_balance": {"mode": "one_push", "one_push": {"light_source": "each_lamp"}}}})")),
+      "");
 }
 
 // A data root of its own whose presets are broken, the rest of the data borrowed by links.
