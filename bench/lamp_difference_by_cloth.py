@@ -7,7 +7,9 @@ For each run directory (already reported: `photomodel report RUN_DIR`, which wri
 report/tables/fitness.csv), each cloth's mean over the paper's five lux levels of (mean F under
 fluorescent - mean F under LED), the cell means over trials as the lab twin's targets use them
 (docs/lab_fit.md, "The targets"); the paper's row from reports/data/paper_tables.json; and the
-Pearson r between each run's twelve values and the paper's. A Markdown table on stdout.
+Pearson r between each run's twelve values and the paper's; with two or more runs (say the seed
+pairs of bench/lab_twin_seeds.sh), each cloth's mean and standard deviation over them. A Markdown
+table on stdout.
 Standard library only.
 """
 import csv
@@ -66,6 +68,10 @@ def main():
     for name, diff in diffs:
         r = pearson([paper[c] for c in cloths], [diff[c] for c in cloths])
         print(f"| {name} | " + " | ".join(f"{diff[c]:+.2f}" for c in cloths) + f" | {r:+.2f} |")
+    if len(diffs) > 1:
+        per_cloth = {c: [diff[c] for _, diff in diffs] for c in cloths}
+        print("| mean over the runs | " + " | ".join(f"{statistics.mean(per_cloth[c]):+.2f}" for c in cloths) + " | |")
+        print("| sd over the runs | " + " | ".join(f"{statistics.stdev(per_cloth[c]):.2f}" for c in cloths) + " | |")
 
 
 if __name__ == "__main__":

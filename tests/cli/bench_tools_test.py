@@ -55,6 +55,11 @@ with tempfile.TemporaryDirectory() as tmp:
             check(abs(float(rows[2][1 + i]) - float(rows[1][1 + i]) - 0.2) < 0.0101,
                   f"{cloths[i]}: the run's difference is the paper's + 0.2")
         check(rows[2][-1] == "+1.00", f"r with the paper is +1.00 (got {rows[2][-1]})")
+    # Two runs: a mean and a standard deviation over them per cloth (the same run twice: sd 0).
+    out = run("lamp_difference_by_cloth.py", "a=" + os.path.join(tmp, "run"), "b=" + os.path.join(tmp, "run"))
+    rows = table_rows(out.stdout)
+    check(len(rows) == 6 and rows[4][0] == "mean over the runs" and rows[4][1:13] == rows[2][1:13]
+          and rows[5][1:13] == ["0.00"] * 12, f"mean and sd rows over two runs ({rows[4:]})")
     # A run without the LED cells is refused before anything is printed.
     os.makedirs(os.path.join(tmp, "half", "report", "tables"))
     with open(os.path.join(tmp, "half", "report", "tables", "fitness.csv"), "w") as f:
